@@ -1,0 +1,19 @@
+//! bt-synth: synthesis of correct-by-construction behavior trees from a finite
+//! transition system, environment assumptions and a task in an LTL fragment
+//! (Colledanchise, Murray, Ögren).
+//!
+//! The library is laid out by pipeline phase: [`spec`] reads a TOML spec, [`world`]
+//! builds the transition system, [`ltl`] parses and classifies formulas.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod ltl;
+pub mod source;
+pub mod spec;
+pub mod world;
+
+pub use error::{Error, ErrorKind, Result};
+pub use source::Source;
+pub use spec::{Mode, Spec};
+pub use world::World;

@@ -1,0 +1,1 @@
+//! Tokens of the formula syntax (stub).

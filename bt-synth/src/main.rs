@@ -1,0 +1,2 @@
+//! The `bt-synth` command (stub).
+fn main() {}

@@ -1,0 +1,190 @@
+//! The world as one finite transition system (paper Definition 1): dense state indices,
+//! deterministic actions with the null action `stay` at index 0 in every state, labels
+//! as bitsets, successors and predecessors.
+
+mod explicit;
+mod grid;
+
+pub use explicit::ExplicitSpec;
+pub use grid::{Direction, GridSpec};
+
+/// Marks an action that is not available in a state.
+pub const NO_STATE: u32 = u32::MAX;
+
+/// The index of the null action `stay` (paper Assumption 1) in every world.
+pub const STAY: u8 = 0;
+
+/// How the states are laid out, for names and drawings.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// A gridworld: state `r * cols + c` is the cell in row `r`, column `c` (row 0 on top).
+    Grid {
+        /// Number of rows.
+        rows: usize,
+        /// Number of columns.
+        cols: usize,
+        /// The map character of each cell, row-major.
+        cells: Vec<char>,
+    },
+    /// Named states.
+    Explicit {
+        /// The name of each state.
+        names: Vec<String>,
+    },
+}
+
+/// A finite transition system `T = <S, A, tau, s0, AP, lambda>`.
+#[derive(Clone, Debug)]
+pub struct World {
+    num_states: usize,
+    /// Action names; index 0 is `stay`.
+    actions: Vec<String>,
+    /// `next[s * actions.len() + a]`: `tau(s, a)`, or [`NO_STATE`] where `a` is unavailable.
+    next: Vec<u32>,
+    initial: u32,
+    /// Agent proposition names (bit `i` of a label is `props[i]`).
+    props: Vec<String>,
+    labels: Vec<u64>,
+    /// Predecessors in CSR form: `pred[pred_start[s]..pred_start[s + 1]]`, distinct,
+    /// excluding `s` itself.
+    pred_start: Vec<u32>,
+    pred: Vec<u32>,
+    layout: Layout,
+}
+
+impl World {
+    /// Build a world from its parts. `next` has `num_states * actions.len()` entries and
+    /// `stay` (index 0) maps every state to itself. Linear in the size of `next`.
+    pub fn from_parts(
+        actions: Vec<String>,
+        next: Vec<u32>,
+        initial: u32,
+        props: Vec<String>,
+        labels: Vec<u64>,
+        layout: Layout,
+    ) -> World {
+        let num_states = labels.len();
+        let na = actions.len();
+        debug_assert_eq!(next.len(), num_states * na);
+        let mut count = vec![0u32; num_states + 1];
+        let mut edges = 0usize;
+        for s in 0..num_states {
+            for a in 0..na {
+                let t = next[s * na + a];
+                if t != NO_STATE && t as usize != s && !Self::seen_before(&next[s * na..s * na + a], t) {
+                    count[t as usize + 1] += 1;
+                    edges += 1;
+                }
+            }
+        }
+        for i in 0..num_states {
+            count[i + 1] += count[i];
+        }
+        let pred_start = count.clone();
+        let mut fill = count;
+        let mut pred = vec![0u32; edges];
+        for s in 0..num_states {
+            for a in 0..na {
+                let t = next[s * na + a];
+                if t != NO_STATE && t as usize != s && !Self::seen_before(&next[s * na..s * na + a], t) {
+                    pred[fill[t as usize] as usize] = s as u32;
+                    fill[t as usize] += 1;
+                }
+            }
+        }
+        World {
+            num_states,
+            actions,
+            next,
+            initial,
+            props,
+            labels,
+            pred_start,
+            pred,
+            layout,
+        }
+    }
+
+    fn seen_before(earlier: &[u32], t: u32) -> bool {
+        earlier.contains(&t)
+    }
+
+    /// Number of states.
+    pub fn num_states(&self) -> usize {
+        self.num_states
+    }
+
+    /// Number of actions, `stay` included.
+    pub fn num_actions(&self) -> usize {
+        self.actions.len()
+    }
+
+    /// Action names; index 0 is `stay`.
+    pub fn actions(&self) -> &[String] {
+        &self.actions
+    }
+
+    /// The initial state.
+    pub fn initial(&self) -> u32 {
+        self.initial
+    }
+
+    /// Agent proposition names.
+    pub fn props(&self) -> &[String] {
+        &self.props
+    }
+
+    /// The label bitset of state `s`.
+    pub fn label(&self, s: u32) -> u64 {
+        self.labels[s as usize]
+    }
+
+    /// `tau(s, a)`, or `None` where `a` is unavailable in `s`.
+    pub fn tau(&self, s: u32, a: u8) -> Option<u32> {
+        let t = self.next[s as usize * self.actions.len() + a as usize];
+        (t != NO_STATE).then_some(t)
+    }
+
+    /// The available actions of `s` with their targets, `stay` first.
+    pub fn moves(&self, s: u32) -> impl Iterator<Item = (u8, u32)> + '_ {
+        let na = self.actions.len();
+        self.next[s as usize * na..(s as usize + 1) * na]
+            .iter()
+            .enumerate()
+            .filter(|(_, &t)| t != NO_STATE)
+            .map(|(a, &t)| (a as u8, t))
+    }
+
+    /// `Post(s)`: the distinct successors of `s` (itself included, through `stay`).
+    pub fn post(&self, s: u32) -> impl Iterator<Item = u32> + '_ {
+        let na = self.actions.len();
+        let row = &self.next[s as usize * na..(s as usize + 1) * na];
+        row.iter()
+            .enumerate()
+            .filter(move |(a, &t)| t != NO_STATE && !row[..*a].contains(&t))
+            .map(|(_, &t)| t)
+    }
+
+    /// The distinct predecessors of `s`, other than `s` itself.
+    pub fn preds(&self, s: u32) -> &[u32] {
+        &self.pred[self.pred_start[s as usize] as usize..self.pred_start[s as usize + 1] as usize]
+    }
+
+    /// Number of distinct non-self edges.
+    pub fn num_edges(&self) -> usize {
+        self.pred.len()
+    }
+
+    /// The layout (grid or named states).
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// A readable name for state `s`: `(row,col)` on grids, the state's name otherwise.
+    pub fn state_name(&self, s: u32) -> String {
+        match &self.layout {
+            Layout::Grid { cols, .. } => format!("({},{})", s as usize / cols, s as usize % cols),
+            Layout::Explicit { names } => names[s as usize].clone(),
+        }
+    }
+}
