@@ -127,6 +127,8 @@ impl BoolExpr {
     }
 
     /// `!self`.
+    // Named like `and`/`or`, which have no operator trait; simplifies, unlike `ops::Not`.
+    #[allow(clippy::should_implement_trait)]
     pub fn not(self) -> BoolExpr {
         match self {
             BoolExpr::Const(v) => BoolExpr::Const(!v),
