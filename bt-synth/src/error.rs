@@ -56,9 +56,25 @@ pub struct Error {
     pub location: Option<Location>,
     /// A hint: the accepted shapes, the nearest declared name, ...
     pub help: Option<String>,
-    /// Structured detail, for example the chain of reasoning behind `Unsatisfiable`.
+    /// Further detail, one line each.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
+    /// For `Unsatisfiable`: which conjunct fails, from where, and the reasoning.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub explanation: Option<Box<Explanation>>,
+}
+
+/// Why a task has no solution, as structured data (for compiler messages and JSON).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Explanation {
+    /// The conjunct that cannot be met, as written in the spec.
+    pub conjunct: String,
+    /// The state it was checked from.
+    pub state: String,
+    /// Why, in one or two plain sentences.
+    pub reason: String,
+    /// The chain of reasoning, one step each.
+    pub chain: Vec<String>,
 }
 
 /// The library's `Result`.
@@ -73,6 +89,7 @@ impl Error {
             location: None,
             help: None,
             notes: Vec::new(),
+            explanation: None,
         }
     }
 

@@ -7,10 +7,14 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod cli;
 pub mod error;
 pub mod ltl;
+pub mod simulate;
 pub mod source;
 pub mod spec;
+pub mod synth;
+pub mod tree;
 pub mod world;
 
 pub use error::{Error, ErrorKind, Result};

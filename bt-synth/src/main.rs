@@ -1,2 +1,129 @@
-//! The `bt-synth` command (stub).
-fn main() {}
+//! The `bt-synth` command: parse, synthesize and simulate behavior trees from specs.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use bt_synth::cli;
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// Synthesize correct-by-construction behavior trees from LTL specs.
+#[derive(Parser)]
+#[command(name = "bt-synth", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Load a spec and print the world's size, the propositions and each conjunct's part.
+    Parse {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Synthesize the tree and the derived environment assumptions.
+    Synth {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// Override the spec's mode.
+        #[arg(long, value_enum)]
+        mode: Option<Mode>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Synthesize, then run the tree in its world against a simulated environment that
+    /// keeps the declared and derived assumptions.
+    Simulate {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// Number of ticks.
+        #[arg(long, default_value_t = 100)]
+        steps: usize,
+        /// How the environment behaves.
+        #[arg(long, value_enum, default_value_t = Env::Random)]
+        env: Env,
+        /// Seed of the environment's choices.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Redraw the map at every tick (grid worlds).
+        #[arg(long)]
+        map: bool,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Format {
+    Text,
+    Json,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Mode {
+    Derive,
+    Strict,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Env {
+    Random,
+    Adversarial,
+    Cooperative,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let outcome = match cli.command {
+        Command::Parse { spec, format } => cli::parse(&spec, matches!(format, Format::Json)),
+        Command::Synth { spec, mode, format } => cli::synth(
+            &spec,
+            mode.map(|m| match m {
+                Mode::Derive => bt_synth::Mode::Derive,
+                Mode::Strict => bt_synth::Mode::Strict,
+            }),
+            matches!(format, Format::Json),
+        ),
+        Command::Simulate {
+            spec,
+            steps,
+            env,
+            seed,
+            map,
+            format,
+        } => cli::simulate(
+            &spec,
+            cli::SimulateOptions {
+                steps,
+                strategy: match env {
+                    Env::Random => bt_synth::simulate::Strategy::Random,
+                    Env::Adversarial => bt_synth::simulate::Strategy::Adversarial,
+                    Env::Cooperative => bt_synth::simulate::Strategy::Cooperative,
+                },
+                seed,
+                map,
+            },
+            matches!(format, Format::Json),
+        ),
+    };
+    match outcome {
+        Ok(text) => {
+            print!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(failure) => {
+            if let Some(out) = &failure.stdout {
+                print!("{out}");
+            }
+            eprintln!("error: {}", failure.error);
+            ExitCode::from(failure.code)
+        }
+    }
+}

@@ -1,9 +1,9 @@
 //! Boolean formulas over agent and environment propositions.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A proposition: an agent (world label) proposition or an environment one, by index.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Prop {
     /// Index into [`Symbols::agent`]: a label of world states.
     Agent(u16),
@@ -69,7 +69,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
 
 /// A Boolean formula. Its nesting depth is bounded by the parser, so recursion over it
 /// is safe.
-#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum BoolExpr {
     /// `true` or `false`.
     Const(bool),

@@ -1,0 +1,156 @@
+//! Guaranteed reachability (value functions, paper eq. 4) and safe regions.
+//!
+//! The value of a state is the rank at which it joins the attractor of the goal: the
+//! number of moves the agent can *guarantee*, whatever the environment does within the
+//! assumptions. A state joins when every possible valuation enables a move to a lower
+//! rank (strong), or when the agent can wait in place safely and an assumption promises
+//! that a valuation enabling such a move comes (weak, paper Assumption 4).
+
+use super::constraints::Constraints;
+use super::envspace::EnvMask;
+use crate::ltl::BoolExpr;
+use crate::world::{World, STAY};
+
+/// A liveness promise of the environment, usable to justify waiting.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Fairness {
+    /// `GF b` or `FG b`: while the agent waits, `b` eventually holds.
+    Eventually(BoolExpr),
+    /// `G(b -> X c)` or `FG(b -> X c)`: while the agent waits in a state where `b`
+    /// holds, `c` holds at the next tick (eventually always).
+    Step(BoolExpr, BoolExpr),
+}
+
+/// A waiting state that no granted promise justified (collected in derive mode).
+#[derive(Clone, Debug)]
+pub struct Candidate {
+    /// The valuations that let the agent move on.
+    pub progress: EnvMask,
+    /// The valuations possible there.
+    pub possible: EnvMask,
+}
+
+/// Unreached.
+pub const INF: u32 = u32::MAX;
+
+/// The attractor of `target` within `arena`: each state's rank, [`INF`] outside.
+/// With `collect`, unjustified waits are allowed and recorded instead of refused.
+pub fn attract(
+    world: &World,
+    c: &Constraints,
+    arena: &[bool],
+    target: impl Fn(u32) -> bool,
+    fair: &[Fairness],
+    mut collect: Option<&mut Vec<Candidate>>,
+) -> Vec<u32> {
+    let n = world.num_states();
+    let mut level = vec![INF; n];
+    let mut covered: Vec<EnvMask> = vec![0; n];
+    let mut queue: Vec<u32> = (0..n as u32)
+        .filter(|&s| arena[s as usize] && target(s))
+        .collect();
+    for &s in &queue {
+        level[s as usize] = 0;
+    }
+    let mut head = 0;
+    while head < queue.len() {
+        let t = queue[head];
+        head += 1;
+        let next = level[t as usize] + 1;
+        for &s in world.preds(t) {
+            let su = s as usize;
+            if level[su] != INF || !arena[su] {
+                continue;
+            }
+            for (a, to) in world.moves(s) {
+                if to == t {
+                    covered[su] |= c.guard(s, a);
+                }
+            }
+            let possible = c.possible(s);
+            let cov = covered[su] & possible;
+            if cov == 0 {
+                continue;
+            }
+            let joins = cov == possible || {
+                let stay = c.guard(s, STAY);
+                let stuck = possible & !cov;
+                stuck & !stay == 0
+                    && (justified(c, s, cov, possible, fair)
+                        || collect.as_mut().is_some_and(|v| {
+                            v.push(Candidate { progress: cov, possible });
+                            true
+                        }))
+            };
+            if joins {
+                level[su] = next;
+                queue.push(s);
+            }
+        }
+    }
+    level
+}
+
+fn justified(c: &Constraints, s: u32, cov: EnvMask, possible: EnvMask, fair: &[Fairness]) -> bool {
+    let label = c.info(s).label;
+    fair.iter().any(|f| match f {
+        Fairness::Eventually(b) => {
+            let bm = c.space.mask(b, label) & possible;
+            bm != 0 && bm & !cov == 0
+        }
+        Fairness::Step(b, next) => {
+            let bm = c.space.mask(b, label);
+            let cm = c.space.mask(next, label) & possible;
+            possible & !cov & !bm == 0 && cm != 0 && cm & !cov == 0
+        }
+    })
+}
+
+/// Shrink `region` to its largest subset from which the agent can stay inside forever:
+/// every possible valuation enables some move into the subset.
+pub fn safe_fixpoint(world: &World, c: &Constraints, region: &mut [bool]) {
+    let stays = |region: &[bool], s: u32| {
+        let mut cov = 0;
+        for (a, t) in world.moves(s) {
+            if region[t as usize] {
+                cov |= c.guard(s, a);
+            }
+        }
+        c.possible(s) & !cov == 0
+    };
+    let mut queue: Vec<u32> = Vec::new();
+    for s in 0..world.num_states() as u32 {
+        if region[s as usize] && !stays(region, s) {
+            region[s as usize] = false;
+            queue.push(s);
+        }
+    }
+    while let Some(t) = queue.pop() {
+        for &s in world.preds(t) {
+            if region[s as usize] && !stays(region, s) {
+                region[s as usize] = false;
+                queue.push(s);
+            }
+        }
+    }
+}
+
+/// States reachable from `from` through `arena` by any moves (an optimistic bound, for
+/// explanations).
+pub fn reachable(world: &World, arena: &[bool], from: u32) -> Vec<bool> {
+    let mut seen = vec![false; world.num_states()];
+    if !arena[from as usize] {
+        return seen;
+    }
+    seen[from as usize] = true;
+    let mut stack = vec![from];
+    while let Some(s) = stack.pop() {
+        for t in world.post(s) {
+            if arena[t as usize] && !seen[t as usize] {
+                seen[t as usize] = true;
+                stack.push(t);
+            }
+        }
+    }
+    seen
+}

@@ -1,0 +1,190 @@
+//! What the safety parts of the task allow: which states may be entered at all, and under
+//! which environment valuations each move is safe (the paper's requirement function
+//! `R_□`, `R_○` and, for races, the constraint function).
+
+use std::collections::HashMap;
+
+use super::envspace::{EnvMask, EnvSpace};
+use crate::ltl::{AssumptionPart, BoolExpr, TaskPart};
+use crate::spec::Spec;
+
+/// How a race conjunct `G(q -> p)` (with `q` environmental) is handled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Race {
+    /// Never enter a state where `p` fails and `q` could hold.
+    Avoid,
+    /// Enter such states only when `q` does not hold now, and assume the environment
+    /// does not raise `q` while the agent is there.
+    Assume,
+}
+
+/// Per distinct label: what the safety parts say about states with that label.
+#[derive(Clone, Debug)]
+pub struct LabelInfo {
+    /// The label bitset.
+    pub label: u64,
+    /// The environment valuations possible while the agent is in such a state.
+    pub possible: EnvMask,
+    /// The task conjunct that forbids such states outright, if any.
+    pub forbidden_by: Option<usize>,
+    /// Valuations under which entering such a state is forbidden (races).
+    pub enter_block: EnvMask,
+    /// Race conjuncts (`G(q -> p)`) that such a state is a race state of.
+    pub races: Vec<usize>,
+    /// For each `G(q -> X p)` conjunct: the valuations where `q` holds here.
+    next_q: Vec<EnvMask>,
+    /// For each `G(q -> X p)` conjunct: whether `p` holds here.
+    next_p: Vec<bool>,
+}
+
+/// The safety analysis of one spec under one choice of race handling.
+pub struct Constraints {
+    /// The relevant environment valuations.
+    pub space: EnvSpace,
+    /// Distinct labels.
+    pub infos: Vec<LabelInfo>,
+    /// Index into `infos` of each state's label.
+    pub label_of: Vec<u32>,
+    /// `guard[s * actions + a]`: the valuations under which action `a` in `s` is safe
+    /// (0 where unavailable or where it enters a forbidden state).
+    pub guard: Vec<EnvMask>,
+    /// Number of actions.
+    pub actions: usize,
+}
+
+impl Constraints {
+    /// Analyse `spec` with race conjuncts handled as `races` says (indexed by conjunct).
+    pub fn new(spec: &Spec, space: EnvSpace, races: &HashMap<usize, Race>) -> Constraints {
+        let world = &spec.world;
+        let mut index: HashMap<u64, u32> = HashMap::new();
+        let mut infos = Vec::new();
+        let mut label_of = Vec::with_capacity(world.num_states());
+        for s in 0..world.num_states() as u32 {
+            let label = world.label(s);
+            let id = *index.entry(label).or_insert_with(|| {
+                infos.push(label_info(spec, &space, label, races));
+                infos.len() as u32 - 1
+            });
+            label_of.push(id);
+        }
+        let na = world.num_actions();
+        let mut guard = vec![0; world.num_states() * na];
+        for s in 0..world.num_states() as u32 {
+            let here = &infos[label_of[s as usize] as usize];
+            for (a, t) in world.moves(s) {
+                let there = &infos[label_of[t as usize] as usize];
+                if there.forbidden_by.is_some() {
+                    continue;
+                }
+                let mut ok = space.full() & !there.enter_block;
+                for (i, &p) in there.next_p.iter().enumerate() {
+                    if !p {
+                        ok &= !here.next_q[i];
+                    }
+                }
+                guard[s as usize * na + a as usize] = ok;
+            }
+        }
+        Constraints {
+            space,
+            infos,
+            label_of,
+            guard,
+            actions: na,
+        }
+    }
+
+    /// The label information of state `s`.
+    pub fn info(&self, s: u32) -> &LabelInfo {
+        &self.infos[self.label_of[s as usize] as usize]
+    }
+
+    /// The valuations possible in `s`.
+    pub fn possible(&self, s: u32) -> EnvMask {
+        self.info(s).possible
+    }
+
+    /// Whether `s` may be occupied at all.
+    pub fn allowed(&self, s: u32) -> bool {
+        self.info(s).forbidden_by.is_none()
+    }
+
+    /// The guard of action `a` in state `s`.
+    pub fn guard(&self, s: u32, a: u8) -> EnvMask {
+        self.guard[s as usize * self.actions + a as usize]
+    }
+}
+
+/// Whether a task conjunct is a race: `G(q -> p)` with `q` mentioning the environment.
+pub fn is_race(part: &TaskPart) -> bool {
+    matches!(part, TaskPart::ConditionalSafety { q, .. } if q.mentions_env())
+}
+
+fn label_info(spec: &Spec, space: &EnvSpace, label: u64, races: &HashMap<usize, Race>) -> LabelInfo {
+    let mut possible = space.full();
+    for a in &spec.assumptions {
+        if let AssumptionPart::Always { b } = &a.kind {
+            possible &= space.mask(b, label);
+        }
+    }
+    let declared = possible;
+    let mut info = LabelInfo {
+        label,
+        possible,
+        forbidden_by: None,
+        enter_block: 0,
+        races: Vec::new(),
+        next_q: Vec::new(),
+        next_p: Vec::new(),
+    };
+    if declared == 0 {
+        // No environment valuation keeps the declared assumptions here: entering would
+        // make the assumptions false, which is no way to win a task.
+        info.forbidden_by = Some(usize::MAX);
+    }
+    for (i, c) in spec.task.iter().enumerate() {
+        match &c.kind {
+            TaskPart::Safety { p } | TaskPart::Invariance { p, .. } => {
+                if !p.eval(label, 0) {
+                    info.forbidden_by.get_or_insert(i);
+                }
+            }
+            TaskPart::ConditionalSafety { q, p } => {
+                if p.eval(label, 0) {
+                    continue;
+                }
+                let qm = space.mask(q, label) & declared;
+                if qm == 0 {
+                    continue;
+                }
+                if qm == declared || !q.mentions_env() {
+                    info.forbidden_by.get_or_insert(i);
+                    continue;
+                }
+                match races.get(&i).copied().unwrap_or(Race::Avoid) {
+                    Race::Avoid => {
+                        info.forbidden_by.get_or_insert(i);
+                    }
+                    Race::Assume => {
+                        info.enter_block |= qm;
+                        info.possible &= !qm;
+                        info.races.push(i);
+                    }
+                }
+            }
+            TaskPart::NextResponse { q, p } => {
+                info.next_q.push(space.mask(q, label) & declared);
+                info.next_p.push(p.eval(label, 0));
+            }
+            _ => {}
+        }
+    }
+    info
+}
+
+/// `true` where `f` can hold in some state of the world under some possible valuation.
+pub fn satisfiable(f: &BoolExpr, c: &Constraints) -> bool {
+    c.infos
+        .iter()
+        .any(|i| i.forbidden_by.is_none() && c.space.mask(f, i.label) & i.possible != 0)
+}

@@ -1,0 +1,368 @@
+//! Synthesis: from a spec to a behavior tree of the paper's form (eq. 13) and the
+//! environment assumptions it needs beyond the declared ones.
+//!
+//! Phases: [`constraints`] (what the safety parts allow), [`attractor`] (value
+//! functions the agent can guarantee), [`plan`] (the requirement function as a chain
+//! of regions), `derive` (which environment assumptions to add), [`build`] (the tree).
+
+pub mod attractor;
+pub mod build;
+pub mod constraints;
+pub mod envspace;
+mod explain;
+pub mod plan;
+
+use std::collections::HashMap;
+use std::time::Instant;
+
+use serde::Serialize;
+
+use attractor::{Candidate, Fairness};
+use constraints::{is_race, Constraints, Race};
+use envspace::{EnvSpace, MAX_ENV};
+use plan::Plan;
+
+use crate::error::{Error, ErrorKind, Result};
+use crate::ltl::{AssumptionPart, BoolExpr, Prop, TaskPart};
+use crate::spec::{Mode, Spec};
+use crate::tree::Tree;
+
+/// An environment assumption synthesis needs beyond the declared ones.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Derived {
+    /// The assumption in the spec's ASCII syntax.
+    pub formula: String,
+    /// Why it is needed, in words.
+    pub reason: String,
+    /// Its shape.
+    #[serde(skip)]
+    pub kind: AssumptionPart,
+}
+
+/// Figures about one synthesis run.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Stats {
+    /// World states.
+    pub states: usize,
+    /// Tree nodes.
+    pub nodes: usize,
+    /// Control (sequence and fallback) nodes.
+    pub control_nodes: usize,
+    /// Wall-clock time in microseconds.
+    pub micros: u128,
+}
+
+/// What synthesis returns.
+#[derive(Clone, Debug)]
+pub struct Synthesis {
+    /// The tree.
+    pub tree: Tree,
+    /// The derived environment assumptions (empty means `true`: nothing is needed).
+    pub derived: Vec<Derived>,
+    /// Other assumptions that would have served instead of a derived one.
+    pub alternatives: Vec<String>,
+    /// Figures.
+    pub stats: Stats,
+}
+
+impl Synthesis {
+    /// The derived assumptions as one formula (`true` when there are none).
+    pub fn derived_formula(&self) -> String {
+        if self.derived.is_empty() {
+            "true".to_string()
+        } else {
+            self.derived
+                .iter()
+                .map(|d| d.formula.as_str())
+                .collect::<Vec<_>>()
+                .join(" & ")
+        }
+    }
+}
+
+/// Synthesize a tree for `spec`.
+pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
+    let started = Instant::now();
+    if spec.mode == Mode::Strict {
+        return Err(Error::new(
+            ErrorKind::NotImplemented,
+            "strict mode is not implemented yet; use mode = \"derive\"",
+        ));
+    }
+    let space = env_space(spec)?;
+    let declared = declared_fairness(spec);
+    let race_ids: Vec<usize> = (0..spec.task.len()).filter(|&i| is_race(&spec.task[i].kind)).collect();
+
+    // Races: avoid their states where the task allows, otherwise assume the environment
+    // does not raise the trigger while the agent is inside.
+    let feasible = |races: &HashMap<usize, Race>| {
+        let c = Constraints::new(spec, space.clone(), races);
+        let mut sink = Vec::new();
+        plan::plan(spec, &c, &declared, Some(&mut sink)).is_ok()
+    };
+    let mut races: HashMap<usize, Race> = race_ids.iter().map(|&i| (i, Race::Avoid)).collect();
+    if !feasible(&races) {
+        for r in races.values_mut() {
+            *r = Race::Assume;
+        }
+        if !feasible(&races) {
+            let c = Constraints::new(spec, space.clone(), &races);
+            let mut sink = Vec::new();
+            let stuck = plan::plan(spec, &c, &declared, Some(&mut sink)).unwrap_err();
+            return Err(explain::explain(spec, &c, &stuck));
+        }
+        for &i in &race_ids {
+            races.insert(i, Race::Avoid);
+            if !feasible(&races) {
+                races.insert(i, Race::Assume);
+            }
+        }
+    }
+    let c = Constraints::new(spec, space.clone(), &races);
+
+    // Fairness: the declared promises, and only where they do not suffice the fewest
+    // derived `GF b` that do, preferring the plan with the cheapest start.
+    let (plan, granted, alternatives) = match plan::plan(spec, &c, &declared, None) {
+        Ok(p) => (p, Vec::new(), Vec::new()),
+        Err(_) => derive_fairness(spec, &c, &declared)?,
+    };
+
+    let mut derived = race_assumptions(spec, &c, &races);
+    for b in &granted {
+        derived.push(Derived {
+            formula: format!("GF {}", wrap(&b.display(&spec.symbols))),
+            reason: "the agent may have to wait for it before it can move on toward a goal".to_string(),
+            kind: AssumptionPart::Recurrent { b: b.clone() },
+        });
+    }
+    let tree = build::build(spec, &c, &plan);
+    let stats = Stats {
+        states: spec.world.num_states(),
+        nodes: tree.nodes.len(),
+        control_nodes: tree.control_nodes(),
+        micros: started.elapsed().as_micros(),
+    };
+    Ok(Synthesis {
+        tree,
+        derived,
+        alternatives,
+        stats,
+    })
+}
+
+fn wrap(s: &str) -> String {
+    if s.contains(' ') {
+        format!("({s})")
+    } else {
+        s.to_string()
+    }
+}
+
+fn env_space(spec: &Spec) -> Result<EnvSpace> {
+    let mut props = Vec::new();
+    let mut note = |e: &BoolExpr| {
+        e.any_prop(&mut |p| {
+            if let Prop::Env(i) = p {
+                props.push(i);
+            }
+            false
+        });
+    };
+    for c in &spec.task {
+        match &c.kind {
+            TaskPart::Safety { p } | TaskPart::Reach { p } => note(p),
+            TaskPart::Response { q, p }
+            | TaskPart::Recurrence { q, p }
+            | TaskPart::Persistence { q, p }
+            | TaskPart::NextResponse { q, p }
+            | TaskPart::ConditionalSafety { q, p }
+            | TaskPart::Invariance { q, p } => {
+                note(q);
+                note(p)
+            }
+        }
+    }
+    for a in &spec.assumptions {
+        match &a.kind {
+            AssumptionPart::Always { b } | AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => note(b),
+            AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
+                note(b);
+                note(c)
+            }
+        }
+    }
+    props.sort_unstable();
+    props.dedup();
+    if props.len() > MAX_ENV {
+        return Err(spec
+            .source
+            .error(
+                ErrorKind::NotImplemented,
+                spec.task_span.clone(),
+                format!(
+                    "the formulas mention {} environment propositions; synthesis supports at most {MAX_ENV}",
+                    props.len()
+                ),
+            ));
+    }
+    Ok(EnvSpace::new(props))
+}
+
+fn declared_fairness(spec: &Spec) -> Vec<Fairness> {
+    spec.assumptions
+        .iter()
+        .filter_map(|a| match &a.kind {
+            AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => Some(Fairness::Eventually(b.clone())),
+            AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
+                Some(Fairness::Step(b.clone(), c.clone()))
+            }
+            AssumptionPart::Always { .. } => None,
+        })
+        .collect()
+}
+
+type Derivation = (Plan, Vec<BoolExpr>, Vec<String>);
+
+/// Collect the `GF b` that would justify every wait, then drop them one at a time while
+/// the task stays feasible, always dropping the one whose absence costs least.
+fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness]) -> Result<Derivation> {
+    let mut found: Vec<Candidate> = Vec::new();
+    if let Err(stuck) = plan::plan(spec, c, declared, Some(&mut found)) {
+        return Err(explain::explain(spec, c, &stuck));
+    }
+    let mut pool: Vec<BoolExpr> = Vec::new();
+    for cand in &found {
+        let f = c.space.formula(cand.progress, c.space.full() & !cand.possible);
+        if !pool.contains(&f) {
+            pool.push(f);
+        }
+    }
+    let with = |set: &[BoolExpr]| {
+        let mut fair = declared.to_vec();
+        fair.extend(set.iter().cloned().map(Fairness::Eventually));
+        plan::plan(spec, c, &fair, None)
+    };
+    let mut best = match with(&pool) {
+        Ok(p) => p,
+        // Waits justified one at a time may still not combine; fall back to explaining.
+        Err(stuck) => return Err(explain::explain(spec, c, &stuck)),
+    };
+    let mut alternatives = Vec::new();
+    loop {
+        let mut choice: Option<(usize, Plan)> = None;
+        for i in 0..pool.len() {
+            let rest: Vec<BoolExpr> = pool.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, f)| f.clone()).collect();
+            if let Ok(p) = with(&rest) {
+                if choice.as_ref().is_none_or(|(_, q)| p.cost < q.cost) {
+                    choice = Some((i, p));
+                }
+            }
+        }
+        match choice {
+            Some((i, p)) => {
+                let dropped = pool.remove(i);
+                alternatives.push(format!("GF {}", wrap(&dropped.display(&spec.symbols))));
+                best = p;
+            }
+            None => break,
+        }
+    }
+    alternatives.retain(|a| !pool.iter().any(|f| format!("GF {}", wrap(&f.display(&spec.symbols))) == *a));
+    Ok((best, pool, alternatives))
+}
+
+/// For each race conjunct `G(q -> p)` handled by assumption: the environment does not
+/// raise `q` while the agent is in a state where `p` fails (it entered while `q` did
+/// not hold). One conjunct per valuation of the agent propositions `q` mentions.
+fn race_assumptions(spec: &Spec, c: &Constraints, races: &HashMap<usize, Race>) -> Vec<Derived> {
+    let mut out = Vec::new();
+    let s0_label = spec.world.label(spec.world.initial());
+    let mut ids: Vec<usize> = races.iter().filter(|(_, r)| **r == Race::Assume).map(|(i, _)| *i).collect();
+    ids.sort_unstable();
+    for i in ids {
+        let TaskPart::ConditionalSafety { q, p } = &spec.task[i].kind else {
+            continue;
+        };
+        let agent_bits = agent_props(q);
+        let mut classes: Vec<u64> = c
+            .infos
+            .iter()
+            .filter(|info| info.races.contains(&i))
+            .map(|info| info.label & agent_bits)
+            .collect();
+        classes.sort_unstable();
+        classes.dedup();
+        for class in classes {
+            let q_here = restrict(q, class, agent_bits);
+            let here = literals(class, agent_bits).and(p.clone().not());
+            let c_part = BoolExpr::Implies(Box::new(here.clone()), Box::new(q_here.clone().not()));
+            let sym = &spec.symbols;
+            let starts_here = !p.eval(s0_label, 0) && s0_label & agent_bits == class;
+            let (formula, kind) = if starts_here {
+                (format!("G({})", c_part.display(sym)), AssumptionPart::Always { b: c_part })
+            } else {
+                let b = q_here.clone().not();
+                (
+                    format!("G({} -> X({}))", b.display(sym), c_part.display(sym)),
+                    AssumptionPart::Transition { b, c: c_part },
+                )
+            };
+            out.push(Derived {
+                formula,
+                reason: format!(
+                    "`{}` is a race: the agent enters `{}` only while `{}` does not hold, and the environment must not raise it while the agent is there",
+                    spec.task[i].text,
+                    here.display(sym),
+                    q_here.display(sym)
+                ),
+                kind,
+            });
+        }
+    }
+    out
+}
+
+fn agent_props(e: &BoolExpr) -> u64 {
+    let mut bits = 0u64;
+    e.any_prop(&mut |p| {
+        if let Prop::Agent(i) = p {
+            bits |= 1 << i;
+        }
+        false
+    });
+    bits
+}
+
+fn literals(class: u64, bits: u64) -> BoolExpr {
+    (0..64u16)
+        .filter(|i| bits >> i & 1 == 1)
+        .map(|i| {
+            let lit = BoolExpr::Prop(Prop::Agent(i));
+            if class >> i & 1 == 1 {
+                lit
+            } else {
+                lit.not()
+            }
+        })
+        .fold(BoolExpr::Const(true), BoolExpr::and)
+}
+
+/// `e` with the agent propositions in `bits` fixed to their values in `label`.
+fn restrict(e: &BoolExpr, label: u64, bits: u64) -> BoolExpr {
+    match e {
+        BoolExpr::Prop(Prop::Agent(i)) if bits >> i & 1 == 1 => BoolExpr::Const(label >> i & 1 == 1),
+        BoolExpr::Const(_) | BoolExpr::Prop(_) => e.clone(),
+        BoolExpr::Not(a) => restrict(a, label, bits).not(),
+        BoolExpr::And(a, b) => restrict(a, label, bits).and(restrict(b, label, bits)),
+        BoolExpr::Or(a, b) => restrict(a, label, bits).or(restrict(b, label, bits)),
+        BoolExpr::Implies(a, b) => restrict(a, label, bits).not().or(restrict(b, label, bits)),
+        BoolExpr::Iff(a, b) => {
+            let (a, b) = (restrict(a, label, bits), restrict(b, label, bits));
+            match (&a, &b) {
+                (BoolExpr::Const(x), _) => if *x { b } else { b.not() },
+                (_, BoolExpr::Const(y)) => if *y { a } else { a.not() },
+                _ => BoolExpr::Iff(Box::new(a), Box::new(b)),
+            }
+        }
+    }
+}

@@ -1,0 +1,250 @@
+//! The requirement function (paper Definition 14, Algorithm 1) as a chain of regions:
+//! the safe region, the steady-state region `W` in which every recurrence and response
+//! goal stays reachable (and every persistence formula holds), and, backwards from `W`,
+//! the region from which each reach goal and then the rest of the task can be met.
+
+use super::attractor::{attract, safe_fixpoint, Candidate, Fairness, INF};
+use super::constraints::{satisfiable, Constraints};
+use crate::ltl::TaskPart;
+use crate::spec::Spec;
+
+/// A goal the steady state serves in turn (a recurrence or a response).
+#[derive(Clone, Debug)]
+pub struct SteadyGoal {
+    /// The task conjunct.
+    pub conjunct: usize,
+    /// Values toward the goal's states inside `W`, moving only inside `W`.
+    pub level: Vec<u32>,
+}
+
+/// How the tree will meet the task.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// Reach conjuncts in the order `BT2` pursues them, with their values.
+    pub reach: Vec<(usize, Vec<u32>)>,
+    /// Values toward `W` when the agent may arrive outside it (`BT5`).
+    pub enter: Option<Vec<u32>>,
+    /// Steady goals in the order `BT4` serves them.
+    pub steady: Vec<SteadyGoal>,
+    /// Conditional recurrences whose trigger can hold (their flags).
+    pub persistence: Vec<usize>,
+    /// The steady region `W`.
+    pub region: Vec<bool>,
+    /// The largest region in which the agent can stay safe forever.
+    pub safe: Vec<bool>,
+    /// The start state's value in the first phase (for choosing between plans).
+    pub cost: u32,
+}
+
+/// Where planning got stuck, for explanations.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Stuck {
+    /// The start state cannot stay safe.
+    Start,
+    /// No steady region exists.
+    Steady,
+    /// The start cannot reach the steady region.
+    Enter,
+    /// Reach conjunct (task index) cannot be met in the chain.
+    Reach(usize),
+}
+
+/// Plan the task under `c` and the `fair` promises. With `collect`, unjustified waits are
+/// allowed and recorded (derive mode's first pass).
+pub fn plan(
+    spec: &Spec,
+    c: &Constraints,
+    fair: &[Fairness],
+    mut collect: Option<&mut Vec<Candidate>>,
+) -> Result<Plan, Stuck> {
+    let world = &spec.world;
+    let n = world.num_states();
+    let s0 = world.initial() as usize;
+    let mut safe: Vec<bool> = (0..n as u32).map(|s| c.allowed(s)).collect();
+    safe_fixpoint(world, c, &mut safe);
+    if !safe[s0] {
+        return Err(Stuck::Start);
+    }
+
+    let mut steady_goals = Vec::new();
+    let mut persistence = Vec::new();
+    let mut reach = Vec::new();
+    for (i, conj) in spec.task.iter().enumerate() {
+        match &conj.kind {
+            TaskPart::Reach { .. } => reach.push(i),
+            TaskPart::Recurrence { q, .. } | TaskPart::Response { q, .. } if satisfiable(q, c) => {
+                steady_goals.push(i)
+            }
+            TaskPart::Persistence { q, .. } if satisfiable(q, c) => persistence.push(i),
+            _ => {}
+        }
+    }
+
+    // W: the greatest region inside the persistence formulas from which the agent can
+    // stay safe and reach every steady goal again and again without leaving it.
+    let mut region: Vec<bool> = (0..n)
+        .map(|s| {
+            safe[s]
+                && persistence
+                    .iter()
+                    .all(|&i| goal_formula(spec, i).eval(world.label(s as u32), 0))
+        })
+        .collect();
+    safe_fixpoint(world, c, &mut region);
+    let mut levels: Vec<Vec<u32>>;
+    loop {
+        levels = Vec::new();
+        let mut next = region.clone();
+        for &i in &steady_goals {
+            let p = goal_formula(spec, i);
+            let lv = attract(
+                world,
+                c,
+                &region,
+                |s| p.eval(world.label(s), 0),
+                fair,
+                collect.as_deref_mut(),
+            );
+            for s in 0..n {
+                next[s] &= lv[s] != INF;
+            }
+            levels.push(lv);
+        }
+        safe_fixpoint(world, c, &mut next);
+        if next == region {
+            break;
+        }
+        region = next;
+    }
+    if !region.iter().any(|&b| b) {
+        return Err(Stuck::Steady);
+    }
+    let steady: Vec<SteadyGoal> = steady_goals
+        .iter()
+        .zip(levels)
+        .map(|(&conjunct, level)| SteadyGoal { conjunct, level })
+        .collect();
+
+    // Backwards from W through the reach goals; first without an entering phase, then
+    // with one (the agent finishes the reach goals anywhere it can still enter W from).
+    let enter_lv = attract(world, c, &safe, |s| region[s as usize], fair, collect.as_deref_mut());
+    let mut last_err = Stuck::Enter;
+    for with_enter in [false, true] {
+        let after: Vec<bool> = if with_enter {
+            enter_lv.iter().map(|&l| l != INF).collect()
+        } else {
+            region.clone()
+        };
+        for order in orders(&reach) {
+            match chain(spec, c, fair, &safe, &after, &order, collect.as_deref_mut()) {
+                Ok((phases, cost)) => {
+                    let cost = if order.is_empty() {
+                        if with_enter { enter_lv[s0] } else { 0 }
+                    } else {
+                        cost
+                    };
+                    return Ok(Plan {
+                        reach: phases,
+                        enter: with_enter.then(|| enter_lv.clone()),
+                        steady,
+                        persistence,
+                        region,
+                        safe,
+                        cost,
+                    });
+                }
+                Err(e) => last_err = e,
+            }
+        }
+    }
+    Err(last_err)
+}
+
+type Phases = Vec<(usize, Vec<u32>)>;
+
+fn chain(
+    spec: &Spec,
+    c: &Constraints,
+    fair: &[Fairness],
+    safe: &[bool],
+    after: &[bool],
+    order: &[usize],
+    mut collect: Option<&mut Vec<Candidate>>,
+) -> Result<(Phases, u32), Stuck> {
+    let world = &spec.world;
+    let s0 = world.initial() as usize;
+    let mut need = after.to_vec();
+    let mut phases = Vec::with_capacity(order.len());
+    for &i in order.iter().rev() {
+        let p = goal_formula(spec, i);
+        let goal = |s: u32| p.eval(world.label(s), 0);
+        // A goal state outside `need` would end the phase where the rest fails: avoid it.
+        let arena: Vec<bool> = (0..world.num_states() as u32)
+            .map(|s| safe[s as usize] && (!goal(s) || need[s as usize]))
+            .collect();
+        let lv = attract(world, c, &arena, goal, fair, collect.as_deref_mut());
+        if lv.iter().all(|&l| l == INF) {
+            return Err(Stuck::Reach(i));
+        }
+        need = lv.iter().map(|&l| l != INF).collect();
+        phases.push((i, lv));
+    }
+    if !need[s0] {
+        return Err(order.first().map_or(Stuck::Enter, |&i| Stuck::Reach(i)));
+    }
+    phases.reverse();
+    let cost = phases.first().map_or(0, |(_, lv)| lv[s0]);
+    Ok((phases, cost))
+}
+
+/// The goal formula `p` of a reach, recurrence, response or persistence conjunct.
+pub fn goal_formula(spec: &Spec, i: usize) -> &crate::ltl::BoolExpr {
+    match &spec.task[i].kind {
+        TaskPart::Reach { p }
+        | TaskPart::Recurrence { p, .. }
+        | TaskPart::Response { p, .. }
+        | TaskPart::Persistence { p, .. }
+        | TaskPart::Safety { p }
+        | TaskPart::NextResponse { p, .. }
+        | TaskPart::ConditionalSafety { p, .. }
+        | TaskPart::Invariance { p, .. } => p,
+    }
+}
+
+/// The spec's order first, then the other permutations while there are few goals.
+fn orders(reach: &[usize]) -> Vec<Vec<usize>> {
+    let mut all = vec![reach.to_vec()];
+    if reach.len() <= 5 {
+        let mut perm = reach.to_vec();
+        perm.sort_unstable();
+        loop {
+            if perm != reach {
+                all.push(perm.clone());
+            }
+            if !next_permutation(&mut perm) {
+                break;
+            }
+        }
+    }
+    all
+}
+
+fn next_permutation(v: &mut [usize]) -> bool {
+    if v.len() < 2 {
+        return false;
+    }
+    let mut i = v.len() - 1;
+    while i > 0 && v[i - 1] >= v[i] {
+        i -= 1;
+    }
+    if i == 0 {
+        return false;
+    }
+    let mut j = v.len() - 1;
+    while v[j] <= v[i - 1] {
+        j -= 1;
+    }
+    v.swap(i - 1, j);
+    v[i..].reverse();
+    true
+}
