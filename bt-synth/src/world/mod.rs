@@ -5,8 +5,8 @@
 mod explicit;
 mod grid;
 
-pub use explicit::ExplicitSpec;
-pub use grid::{Direction, GridSpec};
+pub use explicit::{ExplicitSpec, Transition, MAX_ACTIONS};
+pub use grid::{Direction, DirectionSet, GridSpec, GRID_ACTIONS, MAX_GRID_CELLS};
 
 /// Marks an action that is not available in a state.
 pub const NO_STATE: u32 = u32::MAX;
