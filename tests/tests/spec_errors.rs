@@ -442,7 +442,7 @@ fn deeply_nested_toml_is_a_syntax_error() {
 // ---- formula errors (need the real LTL parser) ---------------------------------------
 
 #[test]
-#[ignore = "needs the LTL parser"]
+
 fn an_unknown_proposition_points_at_its_name() {
     let e = parse_err(&grid("#S.A#", "").replace("G !obstacle & F A", "G !obstcle"));
     assert_at(&e, ErrorKind::UnknownProposition, 1, 12);
@@ -450,21 +450,21 @@ fn an_unknown_proposition_points_at_its_name() {
 }
 
 #[test]
-#[ignore = "needs the LTL parser"]
+
 fn unknown_propositions_are_located_in_literal_strings() {
     let e = parse_err(&grid("#S.A#", "").replace("\"G !obstacle & F A\"", "'G !obstcle'"));
     assert_at(&e, ErrorKind::UnknownProposition, 1, 12);
 }
 
 #[test]
-#[ignore = "needs the LTL parser"]
+
 fn unknown_propositions_are_located_past_escapes() {
     let e = parse_err(&grid("#S.A#", "").replace("G !obstacle & F A", "\\u0047 !obstcle & F A"));
     assert_at(&e, ErrorKind::UnknownProposition, 1, 17);
 }
 
 #[test]
-#[ignore = "needs the LTL parser"]
+
 fn unknown_propositions_are_located_in_multi_line_strings() {
     let text = grid("#S.A#", "").replace(
         "task = \"G !obstacle & F A\"",
@@ -475,7 +475,7 @@ fn unknown_propositions_are_located_in_multi_line_strings() {
 }
 
 #[test]
-#[ignore = "needs the LTL parser"]
+
 fn unknown_propositions_are_located_in_the_assumption_list() {
     let text = grid("#S.A#", "").replace(
         "task",
@@ -486,7 +486,7 @@ fn unknown_propositions_are_located_in_the_assumption_list() {
 }
 
 #[test]
-#[ignore = "needs the LTL parser"]
+
 fn conjunct_spans_are_file_ranges() {
     let text = grid("#S.A#", "").replace(
         "task",
