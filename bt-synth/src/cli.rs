@@ -32,10 +32,15 @@ impl Failure {
         let stdout = json.then(|| {
             format!(
                 "{}\n",
-                serde_json::to_string_pretty(&json!({ "ok": false, "error": error })).unwrap_or_default()
+                serde_json::to_string_pretty(&json!({ "ok": false, "error": error }))
+                    .unwrap_or_default()
             )
         });
-        Failure { error, code, stdout }
+        Failure {
+            error,
+            code,
+            stdout,
+        }
     }
 }
 
@@ -73,20 +78,49 @@ pub fn parse(path: &Path, json: bool) -> Outcome {
             "task": task,
             "assumptions": assumptions,
         });
-        return Ok(format!("{}\n", serde_json::to_string_pretty(&out).unwrap_or_default()));
+        return Ok(format!(
+            "{}\n",
+            serde_json::to_string_pretty(&out).unwrap_or_default()
+        ));
     }
     let mut s = String::new();
-    let _ = writeln!(s, "world: {kind} {size}, {} states, {} edges, start {}", world.num_states(), world.num_edges(), world.state_name(world.initial()));
+    let _ = writeln!(
+        s,
+        "world: {kind} {size}, {} states, {} edges, start {}",
+        world.num_states(),
+        world.num_edges(),
+        world.state_name(world.initial())
+    );
     let _ = writeln!(s, "actions: {}", world.actions().join(", "));
     let _ = writeln!(s, "agent propositions: {}", spec.symbols.agent.join(", "));
-    let _ = writeln!(s, "environment propositions: {}", if spec.symbols.env.is_empty() { "(none)".to_string() } else { spec.symbols.env.join(", ") });
+    let _ = writeln!(
+        s,
+        "environment propositions: {}",
+        if spec.symbols.env.is_empty() {
+            "(none)".to_string()
+        } else {
+            spec.symbols.env.join(", ")
+        }
+    );
     let _ = writeln!(s, "task ({} conjuncts):", spec.task.len());
     for c in &spec.task {
-        let _ = writeln!(s, "  {:<20} {:<14} {}", c.kind.part_name(), c.kind.shape(), c.text);
+        let _ = writeln!(
+            s,
+            "  {:<20} {:<14} {}",
+            c.kind.part_name(),
+            c.kind.shape(),
+            c.text
+        );
     }
     let _ = writeln!(s, "assumptions ({} conjuncts):", spec.assumptions.len());
     for c in &spec.assumptions {
-        let _ = writeln!(s, "  {:<20} {:<14} {}", c.kind.part_name(), c.kind.shape(), c.text);
+        let _ = writeln!(
+            s,
+            "  {:<20} {:<14} {}",
+            c.kind.part_name(),
+            c.kind.shape(),
+            c.text
+        );
     }
     let mut counts: Vec<(&str, usize)> = Vec::new();
     for c in &spec.task {
@@ -120,7 +154,10 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
             "alternatives": syn.alternatives,
             "stats": syn.stats,
         });
-        return Ok(format!("{}\n", serde_json::to_string_pretty(&out).unwrap_or_default()));
+        return Ok(format!(
+            "{}\n",
+            serde_json::to_string_pretty(&out).unwrap_or_default()
+        ));
     }
     let mut s = String::new();
     s.push_str(&syn.tree.to_text(&spec.symbols));
@@ -167,10 +204,20 @@ pub fn all_assumptions(spec: &Spec, syn: &Synthesis) -> Vec<AssumptionPart> {
 /// `bt-synth simulate SPEC`.
 pub fn simulate(path: &Path, opts: SimulateOptions, json: bool) -> Outcome {
     let (spec, syn) = synthesized(path, None, json)?;
-    let trace = run(&spec, &syn.tree, &all_assumptions(&spec, &syn), opts.strategy, opts.steps, opts.seed);
+    let trace = run(
+        &spec,
+        &syn.tree,
+        &all_assumptions(&spec, &syn),
+        opts.strategy,
+        opts.steps,
+        opts.seed,
+    );
     if json {
         let out = json!({ "ok": true, "derived_assumptions": syn.derived, "trace": trace });
-        return Ok(format!("{}\n", serde_json::to_string_pretty(&out).unwrap_or_default()));
+        return Ok(format!(
+            "{}\n",
+            serde_json::to_string_pretty(&out).unwrap_or_default()
+        ));
     }
     let mut s = String::new();
     let _ = writeln!(s, "derived assumptions: {}", syn.derived_formula());

@@ -99,10 +99,14 @@ pub fn simulate(
                 }
                 AssumptionPart::EventualTransition { b, c } => {
                     tick < PERSIST_FROM
-                        || prev.is_none_or(|(ps, pe)| !b.eval(world.label(ps), pe) || c.eval(label, env))
+                        || prev.is_none_or(|(ps, pe)| {
+                            !b.eval(world.label(ps), pe) || c.eval(label, env)
+                        })
                 }
                 AssumptionPart::Persistent { b } => tick < PERSIST_FROM || b.eval(label, env),
-                AssumptionPart::Recurrent { b } => !strict_fair || since[k] < FAIRNESS_PERIOD || b.eval(label, env),
+                AssumptionPart::Recurrent { b } => {
+                    !strict_fair || since[k] < FAIRNESS_PERIOD || b.eval(label, env)
+                }
             })
         };
         let all: Vec<u64> = (0..1u64 << n_env).collect();
@@ -147,14 +151,29 @@ pub fn simulate(
     trace
 }
 
-fn choose(options: &[u64], strategy: Strategy, rng: &mut Rng, makes_wait: impl Fn(u64) -> bool) -> u64 {
+fn choose(
+    options: &[u64],
+    strategy: Strategy,
+    rng: &mut Rng,
+    makes_wait: impl Fn(u64) -> bool,
+) -> u64 {
     match strategy {
         Strategy::Random => options[rng.below(options.len())],
-        Strategy::Cooperative => *options.iter().min_by_key(|e| (e.count_ones(), **e)).unwrap_or(&0),
+        Strategy::Cooperative => *options
+            .iter()
+            .min_by_key(|e| (e.count_ones(), **e))
+            .unwrap_or(&0),
         Strategy::Adversarial => {
             let waiting: Vec<u64> = options.iter().copied().filter(|&e| makes_wait(e)).collect();
-            let pool = if waiting.is_empty() { options } else { &waiting };
-            *pool.iter().max_by_key(|e| (e.count_ones(), **e)).unwrap_or(&0)
+            let pool = if waiting.is_empty() {
+                options
+            } else {
+                &waiting
+            };
+            *pool
+                .iter()
+                .max_by_key(|e| (e.count_ones(), **e))
+                .unwrap_or(&0)
         }
     }
 }

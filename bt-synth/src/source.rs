@@ -35,9 +35,7 @@ impl Source {
             end += 1;
         }
         let line_start = self.text[..start].rfind('\n').map_or(0, |i| i + 1);
-        let line_end = self.text[start..]
-            .find('\n')
-            .map_or(len, |i| start + i);
+        let line_end = self.text[start..].find('\n').map_or(len, |i| start + i);
         let line = self.text[..start].bytes().filter(|&b| b == b'\n').count() + 1;
         let before = &self.text[line_start..start];
         let column = before.chars().count() + 1;

@@ -78,7 +78,10 @@ pub fn attract(
                 stuck & !stay == 0
                     && (justified(c, s, cov, possible, fair)
                         || collect.as_mut().is_some_and(|v| {
-                            v.push(Candidate { progress: cov, possible });
+                            v.push(Candidate {
+                                progress: cov,
+                                possible,
+                            });
                             true
                         }))
             };

@@ -56,7 +56,10 @@ pub fn build(spec: &Spec, c: &Constraints, plan: &Plan) -> Tree {
         let mov = b.move_from_levels(&format!("Move to {}", show(spec, &p)), &goal.level);
         let child = match &spec.task[i].kind {
             TaskPart::Response { q, .. } => {
-                let flag = b.flag(&format!("pending[{}]", show(spec, &p)), &format!("`{text}`: triggered, not yet met"));
+                let flag = b.flag(
+                    &format!("pending[{}]", show(spec, &p)),
+                    &format!("`{text}`: triggered, not yet met"),
+                );
                 let cp = b.cond(Condition::Formula(p.clone()));
                 let clear = b.add(Node::Action(Action::ClearFlag(flag)));
                 let met = b.seq(vec![cp, clear], false, "met");
@@ -71,7 +74,10 @@ pub fn build(spec: &Spec, c: &Constraints, plan: &Plan) -> Tree {
                 b.fallback(vec![serve, t], false, &format!("BT3: {text}"))
             }
             TaskPart::Recurrence { q, .. } if *q != yes() => {
-                let flag = b.flag(&format!("triggered[{}]", show(spec, q)), &format!("`{text}`: its trigger has held"));
+                let flag = b.flag(
+                    &format!("triggered[{}]", show(spec, q)),
+                    &format!("`{text}`: its trigger has held"),
+                );
                 let cq = b.cond(Condition::Formula(q.clone()));
                 let set = b.add(Node::Action(Action::SetFlag(flag)));
                 let trig = b.seq(vec![cq, set], false, "triggered");
@@ -99,13 +105,20 @@ pub fn build(spec: &Spec, c: &Constraints, plan: &Plan) -> Tree {
         for (i, level) in &plan.reach {
             let p = goal_formula(spec, *i).clone();
             let name = show(spec, &p);
-            let flag = b.flag(&format!("{name}*"), &format!("`{}` has been met", spec.task[*i].text));
+            let flag = b.flag(
+                &format!("{name}*"),
+                &format!("`{}` has been met", spec.task[*i].text),
+            );
             let cp = b.cond(Condition::Formula(p));
             let set = b.add(Node::Action(Action::SetFlag(flag)));
             let met = b.seq(vec![cp, set], false, "met");
             let was = b.cond(Condition::Flag(flag));
             let mov = b.move_from_levels(&format!("Move to {name}"), level);
-            bt2.push(b.fallback(vec![met, was, mov], false, &format!("BT2: {}", spec.task[*i].text)));
+            bt2.push(b.fallback(
+                vec![met, was, mov],
+                false,
+                &format!("BT2: {}", spec.task[*i].text),
+            ));
         }
         root.push(b.seq(bt2, false, "BT2: reach"));
     }
@@ -117,7 +130,11 @@ pub fn build(spec: &Spec, c: &Constraints, plan: &Plan) -> Tree {
         let label = if plan.persistence.is_empty() {
             "BT5: enter the steady region".to_string()
         } else {
-            let texts: Vec<&str> = plan.persistence.iter().map(|&i| spec.task[i].text.as_str()).collect();
+            let texts: Vec<&str> = plan
+                .persistence
+                .iter()
+                .map(|&i| spec.task[i].text.as_str())
+                .collect();
             format!("BT5: {}", texts.join(" & "))
         };
         root.push(b.fallback(vec![inside, mov], false, &label));
@@ -208,7 +225,10 @@ impl Builder<'_> {
             let mut options: Vec<(u32, u8, EnvMask)> = Vec::new();
             for (a, t) in world.moves(s) {
                 let g = self.c.guard(s, a) & possible;
-                if level[t as usize] < here && g != 0 && !options.iter().any(|o| world.tau(s, o.1) == Some(t)) {
+                if level[t as usize] < here
+                    && g != 0
+                    && !options.iter().any(|o| world.tau(s, o.1) == Some(t))
+                {
                     options.push((level[t as usize], a, g));
                 }
             }
@@ -241,7 +261,8 @@ impl Builder<'_> {
             let mut row: Vec<(u8, EnvMask)> = Vec::new();
             for (a, t) in world.moves(s) {
                 let g = self.c.guard(s, a) & possible;
-                if region[t as usize] && g != 0 && !row.iter().any(|o| world.tau(s, o.0) == Some(t)) {
+                if region[t as usize] && g != 0 && !row.iter().any(|o| world.tau(s, o.0) == Some(t))
+                {
                     row.push((a, g));
                 }
             }

@@ -120,7 +120,12 @@ pub fn is_race(part: &TaskPart) -> bool {
     matches!(part, TaskPart::ConditionalSafety { q, .. } if q.mentions_env())
 }
 
-fn label_info(spec: &Spec, space: &EnvSpace, label: u64, races: &HashMap<usize, Race>) -> LabelInfo {
+fn label_info(
+    spec: &Spec,
+    space: &EnvSpace,
+    label: u64,
+    races: &HashMap<usize, Race>,
+) -> LabelInfo {
     let mut possible = space.full();
     for a in &spec.assumptions {
         if let AssumptionPart::Always { b } = &a.kind {
@@ -144,10 +149,8 @@ fn label_info(spec: &Spec, space: &EnvSpace, label: u64, races: &HashMap<usize, 
     }
     for (i, c) in spec.task.iter().enumerate() {
         match &c.kind {
-            TaskPart::Safety { p } | TaskPart::Invariance { p, .. } => {
-                if !p.eval(label, 0) {
-                    info.forbidden_by.get_or_insert(i);
-                }
+            TaskPart::Safety { p } | TaskPart::Invariance { p, .. } if !p.eval(label, 0) => {
+                info.forbidden_by.get_or_insert(i);
             }
             TaskPart::ConditionalSafety { q, p } => {
                 if p.eval(label, 0) {

@@ -169,6 +169,9 @@ mod tests {
         let space = EnvSpace::new(vec![0, 1]);
         // Valuation 0 (both false) on, valuation 2 (w only) don't care: `!alarm`.
         assert_eq!(space.formula(0b0001, 0b0100).display(&symbols()), "!alarm");
-        assert_eq!(space.formula(0b1001, 0).display(&symbols()), "!alarm & !w | alarm & w");
+        assert_eq!(
+            space.formula(0b1001, 0).display(&symbols()),
+            "!alarm & !w | alarm & w"
+        );
     }
 }

@@ -12,11 +12,20 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
     let world = &spec.world;
     let s0 = world.initial();
     let start = world.state_name(s0);
-    let allowed: Vec<bool> = (0..world.num_states() as u32).map(|s| c.allowed(s)).collect();
+    let allowed: Vec<bool> = (0..world.num_states() as u32)
+        .map(|s| c.allowed(s))
+        .collect();
     let safety: Vec<&str> = spec
         .task
         .iter()
-        .filter(|t| matches!(t.kind, TaskPart::Safety { .. } | TaskPart::ConditionalSafety { .. } | TaskPart::Invariance { .. }))
+        .filter(|t| {
+            matches!(
+                t.kind,
+                TaskPart::Safety { .. }
+                    | TaskPart::ConditionalSafety { .. }
+                    | TaskPart::Invariance { .. }
+            )
+        })
         .map(|t| t.text.as_str())
         .collect();
     let through = if safety.is_empty() {
@@ -42,7 +51,8 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
             safety.join("` or `")
         );
         chain.push("the largest region in which the agent can stay safe forever does not contain the start".into());
-        let first = (0..spec.task.len()).find(|&i| spec.task[i].text == *safety.first().unwrap_or(&""));
+        let first =
+            (0..spec.task.len()).find(|&i| spec.task[i].text == *safety.first().unwrap_or(&""));
         return unsat(spec, first, &start, reason, chain);
     }
 
@@ -51,7 +61,10 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
         .filter(|&i| {
             matches!(
                 spec.task[i].kind,
-                TaskPart::Reach { .. } | TaskPart::Recurrence { .. } | TaskPart::Response { .. } | TaskPart::Persistence { .. }
+                TaskPart::Reach { .. }
+                    | TaskPart::Recurrence { .. }
+                    | TaskPart::Response { .. }
+                    | TaskPart::Persistence { .. }
             )
         })
         .collect();
@@ -59,23 +72,37 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
         let p = goal_formula(spec, i);
         let text = &spec.task[i].text;
         let name = p.display(&spec.symbols);
-        let states: Vec<u32> = (0..world.num_states() as u32).filter(|&s| p.eval(world.label(s), 0)).collect();
+        let states: Vec<u32> = (0..world.num_states() as u32)
+            .filter(|&s| p.eval(world.label(s), 0))
+            .collect();
         if states.is_empty() {
             let reason = format!("no state of the world satisfies `{name}`");
             chain.push(reason.clone());
             return unsat(spec, Some(i), &start, reason, chain);
         }
-        if let Some(j) = states.iter().map(|&s| c.info(s).forbidden_by).find(|_| states.iter().all(|&s| !allowed[s as usize])) {
+        if let Some(j) = states
+            .iter()
+            .map(|&s| c.info(s).forbidden_by)
+            .find(|_| states.iter().all(|&s| !allowed[s as usize]))
+        {
             let other = j.map_or("the declared assumptions".to_string(), |j| {
-                if j == usize::MAX { "the declared assumptions".to_string() } else { format!("`{}`", spec.task[j].text) }
+                if j == usize::MAX {
+                    "the declared assumptions".to_string()
+                } else {
+                    format!("`{}`", spec.task[j].text)
+                }
             });
-            let reason = format!("`{text}` contradicts {other}: every state satisfying `{name}` violates it");
+            let reason = format!(
+                "`{text}` contradicts {other}: every state satisfying `{name}` violates it"
+            );
             chain.push(format!("{} states satisfy `{name}`", states.len()));
             chain.push(format!("each of them is forbidden by {other}"));
             return unsat(spec, Some(i), &start, reason, chain);
         }
         if !states.iter().any(|&s| from_start[s as usize]) {
-            let reason = format!("no state satisfying `{name}` is reachable from the start {start} {through}");
+            let reason = format!(
+                "no state satisfying `{name}` is reachable from the start {start} {through}"
+            );
             chain.push(format!("{} states satisfy `{name}`", states.len()));
             chain.push(format!(
                 "{} states are reachable from the start {through}, none of them satisfying `{name}`",
@@ -89,7 +116,12 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
     let cyclic: Vec<usize> = goals
         .iter()
         .copied()
-        .filter(|&i| matches!(spec.task[i].kind, TaskPart::Recurrence { .. } | TaskPart::Response { .. }))
+        .filter(|&i| {
+            matches!(
+                spec.task[i].kind,
+                TaskPart::Recurrence { .. } | TaskPart::Response { .. }
+            )
+        })
         .collect();
     for &i in &cyclic {
         for &j in &cyclic {
@@ -108,31 +140,43 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
                     break;
                 }
             }
-            if !(0..world.num_states() as u32).any(|s| from_i[s as usize] && pj.eval(world.label(s), 0)) {
+            if !(0..world.num_states() as u32)
+                .any(|s| from_i[s as usize] && pj.eval(world.label(s), 0))
+            {
                 let (ni, nj) = (pi.display(&spec.symbols), pj.display(&spec.symbols));
                 let reason = format!(
                     "`{}` and `{}` cannot both hold: no state satisfying `{nj}` is reachable from a state satisfying `{ni}` {through}",
                     spec.task[i].text, spec.task[j].text
                 );
-                chain.push(format!("after visiting `{ni}` the agent must visit `{nj}` again, and back, forever"));
+                chain.push(format!(
+                    "after visiting `{ni}` the agent must visit `{nj}` again, and back, forever"
+                ));
                 return unsat(spec, Some(j), &start, reason, chain);
             }
         }
     }
 
     if *stuck == Stuck::Steady {
-        if let Some(&k) = goals.iter().find(|&&i| matches!(spec.task[i].kind, TaskPart::Persistence { .. })) {
+        if let Some(&k) = goals
+            .iter()
+            .find(|&&i| matches!(spec.task[i].kind, TaskPart::Persistence { .. }))
+        {
             let p = goal_formula(spec, k).display(&spec.symbols);
             let others: Vec<&str> = cyclic.iter().map(|&i| spec.task[i].text.as_str()).collect();
             let reason = if others.is_empty() {
-                format!("no region of states satisfying `{p}` lets the agent stay in it safely forever")
+                format!(
+                    "no region of states satisfying `{p}` lets the agent stay in it safely forever"
+                )
             } else {
                 format!(
                     "no region of states satisfying `{p}` lets the agent visit `{}` forever without leaving it",
                     others.join("` and `")
                 )
             };
-            chain.push(format!("`{}` requires staying among `{p}` states from some point on", spec.task[k].text));
+            chain.push(format!(
+                "`{}` requires staying among `{p}` states from some point on",
+                spec.task[k].text
+            ));
             return unsat(spec, Some(k), &start, reason, chain);
         }
         let reason = "no region lets the agent meet every recurrence and response goal again and again while staying safe".to_string();
@@ -143,7 +187,9 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
         Stuck::Reach(i) => Some(*i),
         _ => cyclic.first().copied().or(goals.first().copied()),
     };
-    let what = at.map_or("the task".to_string(), |i| format!("`{}`", spec.task[i].text));
+    let what = at.map_or("the task".to_string(), |i| {
+        format!("`{}`", spec.task[i].text)
+    });
     let reason = format!(
         "the environment can keep the agent from meeting {what} from the start {start}, within the assumptions, even with the assumptions synthesis may derive"
     );
@@ -151,9 +197,18 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
     unsat(spec, at, &start, reason, chain)
 }
 
-fn unsat(spec: &Spec, conjunct: Option<usize>, start: &str, reason: String, chain: Vec<String>) -> Error {
+fn unsat(
+    spec: &Spec,
+    conjunct: Option<usize>,
+    start: &str,
+    reason: String,
+    chain: Vec<String>,
+) -> Error {
     let text = conjunct.map_or_else(|| "the task".to_string(), |i| spec.task[i].text.clone());
-    let mut err = Error::new(ErrorKind::Unsatisfiable, format!("no behavior tree satisfies `{text}`: {reason}"));
+    let mut err = Error::new(
+        ErrorKind::Unsatisfiable,
+        format!("no behavior tree satisfies `{text}`: {reason}"),
+    );
     if let Some(i) = conjunct {
         err = err.at(spec.source.location(spec.task[i].span.clone()));
     }

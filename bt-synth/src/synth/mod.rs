@@ -91,7 +91,9 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
     }
     let space = env_space(spec)?;
     let declared = declared_fairness(spec);
-    let race_ids: Vec<usize> = (0..spec.task.len()).filter(|&i| is_race(&spec.task[i].kind)).collect();
+    let race_ids: Vec<usize> = (0..spec.task.len())
+        .filter(|&i| is_race(&spec.task[i].kind))
+        .collect();
 
     // Races: avoid their states where the task allows, otherwise assume the environment
     // does not raise the trigger while the agent is inside.
@@ -131,7 +133,8 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
     for b in &granted {
         derived.push(Derived {
             formula: format!("GF {}", wrap(&b.display(&spec.symbols))),
-            reason: "the agent may have to wait for it before it can move on toward a goal".to_string(),
+            reason: "the agent may have to wait for it before it can move on toward a goal"
+                .to_string(),
             kind: AssumptionPart::Recurrent { b: b.clone() },
         });
     }
@@ -184,7 +187,9 @@ fn env_space(spec: &Spec) -> Result<EnvSpace> {
     }
     for a in &spec.assumptions {
         match &a.kind {
-            AssumptionPart::Always { b } | AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => note(b),
+            AssumptionPart::Always { b }
+            | AssumptionPart::Recurrent { b }
+            | AssumptionPart::Persistent { b } => note(b),
             AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
                 note(b);
                 note(c)
@@ -212,7 +217,9 @@ fn declared_fairness(spec: &Spec) -> Vec<Fairness> {
     spec.assumptions
         .iter()
         .filter_map(|a| match &a.kind {
-            AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => Some(Fairness::Eventually(b.clone())),
+            AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => {
+                Some(Fairness::Eventually(b.clone()))
+            }
             AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
                 Some(Fairness::Step(b.clone(), c.clone()))
             }
@@ -232,7 +239,9 @@ fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness]) -> Resul
     }
     let mut pool: Vec<BoolExpr> = Vec::new();
     for cand in &found {
-        let f = c.space.formula(cand.progress, c.space.full() & !cand.possible);
+        let f = c
+            .space
+            .formula(cand.progress, c.space.full() & !cand.possible);
         if !pool.contains(&f) {
             pool.push(f);
         }
@@ -251,7 +260,12 @@ fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness]) -> Resul
     loop {
         let mut choice: Option<(usize, Plan)> = None;
         for i in 0..pool.len() {
-            let rest: Vec<BoolExpr> = pool.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, f)| f.clone()).collect();
+            let rest: Vec<BoolExpr> = pool
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(_, f)| f.clone())
+                .collect();
             if let Ok(p) = with(&rest) {
                 if choice.as_ref().is_none_or(|(_, q)| p.cost < q.cost) {
                     choice = Some((i, p));
@@ -267,7 +281,11 @@ fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness]) -> Resul
             None => break,
         }
     }
-    alternatives.retain(|a| !pool.iter().any(|f| format!("GF {}", wrap(&f.display(&spec.symbols))) == *a));
+    alternatives.retain(|a| {
+        !pool
+            .iter()
+            .any(|f| format!("GF {}", wrap(&f.display(&spec.symbols))) == *a)
+    });
     Ok((best, pool, alternatives))
 }
 
@@ -277,7 +295,11 @@ fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness]) -> Resul
 fn race_assumptions(spec: &Spec, c: &Constraints, races: &HashMap<usize, Race>) -> Vec<Derived> {
     let mut out = Vec::new();
     let s0_label = spec.world.label(spec.world.initial());
-    let mut ids: Vec<usize> = races.iter().filter(|(_, r)| **r == Race::Assume).map(|(i, _)| *i).collect();
+    let mut ids: Vec<usize> = races
+        .iter()
+        .filter(|(_, r)| **r == Race::Assume)
+        .map(|(i, _)| *i)
+        .collect();
     ids.sort_unstable();
     for i in ids {
         let TaskPart::ConditionalSafety { q, p } = &spec.task[i].kind else {
@@ -299,7 +321,10 @@ fn race_assumptions(spec: &Spec, c: &Constraints, races: &HashMap<usize, Race>) 
             let sym = &spec.symbols;
             let starts_here = !p.eval(s0_label, 0) && s0_label & agent_bits == class;
             let (formula, kind) = if starts_here {
-                (format!("G({})", c_part.display(sym)), AssumptionPart::Always { b: c_part })
+                (
+                    format!("G({})", c_part.display(sym)),
+                    AssumptionPart::Always { b: c_part },
+                )
             } else {
                 let b = q_here.clone().not();
                 (
@@ -350,7 +375,9 @@ fn literals(class: u64, bits: u64) -> BoolExpr {
 /// `e` with the agent propositions in `bits` fixed to their values in `label`.
 fn restrict(e: &BoolExpr, label: u64, bits: u64) -> BoolExpr {
     match e {
-        BoolExpr::Prop(Prop::Agent(i)) if bits >> i & 1 == 1 => BoolExpr::Const(label >> i & 1 == 1),
+        BoolExpr::Prop(Prop::Agent(i)) if bits >> i & 1 == 1 => {
+            BoolExpr::Const(label >> i & 1 == 1)
+        }
         BoolExpr::Const(_) | BoolExpr::Prop(_) => e.clone(),
         BoolExpr::Not(a) => restrict(a, label, bits).not(),
         BoolExpr::And(a, b) => restrict(a, label, bits).and(restrict(b, label, bits)),
@@ -359,8 +386,20 @@ fn restrict(e: &BoolExpr, label: u64, bits: u64) -> BoolExpr {
         BoolExpr::Iff(a, b) => {
             let (a, b) = (restrict(a, label, bits), restrict(b, label, bits));
             match (&a, &b) {
-                (BoolExpr::Const(x), _) => if *x { b } else { b.not() },
-                (_, BoolExpr::Const(y)) => if *y { a } else { a.not() },
+                (BoolExpr::Const(x), _) => {
+                    if *x {
+                        b
+                    } else {
+                        b.not()
+                    }
+                }
+                (_, BoolExpr::Const(y)) => {
+                    if *y {
+                        a
+                    } else {
+                        a.not()
+                    }
+                }
                 _ => BoolExpr::Iff(Box::new(a), Box::new(b)),
             }
         }

@@ -127,7 +127,14 @@ pub fn plan(
 
     // Backwards from W through the reach goals; first without an entering phase, then
     // with one (the agent finishes the reach goals anywhere it can still enter W from).
-    let enter_lv = attract(world, c, &safe, |s| region[s as usize], fair, collect.as_deref_mut());
+    let enter_lv = attract(
+        world,
+        c,
+        &safe,
+        |s| region[s as usize],
+        fair,
+        collect.as_deref_mut(),
+    );
     let mut last_err = Stuck::Enter;
     for with_enter in [false, true] {
         let after: Vec<bool> = if with_enter {
@@ -139,7 +146,11 @@ pub fn plan(
             match chain(spec, c, fair, &safe, &after, &order, collect.as_deref_mut()) {
                 Ok((phases, cost)) => {
                     let cost = if order.is_empty() {
-                        if with_enter { enter_lv[s0] } else { 0 }
+                        if with_enter {
+                            enter_lv[s0]
+                        } else {
+                            0
+                        }
                     } else {
                         cost
                     };

@@ -42,7 +42,14 @@ impl Tree {
         }
     }
 
-    fn write_node(&self, id: NodeId, symbols: &Symbols, lead: &str, child_lead: &str, out: &mut String) {
+    fn write_node(
+        &self,
+        id: NodeId,
+        symbols: &Symbols,
+        lead: &str,
+        child_lead: &str,
+        out: &mut String,
+    ) {
         if let Node::Fallback { label, .. } = &self.nodes[id as usize] {
             if let Some(mov) = self.move_of(id) {
                 let m = &self.moves[mov as usize];
@@ -54,8 +61,18 @@ impl Tree {
         let children = self.children(id);
         for (i, &c) in children.iter().enumerate() {
             let last = i + 1 == children.len();
-            let (l, cl) = if last { ("└─ ", "   ") } else { ("├─ ", "│  ") };
-            self.write_node(c, symbols, &format!("{child_lead}{l}"), &format!("{child_lead}{cl}"), out);
+            let (l, cl) = if last {
+                ("└─ ", "   ")
+            } else {
+                ("├─ ", "│  ")
+            };
+            self.write_node(
+                c,
+                symbols,
+                &format!("{child_lead}{l}"),
+                &format!("{child_lead}{cl}"),
+                out,
+            );
         }
     }
 
@@ -71,11 +88,10 @@ impl Tree {
                 return None;
             };
             match (&self.nodes[*g as usize], &self.nodes[*s as usize]) {
-                (Node::Condition(Condition::Guard { mov, .. }), Node::Action(Action::Step { mov: m2, .. }))
-                    if mov == m2 && found.is_none_or(|f| f == *mov) =>
-                {
-                    found = Some(*mov)
-                }
+                (
+                    Node::Condition(Condition::Guard { mov, .. }),
+                    Node::Action(Action::Step { mov: m2, .. }),
+                ) if mov == m2 && found.is_none_or(|f| f == *mov) => found = Some(*mov),
                 _ => return None,
             }
         }

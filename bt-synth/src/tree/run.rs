@@ -104,7 +104,9 @@ impl Leaves for Leaf<'_> {
     fn condition(&mut self, id: u16) -> bool {
         match &self.tree.nodes[id as usize] {
             Node::Condition(Condition::Formula(f)) => f.eval(self.label, self.env),
-            Node::Condition(Condition::Flag(i)) => self.flags.get(*i as usize).copied().unwrap_or(false),
+            Node::Condition(Condition::Flag(i)) => {
+                self.flags.get(*i as usize).copied().unwrap_or(false)
+            }
             Node::Condition(Condition::InRegion(r)) => self
                 .tree
                 .regions
@@ -124,7 +126,10 @@ impl Leaves for Leaf<'_> {
     fn action(&mut self, id: u16) -> Status {
         match &self.tree.nodes[id as usize] {
             Node::Action(Action::SetFlag(i)) | Node::Action(Action::ClearFlag(i)) => {
-                let set = matches!(self.tree.nodes[id as usize], Node::Action(Action::SetFlag(_)));
+                let set = matches!(
+                    self.tree.nodes[id as usize],
+                    Node::Action(Action::SetFlag(_))
+                );
                 match self.flags.get_mut(*i as usize) {
                     Some(f) => {
                         *f = set;

@@ -6,7 +6,6 @@
 
 // `crate::Error` is large (message, location with snippet, help, notes) and fixed by the
 // crate's interface; errors are cold and returned once per load, so boxing buys nothing.
-#![allow(clippy::result_large_err)]
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::world::{Layout, World, NO_STATE};

@@ -71,7 +71,10 @@ impl World {
         for s in 0..num_states {
             for a in 0..na {
                 let t = next[s * na + a];
-                if t != NO_STATE && t as usize != s && !Self::seen_before(&next[s * na..s * na + a], t) {
+                if t != NO_STATE
+                    && t as usize != s
+                    && !Self::seen_before(&next[s * na..s * na + a], t)
+                {
                     count[t as usize + 1] += 1;
                     edges += 1;
                 }
@@ -86,7 +89,10 @@ impl World {
         for s in 0..num_states {
             for a in 0..na {
                 let t = next[s * na + a];
-                if t != NO_STATE && t as usize != s && !Self::seen_before(&next[s * na..s * na + a], t) {
+                if t != NO_STATE
+                    && t as usize != s
+                    && !Self::seen_before(&next[s * na..s * na + a], t)
+                {
                     pred[fill[t as usize] as usize] = s as u32;
                     fill[t as usize] += 1;
                 }
