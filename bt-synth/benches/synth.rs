@@ -1,0 +1,36 @@
+//! Synthesis time of the paper's Example 1 task on generated square gridworlds, and on
+//! the three 15 x 26 paper examples.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+
+use bt_synth::synth::synthesize;
+use bt_synth::{Source, Spec};
+
+mod common;
+
+const EXAMPLE_1_TASK: &str = "G !obstacle & F A & F B & GF C & GF E & GF F & G(alarm -> !B) & G(alarm -> !C)";
+
+fn grids(c: &mut Criterion) {
+    let mut group = c.benchmark_group("synthesize example 1 task");
+    group.sample_size(10);
+    for size in [50, 200, 1000] {
+        let text = common::rooms_spec(size, EXAMPLE_1_TASK, &["alarm"]);
+        let spec = Spec::parse(Source::new("bench.toml", text)).expect("the bench spec loads");
+        synthesize(&spec).expect("the bench task has a solution");
+        group.bench_function(format!("{size}x{size}"), |b| b.iter(|| synthesize(&spec).expect("solves")));
+    }
+    group.finish();
+}
+
+fn paper(c: &mut Criterion) {
+    let mut group = c.benchmark_group("synthesize paper example");
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs");
+    for name in ["paper-example-1", "paper-example-2", "paper-example-3", "paper-example-3-left"] {
+        let spec = Spec::load(std::path::Path::new(&format!("{dir}/{name}.toml"))).expect("the example loads");
+        group.bench_function(name, |b| b.iter(|| synthesize(&spec).expect("solves")));
+    }
+    group.finish();
+}
+
+criterion_group!(benches, paper, grids);
+criterion_main!(benches);
