@@ -39,15 +39,18 @@ pub fn attract(
     world: &World,
     c: &Constraints,
     arena: &[bool],
-    target: impl Fn(u32) -> bool,
+    target: &[bool],
     fair: &[Fairness],
     mut collect: Option<&mut Vec<Candidate>>,
 ) -> Vec<u32> {
     let n = world.num_states();
-    let mut level = vec![INF; n];
-    let mut covered: Vec<EnvMask> = vec![0; n];
+    // `OUT` marks states outside the arena, so one load answers both questions; `need`
+    // holds the possible valuations not yet covered by a move to a lower rank.
+    const OUT: u32 = INF - 1;
+    let mut level: Vec<u32> = arena.iter().map(|&a| if a { INF } else { OUT }).collect();
+    let mut need: Vec<EnvMask> = (0..n as u32).map(|s| c.possible(s)).collect();
     let mut queue: Vec<u32> = (0..n as u32)
-        .filter(|&s| arena[s as usize] && target(s))
+        .filter(|&s| arena[s as usize] && target[s as usize])
         .collect();
     for &s in &queue {
         level[s as usize] = 0;
@@ -57,31 +60,24 @@ pub fn attract(
         let t = queue[head];
         head += 1;
         let next = level[t as usize] + 1;
-        for &s in world.preds(t) {
+        for &(s, a) in world.moves_into(t) {
             let su = s as usize;
-            if level[su] != INF || !arena[su] {
+            if level[su] != INF {
                 continue;
             }
-            for (a, to) in world.moves(s) {
-                if to == t {
-                    covered[su] |= c.guard(s, a);
-                }
-            }
-            let possible = c.possible(s);
-            let cov = covered[su] & possible;
-            if cov == 0 {
+            let before = need[su];
+            let left = before & !c.guard(s, a);
+            if left == before {
                 continue;
             }
-            let joins = cov == possible || {
-                let stay = c.guard(s, STAY);
-                let stuck = possible & !cov;
-                stuck & !stay == 0
+            need[su] = left;
+            let joins = left == 0 || {
+                let possible = c.possible(s);
+                let cov = possible & !left;
+                left & !c.guard(s, STAY) == 0
                     && (justified(c, s, cov, possible, fair)
                         || collect.as_mut().is_some_and(|v| {
-                            v.push(Candidate {
-                                progress: cov,
-                                possible,
-                            });
+                            v.push(Candidate { progress: cov, possible });
                             true
                         }))
             };
@@ -89,6 +85,11 @@ pub fn attract(
                 level[su] = next;
                 queue.push(s);
             }
+        }
+    }
+    for l in &mut level {
+        if *l == OUT {
+            *l = INF;
         }
     }
     level
@@ -157,3 +158,4 @@ pub fn reachable(world: &World, arena: &[bool], from: u32) -> Vec<bool> {
     }
     seen
 }
+

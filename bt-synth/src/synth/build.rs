@@ -27,6 +27,8 @@ struct Builder<'a> {
     c: &'a Constraints,
     tree: Tree,
     guards: HashMap<BoolExpr, u16>,
+    /// Guard index by (valuations, possible valuations): most entries share a few.
+    by_mask: HashMap<(EnvMask, EnvMask), u16>,
 }
 
 /// Build the tree for `plan`.
@@ -43,6 +45,7 @@ pub fn build(spec: &Spec, c: &Constraints, plan: &Plan) -> Tree {
             guards: Vec::new(),
         },
         guards: HashMap::new(),
+        by_mask: HashMap::new(),
     };
     let mut root = Vec::new();
     let mut monitors = Vec::new();
@@ -202,13 +205,18 @@ impl Builder<'_> {
     }
 
     fn guard(&mut self, mask: EnvMask, possible: EnvMask) -> u16 {
+        if let Some(&g) = self.by_mask.get(&(mask, possible)) {
+            return g;
+        }
         let space = &self.c.space;
         let f = space.formula(mask & possible, space.full() & !possible);
         let next = self.tree.guards.len() as u16;
-        *self.guards.entry(f.clone()).or_insert_with(|| {
+        let g = *self.guards.entry(f.clone()).or_insert_with(|| {
             self.tree.guards.push(f);
             next
-        })
+        });
+        self.by_mask.insert((mask, possible), g);
+        g
     }
 
     /// A `Move`: per state, the moves to strictly lower values in ascending order of

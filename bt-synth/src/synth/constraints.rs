@@ -45,9 +45,11 @@ pub struct Constraints {
     pub infos: Vec<LabelInfo>,
     /// Index into `infos` of each state's label.
     pub label_of: Vec<u32>,
-    /// `guard[s * actions + a]`: the valuations under which action `a` in `s` is safe
-    /// (0 where unavailable or where it enters a forbidden state).
-    pub guard: Vec<EnvMask>,
+    /// `masks[guard[s * actions + a]]`: the valuations under which action `a` in `s` is
+    /// safe (0 where unavailable or where it enters a forbidden state). Indices into a
+    /// few distinct masks keep this table small, which the backward searches feel.
+    guard: Vec<u8>,
+    masks: Vec<EnvMask>,
     /// Number of actions.
     pub actions: usize,
 }
@@ -68,7 +70,8 @@ impl Constraints {
             label_of.push(id);
         }
         let na = world.num_actions();
-        let mut guard = vec![0; world.num_states() * na];
+        let mut guard = vec![0u8; world.num_states() * na];
+        let mut masks: Vec<EnvMask> = vec![0];
         for s in 0..world.num_states() as u32 {
             let here = &infos[label_of[s as usize] as usize];
             for (a, t) in world.moves(s) {
@@ -82,7 +85,15 @@ impl Constraints {
                         ok &= !here.next_q[i];
                     }
                 }
-                guard[s as usize * na + a as usize] = ok;
+                // At most 256 distinct masks; a move whose mask does not fit is refused
+                // (index 0, the empty mask), which keeps every tree correct.
+                let id = masks.iter().position(|&m| m == ok).or_else(|| {
+                    (masks.len() < 256).then(|| {
+                        masks.push(ok);
+                        masks.len() - 1
+                    })
+                });
+                guard[s as usize * na + a as usize] = id.unwrap_or(0) as u8;
             }
         }
         Constraints {
@@ -90,6 +101,7 @@ impl Constraints {
             infos,
             label_of,
             guard,
+            masks,
             actions: na,
         }
     }
@@ -111,7 +123,7 @@ impl Constraints {
 
     /// The guard of action `a` in state `s`.
     pub fn guard(&self, s: u32, a: u8) -> EnvMask {
-        self.guard[s as usize * self.actions + a as usize]
+        self.masks[self.guard[s as usize * self.actions + a as usize] as usize]
     }
 }
 
@@ -190,4 +202,12 @@ pub fn satisfiable(f: &BoolExpr, c: &Constraints) -> bool {
     c.infos
         .iter()
         .any(|i| i.forbidden_by.is_none() && c.space.mask(f, i.label) & i.possible != 0)
+}
+
+impl Constraints {
+    /// The states whose labels satisfy the agent formula `f` (evaluated once per label).
+    pub fn states_where(&self, f: &BoolExpr) -> Vec<bool> {
+        let by_label: Vec<bool> = self.infos.iter().map(|i| f.eval(i.label, 0)).collect();
+        self.label_of.iter().map(|&l| by_label[l as usize]).collect()
+    }
 }

@@ -96,37 +96,51 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
         .collect();
 
     // Races: avoid their states where the task allows, otherwise assume the environment
-    // does not raise the trigger while the agent is inside.
-    let feasible = |races: &HashMap<usize, Race>| {
+    // does not raise the trigger while the agent is inside. Plans run in collect mode:
+    // a plan that collected no unjustified wait is the plan under the declared
+    // assumptions alone.
+    let attempt = |races: &HashMap<usize, Race>| {
         let c = Constraints::new(spec, space.clone(), races);
-        let mut sink = Vec::new();
-        plan::plan(spec, &c, &declared, Some(&mut sink)).is_ok()
+        let mut found = Vec::new();
+        let result = if avoidance_blocks_a_goal(spec, &c) {
+            Err(plan::Stuck::Steady)
+        } else {
+            plan::plan(spec, &c, &declared, Some(&mut found))
+        };
+        (c, result, found)
     };
     let mut races: HashMap<usize, Race> = race_ids.iter().map(|&i| (i, Race::Avoid)).collect();
-    if !feasible(&races) {
+    let mut current = attempt(&races);
+    if current.1.is_err() && !race_ids.is_empty() {
         for r in races.values_mut() {
             *r = Race::Assume;
         }
-        if !feasible(&races) {
-            let c = Constraints::new(spec, space.clone(), &races);
-            let mut sink = Vec::new();
-            let stuck = plan::plan(spec, &c, &declared, Some(&mut sink)).unwrap_err();
-            return Err(explain::explain(spec, &c, &stuck));
+        current = attempt(&races);
+        if let (c, Err(stuck), _) = &current {
+            return Err(explain::explain(spec, c, stuck));
         }
         for &i in &race_ids {
             races.insert(i, Race::Avoid);
-            if !feasible(&races) {
+            let tried = attempt(&races);
+            if tried.1.is_ok() {
+                current = tried;
+            } else {
                 races.insert(i, Race::Assume);
             }
         }
     }
-    let c = Constraints::new(spec, space.clone(), &races);
+    let (c, result, found) = current;
+    let plan = match result {
+        Ok(p) => p,
+        Err(stuck) => return Err(explain::explain(spec, &c, &stuck)),
+    };
 
-    // Fairness: the declared promises, and only where they do not suffice the fewest
-    // derived `GF b` that do, preferring the plan with the cheapest start.
-    let (plan, granted, alternatives) = match plan::plan(spec, &c, &declared, None) {
-        Ok(p) => (p, Vec::new(), Vec::new()),
-        Err(_) => derive_fairness(spec, &c, &declared)?,
+    // Fairness: where waits were unjustified, the fewest derived `GF b` that justify
+    // them, preferring the plan with the cheapest start.
+    let (plan, granted, alternatives) = if found.is_empty() {
+        (plan, Vec::new(), Vec::new())
+    } else {
+        derive_fairness(spec, &c, &declared, plan, &found)
     };
 
     let mut derived = race_assumptions(spec, &c, &races);
@@ -230,18 +244,13 @@ fn declared_fairness(spec: &Spec) -> Vec<Fairness> {
 
 type Derivation = (Plan, Vec<BoolExpr>, Vec<String>);
 
-/// Collect the `GF b` that would justify every wait, then drop them one at a time while
-/// the task stays feasible, always dropping the one whose absence costs least.
-fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness]) -> Result<Derivation> {
-    let mut found: Vec<Candidate> = Vec::new();
-    if let Err(stuck) = plan::plan(spec, c, declared, Some(&mut found)) {
-        return Err(explain::explain(spec, c, &stuck));
-    }
+/// The `GF b` that justify every wait the collect-mode plan made (that plan is also the
+/// plan under them: the searches run identically), then dropped one at a time while the
+/// task stays feasible, always dropping the one whose absence costs least.
+fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness], collected: Plan, found: &[Candidate]) -> Derivation {
     let mut pool: Vec<BoolExpr> = Vec::new();
-    for cand in &found {
-        let f = c
-            .space
-            .formula(cand.progress, c.space.full() & !cand.possible);
+    for cand in found {
+        let f = c.space.formula(cand.progress, c.space.full() & !cand.possible);
         if !pool.contains(&f) {
             pool.push(f);
         }
@@ -251,21 +260,12 @@ fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness]) -> Resul
         fair.extend(set.iter().cloned().map(Fairness::Eventually));
         plan::plan(spec, c, &fair, None)
     };
-    let mut best = match with(&pool) {
-        Ok(p) => p,
-        // Waits justified one at a time may still not combine; fall back to explaining.
-        Err(stuck) => return Err(explain::explain(spec, c, &stuck)),
-    };
+    let mut best = collected;
     let mut alternatives = Vec::new();
     loop {
         let mut choice: Option<(usize, Plan)> = None;
         for i in 0..pool.len() {
-            let rest: Vec<BoolExpr> = pool
-                .iter()
-                .enumerate()
-                .filter(|&(j, _)| j != i)
-                .map(|(_, f)| f.clone())
-                .collect();
+            let rest: Vec<BoolExpr> = pool.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, f)| f.clone()).collect();
             if let Ok(p) = with(&rest) {
                 if choice.as_ref().is_none_or(|(_, q)| p.cost < q.cost) {
                     choice = Some((i, p));
@@ -281,12 +281,30 @@ fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness]) -> Resul
             None => break,
         }
     }
-    alternatives.retain(|a| {
-        !pool
-            .iter()
-            .any(|f| format!("GF {}", wrap(&f.display(&spec.symbols))) == *a)
-    });
-    Ok((best, pool, alternatives))
+    if pool.is_empty() {
+        // Nothing was needed after all: the dropped candidates replace nothing.
+        alternatives.clear();
+    }
+    (best, pool, alternatives)
+}
+
+/// Whether some goal's states are all forbidden under `c` (so planning must fail): a
+/// cheap test that spares a full plan when avoiding a race cannot work.
+fn avoidance_blocks_a_goal(spec: &Spec, c: &Constraints) -> bool {
+    spec.task.iter().any(|t| match &t.kind {
+        TaskPart::Reach { p } | TaskPart::Recurrence { p, .. } | TaskPart::Response { p, .. } => {
+            let mut any = false;
+            let mut allowed = false;
+            for info in &c.infos {
+                if p.eval(info.label, 0) {
+                    any = true;
+                    allowed |= info.forbidden_by.is_none();
+                }
+            }
+            any && !allowed
+        }
+        _ => false,
+    })
 }
 
 /// For each race conjunct `G(q -> p)` handled by assumption: the environment does not

@@ -80,31 +80,27 @@ pub fn plan(
         }
     }
 
+    let goal_sets: std::collections::HashMap<usize, Vec<bool>> = steady_goals
+        .iter()
+        .chain(&reach)
+        .map(|&i| (i, c.states_where(goal_formula(spec, i))))
+        .collect();
+
     // W: the greatest region inside the persistence formulas from which the agent can
     // stay safe and reach every steady goal again and again without leaving it.
-    let mut region: Vec<bool> = (0..n)
-        .map(|s| {
-            safe[s]
-                && persistence
-                    .iter()
-                    .all(|&i| goal_formula(spec, i).eval(world.label(s as u32), 0))
-        })
-        .collect();
+    let mut region = safe.clone();
+    for &i in &persistence {
+        for (r, p) in region.iter_mut().zip(c.states_where(goal_formula(spec, i))) {
+            *r &= p;
+        }
+    }
     safe_fixpoint(world, c, &mut region);
     let mut levels: Vec<Vec<u32>>;
     loop {
         levels = Vec::new();
         let mut next = region.clone();
         for &i in &steady_goals {
-            let p = goal_formula(spec, i);
-            let lv = attract(
-                world,
-                c,
-                &region,
-                |s| p.eval(world.label(s), 0),
-                fair,
-                collect.as_deref_mut(),
-            );
+            let lv = attract(world, c, &region, &goal_sets[&i], fair, collect.as_deref_mut());
             for s in 0..n {
                 next[s] &= lv[s] != INF;
             }
@@ -127,44 +123,31 @@ pub fn plan(
 
     // Backwards from W through the reach goals; first without an entering phase, then
     // with one (the agent finishes the reach goals anywhere it can still enter W from).
-    let enter_lv = attract(
-        world,
-        c,
-        &safe,
-        |s| region[s as usize],
-        fair,
-        collect.as_deref_mut(),
-    );
+    let enter_lv = attract(world, c, &safe, &region, fair, collect.as_deref_mut());
+    let entered: Vec<bool> = enter_lv.iter().map(|&l| l != INF).collect();
     let mut last_err = Stuck::Enter;
-    for with_enter in [false, true] {
-        let after: Vec<bool> = if with_enter {
-            enter_lv.iter().map(|&l| l != INF).collect()
-        } else {
-            region.clone()
-        };
-        for order in orders(&reach) {
-            match chain(spec, c, fair, &safe, &after, &order, collect.as_deref_mut()) {
-                Ok((phases, cost)) => {
-                    let cost = if order.is_empty() {
-                        if with_enter {
-                            enter_lv[s0]
-                        } else {
-                            0
-                        }
-                    } else {
-                        cost
-                    };
-                    return Ok(Plan {
-                        reach: phases,
-                        enter: with_enter.then(|| enter_lv.clone()),
-                        steady,
-                        persistence,
-                        region,
-                        safe,
-                        cost,
-                    });
-                }
-                Err(e) => last_err = e,
+    // Entering W from wherever the reach goals end is the weaker requirement: try it
+    // first for each order, and only where it works also try finishing inside W (a tree
+    // without BT5).
+    for order in orders(&reach) {
+        match chain(spec, c, fair, &safe, &entered, &goal_sets, &order, collect.as_deref_mut()) {
+            Err(e) => last_err = e,
+            Ok(with_enter) => {
+                let direct = chain(spec, c, fair, &safe, &region, &goal_sets, &order, collect.as_deref_mut());
+                let (phases, cost, enter) = match direct {
+                    Ok((phases, cost)) => (phases, cost, None),
+                    Err(_) => (with_enter.0, with_enter.1, Some(enter_lv.clone())),
+                };
+                let cost = if order.is_empty() { enter.as_ref().map_or(0, |lv| lv[s0]) } else { cost };
+                return Ok(Plan {
+                    reach: phases,
+                    enter,
+                    steady,
+                    persistence,
+                    region,
+                    safe,
+                    cost,
+                });
             }
         }
     }
@@ -173,12 +156,14 @@ pub fn plan(
 
 type Phases = Vec<(usize, Vec<u32>)>;
 
+#[allow(clippy::too_many_arguments)]
 fn chain(
     spec: &Spec,
     c: &Constraints,
     fair: &[Fairness],
     safe: &[bool],
     after: &[bool],
+    goal_sets: &std::collections::HashMap<usize, Vec<bool>>,
     order: &[usize],
     mut collect: Option<&mut Vec<Candidate>>,
 ) -> Result<(Phases, u32), Stuck> {
@@ -187,11 +172,10 @@ fn chain(
     let mut need = after.to_vec();
     let mut phases = Vec::with_capacity(order.len());
     for &i in order.iter().rev() {
-        let p = goal_formula(spec, i);
-        let goal = |s: u32| p.eval(world.label(s), 0);
+        let goal = &goal_sets[&i];
         // A goal state outside `need` would end the phase where the rest fails: avoid it.
-        let arena: Vec<bool> = (0..world.num_states() as u32)
-            .map(|s| safe[s as usize] && (!goal(s) || need[s as usize]))
+        let arena: Vec<bool> = (0..world.num_states())
+            .map(|s| safe[s] && (!goal[s] || need[s]))
             .collect();
         let lv = attract(world, c, &arena, goal, fair, collect.as_deref_mut());
         if lv.iter().all(|&l| l == INF) {

@@ -49,6 +49,10 @@ pub struct World {
     /// excluding `s` itself.
     pred_start: Vec<u32>,
     pred: Vec<u32>,
+    /// Incoming moves in CSR form: every `(s, a)` with `tau(s, a) = t != s` at
+    /// `in_moves[in_start[t]..in_start[t + 1]]`; backward searches read them directly.
+    in_start: Vec<u32>,
+    in_moves: Vec<(u32, u8)>,
     layout: Layout,
 }
 
@@ -98,8 +102,11 @@ impl World {
                 }
             }
         }
+        let (in_start, in_moves) = Self::incoming(num_states, na, &next);
         World {
             num_states,
+            in_start,
+            in_moves,
             actions,
             next,
             initial,
@@ -109,6 +116,32 @@ impl World {
             pred,
             layout,
         }
+    }
+
+    fn incoming(num_states: usize, na: usize, next: &[u32]) -> (Vec<u32>, Vec<(u32, u8)>) {
+        let mut start = vec![0u32; num_states + 1];
+        for (i, &t) in next.iter().enumerate() {
+            if t != NO_STATE && t as usize != i / na {
+                start[t as usize + 1] += 1;
+            }
+        }
+        for i in 0..num_states {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut moves = vec![(0u32, 0u8); start[num_states] as usize];
+        for (i, &t) in next.iter().enumerate() {
+            if t != NO_STATE && t as usize != i / na {
+                moves[fill[t as usize] as usize] = ((i / na) as u32, (i % na) as u8);
+                fill[t as usize] += 1;
+            }
+        }
+        (start, moves)
+    }
+
+    /// Every move `(s, a)` into `t` from another state.
+    pub fn moves_into(&self, t: u32) -> &[(u32, u8)] {
+        &self.in_moves[self.in_start[t as usize] as usize..self.in_start[t as usize + 1] as usize]
     }
 
     fn seen_before(earlier: &[u32], t: u32) -> bool {
