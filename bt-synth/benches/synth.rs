@@ -8,7 +8,8 @@ use bt_synth::{Source, Spec};
 
 mod common;
 
-const EXAMPLE_1_TASK: &str = "G !obstacle & F A & F B & GF C & GF E & GF F & G(alarm -> !B) & G(alarm -> !C)";
+const EXAMPLE_1_TASK: &str =
+    "G !obstacle & F A & F B & GF C & GF E & GF F & G(alarm -> !B) & G(alarm -> !C)";
 
 fn grids(c: &mut Criterion) {
     let mut group = c.benchmark_group("synthesize example 1 task");
@@ -17,7 +18,9 @@ fn grids(c: &mut Criterion) {
         let text = common::rooms_spec(size, EXAMPLE_1_TASK, &["alarm"]);
         let spec = Spec::parse(Source::new("bench.toml", text)).expect("the bench spec loads");
         synthesize(&spec).expect("the bench task has a solution");
-        group.bench_function(format!("{size}x{size}"), |b| b.iter(|| synthesize(&spec).expect("solves")));
+        group.bench_function(format!("{size}x{size}"), |b| {
+            b.iter(|| synthesize(&spec).expect("solves"))
+        });
     }
     group.finish();
 }
@@ -25,8 +28,14 @@ fn grids(c: &mut Criterion) {
 fn paper(c: &mut Criterion) {
     let mut group = c.benchmark_group("synthesize paper example");
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs");
-    for name in ["paper-example-1", "paper-example-2", "paper-example-3", "paper-example-3-left"] {
-        let spec = Spec::load(std::path::Path::new(&format!("{dir}/{name}.toml"))).expect("the example loads");
+    for name in [
+        "paper-example-1",
+        "paper-example-2",
+        "paper-example-3",
+        "paper-example-3-left",
+    ] {
+        let spec = Spec::load(std::path::Path::new(&format!("{dir}/{name}.toml")))
+            .expect("the example loads");
         group.bench_function(name, |b| b.iter(|| synthesize(&spec).expect("solves")));
     }
     group.finish();

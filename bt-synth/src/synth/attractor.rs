@@ -77,7 +77,10 @@ pub fn attract(
                 left & !c.guard(s, STAY) == 0
                     && (justified(c, s, cov, possible, fair)
                         || collect.as_mut().is_some_and(|v| {
-                            v.push(Candidate { progress: cov, possible });
+                            v.push(Candidate {
+                                progress: cov,
+                                possible,
+                            });
                             true
                         }))
             };
@@ -158,4 +161,3 @@ pub fn reachable(world: &World, arena: &[bool], from: u32) -> Vec<bool> {
     }
     seen
 }
-

@@ -208,6 +208,9 @@ impl Constraints {
     /// The states whose labels satisfy the agent formula `f` (evaluated once per label).
     pub fn states_where(&self, f: &BoolExpr) -> Vec<bool> {
         let by_label: Vec<bool> = self.infos.iter().map(|i| f.eval(i.label, 0)).collect();
-        self.label_of.iter().map(|&l| by_label[l as usize]).collect()
+        self.label_of
+            .iter()
+            .map(|&l| by_label[l as usize])
+            .collect()
     }
 }

@@ -247,10 +247,18 @@ type Derivation = (Plan, Vec<BoolExpr>, Vec<String>);
 /// The `GF b` that justify every wait the collect-mode plan made (that plan is also the
 /// plan under them: the searches run identically), then dropped one at a time while the
 /// task stays feasible, always dropping the one whose absence costs least.
-fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness], collected: Plan, found: &[Candidate]) -> Derivation {
+fn derive_fairness(
+    spec: &Spec,
+    c: &Constraints,
+    declared: &[Fairness],
+    collected: Plan,
+    found: &[Candidate],
+) -> Derivation {
     let mut pool: Vec<BoolExpr> = Vec::new();
     for cand in found {
-        let f = c.space.formula(cand.progress, c.space.full() & !cand.possible);
+        let f = c
+            .space
+            .formula(cand.progress, c.space.full() & !cand.possible);
         if !pool.contains(&f) {
             pool.push(f);
         }
@@ -265,7 +273,12 @@ fn derive_fairness(spec: &Spec, c: &Constraints, declared: &[Fairness], collecte
     loop {
         let mut choice: Option<(usize, Plan)> = None;
         for i in 0..pool.len() {
-            let rest: Vec<BoolExpr> = pool.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, f)| f.clone()).collect();
+            let rest: Vec<BoolExpr> = pool
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(_, f)| f.clone())
+                .collect();
             if let Ok(p) = with(&rest) {
                 if choice.as_ref().is_none_or(|(_, q)| p.cost < q.cost) {
                     choice = Some((i, p));

@@ -100,7 +100,14 @@ pub fn plan(
         levels = Vec::new();
         let mut next = region.clone();
         for &i in &steady_goals {
-            let lv = attract(world, c, &region, &goal_sets[&i], fair, collect.as_deref_mut());
+            let lv = attract(
+                world,
+                c,
+                &region,
+                &goal_sets[&i],
+                fair,
+                collect.as_deref_mut(),
+            );
             for s in 0..n {
                 next[s] &= lv[s] != INF;
             }
@@ -130,15 +137,37 @@ pub fn plan(
     // first for each order, and only where it works also try finishing inside W (a tree
     // without BT5).
     for order in orders(&reach) {
-        match chain(spec, c, fair, &safe, &entered, &goal_sets, &order, collect.as_deref_mut()) {
+        match chain(
+            spec,
+            c,
+            fair,
+            &safe,
+            &entered,
+            &goal_sets,
+            &order,
+            collect.as_deref_mut(),
+        ) {
             Err(e) => last_err = e,
             Ok(with_enter) => {
-                let direct = chain(spec, c, fair, &safe, &region, &goal_sets, &order, collect.as_deref_mut());
+                let direct = chain(
+                    spec,
+                    c,
+                    fair,
+                    &safe,
+                    &region,
+                    &goal_sets,
+                    &order,
+                    collect.as_deref_mut(),
+                );
                 let (phases, cost, enter) = match direct {
                     Ok((phases, cost)) => (phases, cost, None),
                     Err(_) => (with_enter.0, with_enter.1, Some(enter_lv.clone())),
                 };
-                let cost = if order.is_empty() { enter.as_ref().map_or(0, |lv| lv[s0]) } else { cost };
+                let cost = if order.is_empty() {
+                    enter.as_ref().map_or(0, |lv| lv[s0])
+                } else {
+                    cost
+                };
                 return Ok(Plan {
                     reach: phases,
                     enter,
