@@ -15,8 +15,8 @@ use crate::world::Layout;
 
 /// A failed command: the error, the exit code, and anything for standard output.
 pub struct Failure {
-    /// The error.
-    pub error: Error,
+    /// The error (boxed: keeps `Result`s small).
+    pub error: Box<Error>,
     /// 1 no solution, 2 bad input, 3 counterexample.
     pub code: u8,
     /// Output to print before the error (JSON mode prints the error there too).
@@ -37,7 +37,7 @@ impl Failure {
             )
         });
         Failure {
-            error,
+            error: Box::new(error),
             code,
             stdout,
         }

@@ -52,8 +52,8 @@ pub struct Error {
     pub kind: ErrorKind,
     /// One or two plain sentences saying what is wrong.
     pub message: String,
-    /// Where in the spec, when the error comes from a spec.
-    pub location: Option<Location>,
+    /// Where in the spec, when the error comes from a spec (boxed: keeps `Result`s small).
+    pub location: Option<Box<Location>>,
     /// A hint: the accepted shapes, the nearest declared name, ...
     pub help: Option<String>,
     /// Further detail, one line each.
@@ -95,7 +95,7 @@ impl Error {
 
     /// Attach a location.
     pub fn at(mut self, location: Location) -> Self {
-        self.location = Some(location);
+        self.location = Some(Box::new(location));
         self
     }
 

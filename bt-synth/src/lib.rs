@@ -6,9 +6,6 @@
 //! builds the transition system, [`ltl`] parses and classifies formulas.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
-// Errors carry a location and snippet for compiler-like messages; they are built only on
-// the failure path, so their size costs nothing that matters.
-#![allow(clippy::result_large_err)]
 
 pub mod cli;
 pub mod error;

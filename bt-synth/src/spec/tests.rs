@@ -261,7 +261,7 @@ fn formula_errors_are_located_in_the_file() {
         let err = formula::parse(&source, &f, fake_parse).unwrap_err();
         let at = text.rfind('?').unwrap();
         let expected = source.location(at..at + 1);
-        assert_eq!(err.location.as_ref(), Some(&expected), "{text}");
+        assert_eq!(err.location.as_deref(), Some(&expected), "{text}");
         assert_eq!(err.kind, ErrorKind::Formula);
         assert_eq!(err.help.as_deref(), Some("remove it"));
     }
