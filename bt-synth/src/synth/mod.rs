@@ -363,6 +363,9 @@ fn race_assumptions(spec: &Spec, c: &Constraints, races: &HashMap<usize, Race>) 
                     AssumptionPart::Transition { b, c: c_part },
                 )
             };
+            if implied_by_declared(spec, c, &kind) {
+                continue;
+            }
             out.push(Derived {
                 formula,
                 reason: format!(
@@ -376,6 +379,33 @@ fn race_assumptions(spec: &Spec, c: &Constraints, races: &HashMap<usize, Race>) 
         }
     }
     out
+}
+
+/// Whether a declared assumption already implies `kind` (checked on every label of the
+/// world and every relevant valuation, so no more is derived than needed).
+fn implied_by_declared(spec: &Spec, c: &Constraints, kind: &AssumptionPart) -> bool {
+    let space = &c.space;
+    let holds_everywhere = |f: &dyn Fn(u64, u64) -> bool| {
+        c.infos
+            .iter()
+            .all(|i| (0..space.size()).all(|v| f(i.label, space.valuation(v))))
+    };
+    spec.assumptions.iter().any(|a| match (&a.kind, kind) {
+        (AssumptionPart::Always { b: d }, AssumptionPart::Always { b }) => {
+            holds_everywhere(&|l, e| !d.eval(l, e) || b.eval(l, e))
+        }
+        (AssumptionPart::Always { b: d }, AssumptionPart::Transition { c: next, .. }) => {
+            holds_everywhere(&|l, e| !d.eval(l, e) || next.eval(l, e))
+        }
+        (
+            AssumptionPart::Transition { b: db, c: dc },
+            AssumptionPart::Transition { b, c: next },
+        ) => {
+            holds_everywhere(&|l, e| !b.eval(l, e) || db.eval(l, e))
+                && holds_everywhere(&|l, e| !dc.eval(l, e) || next.eval(l, e))
+        }
+        _ => false,
+    })
 }
 
 fn agent_props(e: &BoolExpr) -> u64 {

@@ -1,0 +1,94 @@
+//! Properties of synthesis itself: values the agent can guarantee, the weakest derived
+//! assumptions, nothing derived when the declared ones suffice.
+
+use bt_tests::{cell, example, inline, run, solve, STRATEGIES};
+
+/// Two ways from S to G: a short one through the cell `B`, which the agent may not be
+/// in right after `alarm`, and a long one around the wall.
+const TWO_WAYS: &str = r##"
+task = "G !obstacle & F goal & G(alarm -> X !B)"
+environment = ["alarm"]
+[world]
+kind = "grid"
+start = "S"
+map = """
+#######
+#S.B.G#
+#.###.#
+#.....#
+#######
+"""
+[world.legend]
+"#" = ["obstacle"]
+"." = []
+"B" = ["B"]
+"G" = ["goal"]
+"##;
+
+#[test]
+fn values_are_what_the_agent_can_guarantee_not_hopeful() {
+    let spec = inline("two-ways.toml", TWO_WAYS);
+    let syn = solve(&spec);
+    // The environment may raise `alarm` whenever the agent is next to B, so the short way
+    // (4 moves) is not guaranteed; the long way (8 moves) is, and needs no assumption.
+    assert_eq!(syn.derived_formula(), "true");
+    let reach = syn
+        .tree
+        .moves
+        .iter()
+        .find(|m| m.name == "Move to goal")
+        .expect("a move to the goal");
+    assert_eq!(reach.value[spec.world.initial() as usize], 8);
+    for strategy in STRATEGIES {
+        let trace = run(&spec, &syn, strategy, 40, 1);
+        assert!(
+            trace.iter().all(|t| t.state != cell(&spec, 1, 3)),
+            "{strategy:?}: never through B"
+        );
+        assert!(
+            trace.iter().any(|t| t.state == cell(&spec, 1, 5)),
+            "{strategy:?}: reaches the goal"
+        );
+    }
+}
+
+#[test]
+fn a_declared_assumption_makes_the_short_way_guaranteed() {
+    let spec = inline(
+        "two-ways.toml",
+        &TWO_WAYS.replace(
+            "environment = [\"alarm\"]",
+            "environment = [\"alarm\"]\nassumptions = \"GF !alarm\"",
+        ),
+    );
+    let syn = solve(&spec);
+    assert_eq!(syn.derived_formula(), "true");
+    let reach = syn
+        .tree
+        .moves
+        .iter()
+        .find(|m| m.name == "Move to goal")
+        .expect("a move to the goal");
+    assert_eq!(
+        reach.value[spec.world.initial() as usize],
+        4,
+        "waits before B, then takes the short way"
+    );
+}
+
+#[test]
+fn declared_assumptions_that_discharge_the_race_and_the_fairness_derive_nothing() {
+    let mut spec = example("paper-example-1");
+    let text = spec.source.text.replace(
+        "environment = [\"alarm\"]",
+        "environment = [\"alarm\"]\nassumptions = \"GF !alarm & G(!alarm -> X((B | C) -> !alarm))\"",
+    );
+    spec = inline("example-1-declared.toml", &text);
+    let syn = solve(&spec);
+    assert_eq!(syn.derived_formula(), "true");
+}
+
+#[test]
+fn example_2_derives_true() {
+    assert_eq!(solve(&example("paper-example-2")).derived_formula(), "true");
+}
