@@ -114,7 +114,9 @@ pub fn plan(
             levels.push(lv);
         }
         safe_fixpoint(world, c, &mut next);
-        if next == region {
+        let empty = !next.iter().any(|&b| b);
+        if next == region || empty {
+            region = next;
             break;
         }
         region = next;
@@ -130,54 +132,22 @@ pub fn plan(
 
     // Backwards from W through the reach goals; first without an entering phase, then
     // with one (the agent finishes the reach goals anywhere it can still enter W from).
-    let enter_lv = attract(world, c, &safe, &region, fair, collect.as_deref_mut());
-    let entered: Vec<bool> = enter_lv.iter().map(|&l| l != INF).collect();
+    // First try finishing the reach goals inside W (no BT5); only where that fails,
+    // finish anywhere W can be entered from, and enter it (BT5).
+    let mut enter_lv: Option<Vec<u32>> = None;
     let mut last_err = Stuck::Enter;
-    // Entering W from wherever the reach goals end is the weaker requirement: try it
-    // first for each order, and only where it works also try finishing inside W (a tree
-    // without BT5).
     for order in orders(&reach) {
-        match chain(
-            spec,
-            c,
-            fair,
-            &safe,
-            &entered,
-            &goal_sets,
-            &order,
-            collect.as_deref_mut(),
-        ) {
-            Err(e) => last_err = e,
-            Ok(with_enter) => {
-                let direct = chain(
-                    spec,
-                    c,
-                    fair,
-                    &safe,
-                    &region,
-                    &goal_sets,
-                    &order,
-                    collect.as_deref_mut(),
-                );
-                let (phases, cost, enter) = match direct {
-                    Ok((phases, cost)) => (phases, cost, None),
-                    Err(_) => (with_enter.0, with_enter.1, Some(enter_lv.clone())),
-                };
-                let cost = if order.is_empty() {
-                    enter.as_ref().map_or(0, |lv| lv[s0])
-                } else {
-                    cost
-                };
-                return Ok(Plan {
-                    reach: phases,
-                    enter,
-                    steady,
-                    persistence,
-                    region,
-                    safe,
-                    cost,
-                });
+        if let Ok((phases, cost)) = chain(spec, c, fair, &safe, &region, &goal_sets, &order, collect.as_deref_mut()) {
+            return Ok(Plan { reach: phases, enter: None, steady, persistence, region, safe, cost });
+        }
+        let lv = enter_lv.get_or_insert_with(|| attract(world, c, &safe, &region, fair, collect.as_deref_mut()));
+        let entered: Vec<bool> = lv.iter().map(|&l| l != INF).collect();
+        match chain(spec, c, fair, &safe, &entered, &goal_sets, &order, collect.as_deref_mut()) {
+            Ok((phases, cost)) => {
+                let cost = if order.is_empty() { lv[s0] } else { cost };
+                return Ok(Plan { reach: phases, enter: enter_lv, steady, persistence, region, safe, cost });
             }
+            Err(e) => last_err = e,
         }
     }
     Err(last_err)
