@@ -3,6 +3,9 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+#[path = "gen.rs"]
+pub mod gen;
+
 use std::path::Path;
 
 use bt_synth::simulate::{simulate, Step, Strategy};

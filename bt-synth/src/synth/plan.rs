@@ -137,15 +137,50 @@ pub fn plan(
     let mut enter_lv: Option<Vec<u32>> = None;
     let mut last_err = Stuck::Enter;
     for order in orders(&reach) {
-        if let Ok((phases, cost)) = chain(spec, c, fair, &safe, &region, &goal_sets, &order, collect.as_deref_mut()) {
-            return Ok(Plan { reach: phases, enter: None, steady, persistence, region, safe, cost });
+        if let Ok((phases, cost)) = chain(
+            spec,
+            c,
+            fair,
+            &safe,
+            &region,
+            &goal_sets,
+            &order,
+            collect.as_deref_mut(),
+        ) {
+            return Ok(Plan {
+                reach: phases,
+                enter: None,
+                steady,
+                persistence,
+                region,
+                safe,
+                cost,
+            });
         }
-        let lv = enter_lv.get_or_insert_with(|| attract(world, c, &safe, &region, fair, collect.as_deref_mut()));
+        let lv = enter_lv
+            .get_or_insert_with(|| attract(world, c, &safe, &region, fair, collect.as_deref_mut()));
         let entered: Vec<bool> = lv.iter().map(|&l| l != INF).collect();
-        match chain(spec, c, fair, &safe, &entered, &goal_sets, &order, collect.as_deref_mut()) {
+        match chain(
+            spec,
+            c,
+            fair,
+            &safe,
+            &entered,
+            &goal_sets,
+            &order,
+            collect.as_deref_mut(),
+        ) {
             Ok((phases, cost)) => {
                 let cost = if order.is_empty() { lv[s0] } else { cost };
-                return Ok(Plan { reach: phases, enter: enter_lv, steady, persistence, region, safe, cost });
+                return Ok(Plan {
+                    reach: phases,
+                    enter: enter_lv,
+                    steady,
+                    persistence,
+                    region,
+                    safe,
+                    cost,
+                });
             }
             Err(e) => last_err = e,
         }
