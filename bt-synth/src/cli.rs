@@ -7,6 +7,7 @@ use std::path::Path;
 use serde_json::json;
 
 use crate::error::{Error, ErrorKind};
+use crate::export::{self, Format as ExportFormat};
 use crate::ltl::AssumptionPart;
 use crate::simulate::{simulate as run, Strategy};
 use crate::spec::{Mode, Spec};
@@ -257,4 +258,29 @@ pub fn draw(spec: &Spec, at: u32) -> String {
         s.push('\n');
     }
     s
+}
+
+/// `bt-synth export SPEC --format FORMAT [-o FILE]`: synthesize, then write the result
+/// in `format`, to `out` if given (the output is then empty), else to the returned text.
+pub fn export(path: &Path, format: ExportFormat, out: Option<&Path>) -> Outcome {
+    let (spec, syn) = synthesized(path, None, false)?;
+    let text = match format {
+        ExportFormat::Promela => export::promela(&spec, &syn),
+    }
+    .map_err(|e| Failure::from_error(e, false))?;
+    match out {
+        Some(file) => {
+            std::fs::write(file, text).map_err(|e| {
+                Failure::from_error(
+                    Error::new(
+                        ErrorKind::Io,
+                        format!("cannot write `{}`: {e}", file.display()),
+                    ),
+                    false,
+                )
+            })?;
+            Ok(String::new())
+        }
+        None => Ok(text),
+    }
 }

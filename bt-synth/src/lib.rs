@@ -3,7 +3,8 @@
 //! (Colledanchise, Murray, Ögren).
 //!
 //! The library is laid out by pipeline phase: [`spec`] reads a TOML spec, [`world`]
-//! builds the transition system, [`ltl`] parses and classifies formulas.
+//! builds the transition system, [`ltl`] parses and classifies formulas, [`export`]
+//! writes the closed loop for other tools (Promela for SPIN).
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 // Errors carry a location and snippet for compiler-like messages; they are built only on
@@ -12,6 +13,7 @@
 
 pub mod cli;
 pub mod error;
+pub mod export;
 pub mod ltl;
 pub mod simulate;
 pub mod source;

@@ -1,4 +1,5 @@
-//! The `bt-synth` command: parse, synthesize and simulate behavior trees from specs.
+//! The `bt-synth` command: parse, synthesize, simulate and export behavior trees from
+//! specs.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -58,12 +59,28 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Synthesize, then write the result for another tool.
+    Export {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// What to write: `promela`, the closed loop with its LTL claim, for SPIN.
+        #[arg(long, value_enum)]
+        format: ExportFormat,
+        /// Write to this file instead of standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
 enum Format {
     Text,
     Json,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ExportFormat {
+    Promela,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -111,6 +128,17 @@ fn main() -> ExitCode {
                 map,
             },
             matches!(format, Format::Json),
+        ),
+        Command::Export {
+            spec,
+            format,
+            output,
+        } => cli::export(
+            &spec,
+            match format {
+                ExportFormat::Promela => bt_synth::export::Format::Promela,
+            },
+            output.as_deref(),
         ),
     };
     match outcome {

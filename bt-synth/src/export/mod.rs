@@ -1,0 +1,19 @@
+//! Exports of a synthesized closed loop or tree to other tools' formats.
+//!
+//! [`promela()`] writes the world, the tree and a free environment as a Promela model
+//! with the task under the assumptions as an LTL claim, so SPIN can check the tree
+//! independently of this crate's own verifier.
+
+pub mod promela;
+
+pub use promela::{promela, promela_tree};
+
+/// The formats `bt-synth export` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// A Promela model with an `ltl` claim, for SPIN.
+    Promela,
+}
+
+#[cfg(test)]
+mod tests;

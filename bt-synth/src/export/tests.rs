@@ -1,0 +1,182 @@
+//! The Promela export's shape: what is in the state vector, how the environment and
+//! the `X` conjuncts are encoded, and its errors. (SPIN itself runs on the exports in
+//! `tests/tests/spin.rs`.)
+
+use std::path::PathBuf;
+
+use super::promela::MAX_ENV;
+use super::*;
+use crate::error::ErrorKind;
+use crate::ltl::{BoolExpr, Prop};
+use crate::synth::synthesize;
+use crate::tree::{Condition, Node};
+use crate::{Source, Spec};
+
+fn example(file: &str) -> (Spec, String) {
+    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs")).join(file);
+    let spec = Spec::load(&path).unwrap();
+    let syn = synthesize(&spec).unwrap();
+    let text = promela(&spec, &syn).unwrap();
+    (spec, text)
+}
+
+fn claims(text: &str) -> Vec<&str> {
+    text.lines().filter(|l| l.starts_with("ltl ")).collect()
+}
+
+/// The environment steps of the loop, `d_step { tick(); ... }`.
+fn env_choices(text: &str) -> usize {
+    text.lines()
+        .filter(|l| l.trim_start().starts_with(":: d_step { tick()"))
+        .count()
+}
+
+#[test]
+fn every_paper_example_exports_with_one_claim_per_conjunct() {
+    for (file, env) in [
+        ("paper-example-1.toml", 1),
+        ("paper-example-2.toml", 0),
+        ("paper-example-3.toml", 2),
+        ("paper-example-3-left.toml", 2),
+        ("paper-example-3-right.toml", 2),
+    ] {
+        let (spec, text) = example(file);
+        let claims = claims(&text);
+        assert!(claims[0].starts_with("ltl spec { ("), "{file}");
+        assert_eq!(claims.len(), 1 + spec.task.len(), "{file}");
+        // Debian's SPIN has no `X`: no claim may use it.
+        for c in &claims {
+            assert!(!c.contains(" X "), "{file}: {c}");
+        }
+        assert_eq!(env_choices(&text), 1 << env, "{file}");
+        assert!(text.contains("active proctype closed_loop()"), "{file}");
+    }
+}
+
+#[test]
+fn next_conjuncts_read_the_previous_ticks_trigger() {
+    let (_, text) = example("paper-example-3.toml");
+    assert!(text.contains("bit was_0;  /* `warning1` held at the previous tick */"));
+    assert!(text.contains("bit was_1;  /* `warning2` held at the previous tick */"));
+    // Recorded in the tick, before the move and the environment's next choice.
+    let tick = &text[text.find("inline tick()").unwrap()..];
+    let recorded = tick.find("was_0 = env_warning1;").unwrap();
+    assert!(recorded < tick.find("s = nxt").unwrap());
+    let spec_claim = claims(&text)[0];
+    assert!(
+        spec_claim.contains("([] (was_0 -> !ap_trap1))"),
+        "{spec_claim}"
+    );
+    assert!(
+        spec_claim.contains("([] (was_1 -> !ap_trap2))"),
+        "{spec_claim}"
+    );
+}
+
+#[test]
+fn the_state_vector_holds_memory_slots_and_flags_and_no_tables() {
+    let (_, text) = example("paper-example-1.toml");
+    let state = &text
+        [text.find("/* The state vector. */").unwrap()..text.find("/* Constant tables").unwrap()];
+    assert!(
+        state.contains("short s = 183;  /* the world state, (7,1) */"),
+        "{state}"
+    );
+    assert!(
+        state.contains(
+            "byte slot_n52;  /* the running child of memory node 52 (BT4: steady cycle) */"
+        ),
+        "{state}"
+    );
+    assert!(state.contains("bit flag_0;  /* A*"), "{state}");
+    assert!(!state.contains('['), "tables in the state vector:\n{state}");
+    assert!(text.contains("slot_n52 = (st == RUNNING -> k_n52 : 0);"));
+    for line in text
+        .lines()
+        .filter(|l| l.contains('[') && l.ends_with(';') && !l.starts_with(' '))
+    {
+        assert!(line.starts_with("hidden "), "{line}");
+    }
+}
+
+#[test]
+fn environment_propositions_nothing_reads_are_left_out() {
+    let spec = Spec::parse(Source::new(
+        "spec.toml",
+        r##"
+task = "G !obstacle & F A & G(a -> X !obstacle)"
+environment = ["a", "b"]
+[world]
+kind = "grid"
+map = """
+#####
+#S.A#
+#####
+"""
+[world.legend]
+"#" = ["obstacle"]
+"." = []
+"A" = ["A"]
+"##,
+    ))
+    .unwrap();
+    let syn = synthesize(&spec).unwrap();
+    let text = promela(&spec, &syn).unwrap();
+    assert!(text.contains("bit env_a;"));
+    assert!(!text.contains("env_b"));
+    assert_eq!(env_choices(&text), 2);
+    // Propositions are prefixed: no clash with Promela keywords or LTL operators.
+    assert!(text.contains("#define ap_A (lab_"));
+}
+
+#[test]
+fn too_many_environment_propositions_is_an_error() {
+    let names: Vec<String> = (0..=MAX_ENV).map(|i| format!("\"e{i}\"")).collect();
+    let spec = Spec::parse(Source::new(
+        "spec.toml",
+        format!(
+            "task = \"G !obstacle\"\nenvironment = [{}]\n[world]\nkind = \"grid\"\nmap = \"\"\"\n###\n#S#\n###\n\"\"\"\n[world.legend]\n\"#\" = [\"obstacle\"]\n",
+            names.join(", ")
+        ),
+    ))
+    .unwrap();
+    let mut syn = synthesize(&spec).unwrap();
+    // A condition reading every environment proposition.
+    let all = (0..=MAX_ENV as u16)
+        .map(|i| BoolExpr::Prop(Prop::Env(i)))
+        .fold(BoolExpr::Const(true), BoolExpr::and);
+    syn.tree.nodes[0] = Node::Condition(Condition::Formula(all));
+    let e = promela(&spec, &syn).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::NotImplemented, "{e}");
+}
+
+#[test]
+fn a_malformed_tree_is_an_error() {
+    let (spec, _) = example("paper-example-2.toml");
+    let mut syn = synthesize(&spec).unwrap();
+    let root = syn.tree.root;
+    if let Node::Sequence { children, .. } = &mut syn.tree.nodes[root as usize] {
+        children.push(root);
+    }
+    let e = promela(&spec, &syn).unwrap_err();
+    assert!(e.message.contains("malformed tree"), "{e}");
+}
+
+#[test]
+fn the_export_command_prints_or_writes_the_model() {
+    let spec = PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/specs/paper-example-2.toml"
+    ));
+    let Ok(printed) = crate::cli::export(&spec, Format::Promela, None) else {
+        panic!("export failed");
+    };
+    assert!(printed.starts_with("/* bt-synth: the closed loop of"));
+    let file = std::env::temp_dir().join(format!("bt-synth-export-{}.pml", std::process::id()));
+    let Ok(nothing) = crate::cli::export(&spec, Format::Promela, Some(&file)) else {
+        panic!("export -o failed");
+    };
+    assert_eq!(nothing, "");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), printed);
+    let _ = std::fs::remove_file(&file);
+}
