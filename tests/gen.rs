@@ -2,10 +2,27 @@
 //! one-way cells and room labels, small explicit transition systems, random tasks and
 //! declared assumptions over 0 to 3 environment propositions.
 //!
-//! Cases are built from a seed with [`bt_synth::simulate::Rng`], so a failing seed is a
-//! reproducible spec; `proptest` drives the seeds and shrinks toward smaller ones.
+//! A case is built from a string of choice bytes, each choice reading the next byte (0
+//! once they run out, which always picks the simplest option). `proptest` generates the
+//! bytes and shrinks them, so a failure shrinks to a small spec; [`case`] draws the
+//! bytes from a seed for plain loops.
 
 use bt_synth::simulate::Rng;
+
+/// The source of choices: the bytes, then zeros.
+pub struct Choices<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl Choices<'_> {
+    /// A choice among `n` options (`1 <= n <= 256`).
+    pub fn below(&mut self, n: usize) -> usize {
+        let b = self.bytes.get(self.at).copied().unwrap_or(0);
+        self.at += 1;
+        b as usize % n.max(1)
+    }
+}
 
 /// Agent propositions every generated world declares.
 const ROOMS: [&str; 3] = ["r1", "r2", "r3"];
@@ -13,7 +30,7 @@ const ROOMS: [&str; 3] = ["r1", "r2", "r3"];
 /// One generated spec: its TOML text and what went into it.
 #[derive(Clone, Debug)]
 pub struct Case {
-    /// The seed it was built from.
+    /// The seed it was built from (0 when built from bytes).
     pub seed: u64,
     /// The spec's TOML text.
     pub text: String,
@@ -22,6 +39,17 @@ pub struct Case {
 /// The spec for `seed`.
 pub fn case(seed: u64) -> Case {
     let mut rng = Rng::new(seed);
+    let bytes: Vec<u8> = (0..256).map(|_| rng.next_u64() as u8).collect();
+    Case {
+        seed,
+        ..case_from(&bytes)
+    }
+}
+
+/// The spec the choice `bytes` make.
+pub fn case_from(bytes: &[u8]) -> Case {
+    let seed = 0;
+    let mut rng = Choices { bytes, at: 0 };
     let env: Vec<String> = (0..rng.below(4)).map(|i| format!("e{i}")).collect();
     let world = if rng.below(3) == 0 {
         explicit(&mut rng)
@@ -53,11 +81,11 @@ pub fn case(seed: u64) -> Case {
     Case { seed, text }
 }
 
-fn pick<'a>(rng: &mut Rng, items: &[&'a str]) -> &'a str {
+fn pick<'a>(rng: &mut Choices<'_>, items: &[&'a str]) -> &'a str {
     items[rng.below(items.len())]
 }
 
-fn grid(rng: &mut Rng) -> String {
+fn grid(rng: &mut Choices<'_>) -> String {
     let (rows, cols) = (2 + rng.below(4), 2 + rng.below(5));
     let start = (rng.below(rows), rng.below(cols));
     let mut map = String::new();
@@ -87,7 +115,7 @@ fn grid(rng: &mut Rng) -> String {
     )
 }
 
-fn explicit(rng: &mut Rng) -> String {
+fn explicit(rng: &mut Choices<'_>) -> String {
     let n = 2 + rng.below(5);
     let actions = ["go", "back", "jump"];
     let na = 1 + rng.below(3);
@@ -126,8 +154,8 @@ fn explicit(rng: &mut Rng) -> String {
 }
 
 /// A Boolean formula over agent propositions.
-fn agent_formula(rng: &mut Rng) -> String {
-    let lit = |rng: &mut Rng| {
+fn agent_formula(rng: &mut Choices<'_>) -> String {
+    let lit = |rng: &mut Choices<'_>| {
         let p = ROOMS[rng.below(ROOMS.len())];
         if rng.below(4) == 0 {
             format!("!{p}")
@@ -143,7 +171,7 @@ fn agent_formula(rng: &mut Rng) -> String {
 }
 
 /// A Boolean formula over any propositions.
-fn any_formula(rng: &mut Rng, env: &[String]) -> String {
+fn any_formula(rng: &mut Choices<'_>, env: &[String]) -> String {
     if env.is_empty() || rng.below(3) == 0 {
         return agent_formula(rng);
     }
@@ -155,7 +183,7 @@ fn any_formula(rng: &mut Rng, env: &[String]) -> String {
     }
 }
 
-fn task_conjunct(rng: &mut Rng, env: &[String]) -> String {
+fn task_conjunct(rng: &mut Choices<'_>, env: &[String]) -> String {
     let p = agent_formula(rng);
     let q = any_formula(rng, env);
     match rng.below(10) {
@@ -170,7 +198,7 @@ fn task_conjunct(rng: &mut Rng, env: &[String]) -> String {
     }
 }
 
-fn assumption(rng: &mut Rng, env: &[String]) -> String {
+fn assumption(rng: &mut Choices<'_>, env: &[String]) -> String {
     let e = &env[rng.below(env.len())];
     let b = any_formula(rng, env);
     match rng.below(5) {

@@ -180,6 +180,12 @@ fn label_info(
                     Race::Avoid => {
                         info.forbidden_by.get_or_insert(i);
                     }
+                    // Keeping `q` off here must leave the environment able to keep its
+                    // declared promises, or an agent staying here would win only by
+                    // making the assumptions impossible.
+                    Race::Assume if starves_a_promise(spec, space, label, info.possible & !qm) => {
+                        info.forbidden_by.get_or_insert(i);
+                    }
                     Race::Assume => {
                         info.enter_block |= qm;
                         info.possible &= !qm;
@@ -195,6 +201,17 @@ fn label_info(
         }
     }
     info
+}
+
+/// Whether some declared `GF b` or `FG b` cannot hold in a state labelled `label` when
+/// the environment is limited to the valuations in `left`.
+fn starves_a_promise(spec: &Spec, space: &EnvSpace, label: u64, left: EnvMask) -> bool {
+    spec.assumptions.iter().any(|a| match &a.kind {
+        AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => {
+            space.mask(b, label) & left == 0
+        }
+        _ => false,
+    })
 }
 
 /// `true` where `f` can hold in some state of the world under some possible valuation.
