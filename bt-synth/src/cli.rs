@@ -2,15 +2,17 @@
 //! can run them without a process.
 
 use std::fmt::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde_json::json;
 
 use crate::error::{Error, ErrorKind};
-use crate::ltl::AssumptionPart;
+use crate::ltl::{parse_assumptions, AssumptionPart};
 use crate::simulate::{simulate as run, Strategy};
 use crate::spec::{Mode, Spec};
 use crate::synth::{synthesize, Synthesis};
+use crate::tree::Tree;
+use crate::verify::{self, assumption_text, Step, Verdict};
 use crate::world::Layout;
 
 /// A failed command: the error, the exit code, and anything for standard output.
@@ -27,6 +29,7 @@ impl Failure {
     fn from_error(error: Error, json: bool) -> Failure {
         let code = match error.kind {
             ErrorKind::Unsatisfiable => 1,
+            ErrorKind::Unverified => 3,
             _ => 2,
         };
         let stdout = json.then(|| {
@@ -139,7 +142,14 @@ fn synthesized(path: &Path, mode: Option<Mode>, json: bool) -> Result<(Spec, Syn
     if let Some(m) = mode {
         spec.mode = m;
     }
-    let syn = synthesize(&spec).map_err(|e| Failure::from_error(e, json))?;
+    // Synthesis checks its own output when the spec or (debug builds) the environment
+    // asks, so that a wrong tree never reaches the user silently.
+    let syn = if verify::self_check_requested(&spec) {
+        verify::synthesize_verified(&spec).map(|(syn, _)| syn)
+    } else {
+        synthesize(&spec)
+    }
+    .map_err(|e| Failure::from_error(e, json))?;
     Ok((spec, syn))
 }
 
@@ -194,11 +204,7 @@ pub struct SimulateOptions {
 
 /// All assumptions a run must keep: the declared ones and the derived ones.
 pub fn all_assumptions(spec: &Spec, syn: &Synthesis) -> Vec<AssumptionPart> {
-    spec.assumptions
-        .iter()
-        .map(|a| a.kind.clone())
-        .chain(syn.derived.iter().map(|d| d.kind.clone()))
-        .collect()
+    verify::assumptions_of(spec, syn)
 }
 
 /// `bt-synth simulate SPEC`.
@@ -254,6 +260,274 @@ pub fn draw(spec: &Spec, at: u32) -> String {
             let i = r * cols + c;
             s.push(if i == at as usize { '@' } else { cells[i] });
         }
+        s.push('\n');
+    }
+    s
+}
+
+/// Options of `bt-synth check`.
+#[derive(Clone, Debug, Default)]
+pub struct CheckOptions {
+    /// Verify this tree instead of synthesizing one: the JSON that `bt-synth synth
+    /// --format json` prints (its derived assumptions are used), or a bare tree.
+    pub tree: Option<PathBuf>,
+    /// Further assumptions to verify under, each a formula.
+    pub assume: Vec<String>,
+}
+
+/// `bt-synth check SPEC`: synthesize (or read `--tree`), verify under the declared,
+/// derived and `--assume` assumptions, and print the verdict and the product size.
+/// A counterexample or a vacuity is a [`Failure`] with code 3 whose `stdout` holds the
+/// report.
+pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
+    let spec = load(path, json)?;
+    let fail = |e: Error| Failure::from_error(e, json);
+    let (tree, mut assumptions, derived, origin) = match &opts.tree {
+        Some(file) => {
+            let (tree, derived) = read_tree(file, &spec).map_err(fail)?;
+            let mut all: Vec<AssumptionPart> =
+                spec.assumptions.iter().map(|a| a.kind.clone()).collect();
+            all.extend(derived.iter().cloned());
+            (tree, all, Vec::new(), file.display().to_string())
+        }
+        None => {
+            let syn = synthesize(&spec).map_err(fail)?;
+            let all = verify::assumptions_of(&spec, &syn);
+            (syn.tree, all, syn.derived, "synthesized".to_string())
+        }
+    };
+    for text in &opts.assume {
+        assumptions.extend(parse_formula(text, &spec).map_err(fail)?);
+    }
+    let verdict = verify::verify(&spec, &tree, &assumptions).map_err(fail)?;
+    let texts: Vec<String> = assumptions
+        .iter()
+        .map(|a| assumption_text(a, &spec.symbols))
+        .collect();
+    let out = if json {
+        let out = json!({
+            "ok": verdict.is_verified(),
+            "tree": origin,
+            "assumptions": texts,
+            "derived_assumptions": derived,
+            "verdict": verdict,
+        });
+        format!(
+            "{}\n",
+            serde_json::to_string_pretty(&out).unwrap_or_default()
+        )
+    } else {
+        check_text(&spec, &verdict, &origin, &texts)
+    };
+    if verdict.is_verified() {
+        return Ok(out);
+    }
+    let mut error = verify::unverified_error(&verdict, &format!("the tree ({origin})"));
+    // The report on standard output already shows the run.
+    error.notes.clear();
+    Err(Failure {
+        error,
+        code: 3,
+        stdout: Some(out),
+    })
+}
+
+/// One assumption formula given on the command line or in a tree file.
+fn parse_formula(text: &str, spec: &Spec) -> Result<Vec<AssumptionPart>, Error> {
+    parse_assumptions(text, &spec.symbols)
+        .map(|cs| cs.into_iter().map(|c| c.kind).collect())
+        .map_err(|e| {
+            let err = Error::new(e.kind, format!("in the assumption `{text}`: {}", e.message));
+            match e.help {
+                Some(h) => err.with_help(h),
+                None => err,
+            }
+        })
+}
+
+/// The tree in `file` and the assumptions it carries: the output of `bt-synth synth
+/// --format json` (an object with `tree` and `derived_assumptions`), or a bare tree.
+/// Validated against the spec's world.
+pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>), Error> {
+    let name = file.display();
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| Error::new(ErrorKind::Io, format!("cannot read tree `{name}`: {e}")))?;
+    let bad = |e: serde_json::Error| {
+        Error::new(
+            ErrorKind::Tree,
+            format!("`{name}` is not a tree in JSON: {e}"),
+        )
+        .with_help("give the output of `bt-synth synth --format json`, or its `tree` field")
+    };
+    let value: serde_json::Value = serde_json::from_str(&text).map_err(bad)?;
+    let (tree_value, derived) = match value {
+        serde_json::Value::Object(mut obj) if obj.contains_key("tree") => {
+            let mut derived = Vec::new();
+            match obj.remove("derived_assumptions") {
+                None | Some(serde_json::Value::Null) => {}
+                Some(serde_json::Value::Array(list)) => {
+                    for d in list {
+                        let Some(f) = d.get("formula").and_then(|f| f.as_str()) else {
+                            return Err(Error::new(
+                                ErrorKind::Tree,
+                                format!(
+                                    "`{name}`: each derived assumption needs a \"formula\" string"
+                                ),
+                            ));
+                        };
+                        derived.extend(parse_formula(f, spec)?);
+                    }
+                }
+                Some(_) => {
+                    return Err(Error::new(
+                        ErrorKind::Tree,
+                        format!("`{name}`: \"derived_assumptions\" must be a list"),
+                    ))
+                }
+            }
+            (obj.remove("tree").unwrap_or_default(), derived)
+        }
+        other => (other, Vec::new()),
+    };
+    let tree: Tree = serde_json::from_value(tree_value).map_err(bad)?;
+    tree.validate(&spec.world, &spec.symbols)
+        .map_err(|e| Error::new(ErrorKind::Tree, format!("`{name}`: {}", e.message)))?;
+    Ok((tree, derived))
+}
+
+/// The text report of `bt-synth check`.
+fn check_text(spec: &Spec, verdict: &Verdict, origin: &str, assumptions: &[String]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "tree: {origin}");
+    let _ = writeln!(s, "task: {}", task_text(spec));
+    let _ = writeln!(
+        s,
+        "assumptions: {}",
+        if assumptions.is_empty() {
+            "true".to_string()
+        } else {
+            assumptions.join(" & ")
+        }
+    );
+    match verdict {
+        Verdict::Verified { .. } => {
+            let _ = writeln!(
+                s,
+                "verdict: verified: every run that keeps the assumptions satisfies the task"
+            );
+        }
+        Verdict::Counterexample {
+            counterexample: c, ..
+        } => {
+            let _ = writeln!(
+                s,
+                "verdict: counterexample: `{}` ({}, {}) is violated: {}",
+                c.conjunct, c.part, c.shape, c.reason
+            );
+            if !c.also_violated.is_empty() {
+                let also: Vec<String> = c.also_violated.iter().map(|t| format!("`{t}`")).collect();
+                let _ = writeln!(s, "also violated: {}", also.join(", "));
+            }
+            if !c.complete {
+                let _ = writeln!(
+                    s,
+                    "note: from the violation on, no run keeps the assumptions forever; the prefix alone breaks the task"
+                );
+            }
+            let _ = writeln!(s, "trace:");
+            write_steps(&mut s, &c.prefix, c.violation_step, 0);
+            if !c.cycle.is_empty() {
+                let _ = writeln!(s, "  -- cycle, repeated forever:");
+                write_steps(&mut s, &c.cycle, c.violation_step, c.prefix.len());
+            }
+            let prefix: Vec<u32> = c.prefix.iter().map(|x| x.state_index).collect();
+            let cycle: Vec<u32> = c.cycle.iter().map(|x| x.state_index).collect();
+            let all: Vec<&Step> = c.prefix.iter().chain(&c.cycle).collect();
+            let mark = c
+                .violation_step
+                .and_then(|i| all.get(i))
+                .map(|x| x.state_index);
+            let map = draw_path(spec, &prefix, &cycle, mark);
+            if !map.is_empty() {
+                let _ = writeln!(s, "map (* prefix, o cycle, X violation):");
+                s.push_str(&map);
+            }
+        }
+        Verdict::Vacuous { vacuity: v, .. } => {
+            let _ = writeln!(s, "verdict: vacuous: {}", v.reason);
+            if !v.path.is_empty() {
+                let _ = writeln!(s, "path:");
+                write_steps(&mut s, &v.path, Some(v.path.len() - 1), 0);
+                let path: Vec<u32> = v.path.iter().map(|x| x.state_index).collect();
+                let map = draw_path(spec, &path, &[], path.last().copied());
+                if !map.is_empty() {
+                    let _ = writeln!(s, "map (* path, X where it shows):");
+                    s.push_str(&map);
+                }
+            }
+        }
+    }
+    let st = verdict.stats();
+    let _ = writeln!(
+        s,
+        "product: {} states, {} edges ({} initial, {} tree memories, {} environment valuations, {} monitor bits, {} fair components), checked in {:.3} ms",
+        st.product_states,
+        st.product_edges,
+        st.initial_states,
+        st.tree_memories,
+        st.env_valuations,
+        st.monitor_bits,
+        st.fair_components,
+        st.micros as f64 / 1000.0
+    );
+    s
+}
+
+fn task_text(spec: &Spec) -> String {
+    spec.task
+        .iter()
+        .map(|c| c.text.as_str())
+        .collect::<Vec<_>>()
+        .join(" & ")
+}
+
+fn write_steps(s: &mut String, steps: &[Step], mark: Option<usize>, first: usize) {
+    for (i, x) in steps.iter().enumerate() {
+        let here = mark == Some(first + i);
+        let _ = writeln!(
+            s,
+            "  {} t={:<4} {:<10} labels {{{}}} env {{{}}} flags {{{}}} -> {}",
+            if here { "!" } else { " " },
+            x.tick,
+            x.state,
+            x.labels.join(","),
+            x.env.join(","),
+            x.flags.join(","),
+            x.action
+        );
+    }
+}
+
+/// The grid with a run drawn on it: `*` on the prefix's cells, `o` on the cycle's, `X`
+/// on `mark` (empty for explicit worlds).
+pub fn draw_path(spec: &Spec, prefix: &[u32], cycle: &[u32], mark: Option<u32>) -> String {
+    let Layout::Grid { rows, cols, cells } = spec.world.layout() else {
+        return String::new();
+    };
+    let mut grid: Vec<char> = cells.clone();
+    for (&s, c) in prefix
+        .iter()
+        .map(|s| (s, '*'))
+        .chain(cycle.iter().map(|s| (s, 'o')))
+        .chain(mark.iter().map(|s| (s, 'X')))
+    {
+        if let Some(cell) = grid.get_mut(s as usize) {
+            *cell = c;
+        }
+    }
+    let mut s = String::new();
+    for r in 0..*rows {
+        s.extend(&grid[r * cols..(r + 1) * cols]);
         s.push('\n');
     }
     s

@@ -30,6 +30,10 @@ pub enum ErrorKind {
     Unsatisfiable,
     /// The requested feature is not implemented yet.
     NotImplemented,
+    /// A tree (read from JSON) is malformed or does not fit the world.
+    Tree,
+    /// A tree fails verification: a counterexample, or assumptions that make it vacuous.
+    Unverified,
 }
 
 /// Where in a spec file an error points.

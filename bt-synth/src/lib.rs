@@ -3,7 +3,9 @@
 //! (Colledanchise, Murray, Ögren).
 //!
 //! The library is laid out by pipeline phase: [`spec`] reads a TOML spec, [`world`]
-//! builds the transition system, [`ltl`] parses and classifies formulas.
+//! builds the transition system, [`ltl`] parses and classifies formulas, [`synth`]
+//! builds the tree, and [`verify`] model-checks the closed loop of a tree, independently
+//! of how the tree was made.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 // Errors carry a location and snippet for compiler-like messages; they are built only on
@@ -18,6 +20,7 @@ pub mod source;
 pub mod spec;
 pub mod synth;
 pub mod tree;
+pub mod verify;
 pub mod world;
 
 pub use error::{Error, ErrorKind, Result};

@@ -1,4 +1,4 @@
-//! The `bt-synth` command: parse, synthesize and simulate behavior trees from specs.
+//! The `bt-synth` command: parse, synthesize, verify and simulate behavior trees from specs.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -33,6 +33,22 @@ enum Command {
         /// Override the spec's mode.
         #[arg(long, value_enum)]
         mode: Option<Mode>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Synthesize (or read a tree), then verify the closed loop exhaustively: exit 0
+    /// verified, 3 counterexample or vacuous, 1 no solution, 2 bad input.
+    Check {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// Verify this tree instead of synthesizing one: the JSON of `synth --format
+        /// json` (its derived assumptions are used), or a bare tree.
+        #[arg(long)]
+        tree: Option<PathBuf>,
+        /// A further assumption to verify under (repeatable).
+        #[arg(long)]
+        assume: Vec<String>,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
@@ -89,6 +105,16 @@ fn main() -> ExitCode {
                 Mode::Derive => bt_synth::Mode::Derive,
                 Mode::Strict => bt_synth::Mode::Strict,
             }),
+            matches!(format, Format::Json),
+        ),
+        Command::Check {
+            spec,
+            tree,
+            assume,
+            format,
+        } => cli::check(
+            &spec,
+            &cli::CheckOptions { tree, assume },
             matches!(format, Format::Json),
         ),
         Command::Simulate {

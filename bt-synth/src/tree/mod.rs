@@ -7,12 +7,15 @@
 
 mod display;
 mod run;
+mod validate;
 
 use serde::{Deserialize, Serialize};
 
 use crate::ltl::BoolExpr;
 
 pub use run::{Machine, Memory, TickOutcome};
+pub(crate) use validate::check_formula;
+pub use validate::MAX_TREE_DEPTH;
 
 /// Index of a node in [`Tree::nodes`].
 pub type NodeId = u16;
