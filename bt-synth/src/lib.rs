@@ -3,8 +3,9 @@
 //! (Colledanchise, Murray, Ögren).
 //!
 //! The library is laid out by pipeline phase: [`spec`] reads a TOML spec, [`world`]
-//! builds the transition system, [`ltl`] parses and classifies formulas, [`export`]
-//! writes the closed loop for other tools (Promela for SPIN).
+//! builds the transition system, [`ltl`] parses and classifies formulas, [`synth`]
+//! builds the tree, [`verify`] model-checks the closed loop of a tree, independently
+//! of how the tree was made, and [`export`] writes the closed loop for other tools.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -17,6 +18,7 @@ pub mod source;
 pub mod spec;
 pub mod synth;
 pub mod tree;
+pub mod verify;
 pub mod world;
 
 pub use error::{Error, ErrorKind, Result};
