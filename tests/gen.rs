@@ -60,13 +60,9 @@ pub fn case_from(bytes: &[u8]) -> Case {
     let task: Vec<String> = std::iter::once("G !obstacle".to_string())
         .chain((0..n).map(|_| task_conjunct(&mut rng, &env)))
         .collect();
-    let assumptions: Vec<String> = if env.is_empty() {
-        Vec::new()
-    } else {
-        (0..rng.below(3))
-            .map(|_| assumption(&mut rng, &env))
-            .collect()
-    };
+    // At most one assumption per environment proposition, none contradicting another:
+    // synthesis is tested, not the user's ability to declare the impossible.
+    let assumptions: Vec<String> = env.iter().filter_map(|e| assumption(&mut rng, e)).collect();
     let env_list: Vec<String> = env.iter().map(|e| format!("\"{e}\"")).collect();
     let assumptions = if assumptions.is_empty() {
         String::new()
@@ -198,14 +194,14 @@ fn task_conjunct(rng: &mut Choices<'_>, env: &[String]) -> String {
     }
 }
 
-fn assumption(rng: &mut Choices<'_>, env: &[String]) -> String {
-    let e = &env[rng.below(env.len())];
-    let b = any_formula(rng, env);
-    match rng.below(5) {
-        0 => format!("GF !{e}"),
-        1 => format!("GF {e}"),
-        2 => format!("FG !{e}"),
-        3 => format!("G({b} -> X !{e})"),
-        _ => format!("FG({b} -> X !{e})"),
+fn assumption(rng: &mut Choices<'_>, e: &str) -> Option<String> {
+    let b = agent_formula(rng);
+    match rng.below(7) {
+        0 => Some(format!("GF !{e}")),
+        1 => Some(format!("GF {e}")),
+        2 => Some(format!("FG !{e}")),
+        3 => Some(format!("G({b} -> X !{e})")),
+        4 => Some(format!("FG({b} -> X !{e})")),
+        _ => None,
     }
 }

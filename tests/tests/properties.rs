@@ -1,13 +1,51 @@
-//! Property tests over random specs from the whole fragment: synthesis either says there
-//! is no solution or returns a tree; the tree's runs keep the task's safety parts.
-//! (The model checker, when present, proves the whole task: see `verify.rs`.)
+//! Property tests over random specs from the whole fragment (`tests/gen.rs`): synthesis
+//! either says there is no solution, with an explanation, or returns a tree that the
+//! model checker verifies, non-vacuously, under the declared and derived assumptions.
+//!
+//! `cargo test` runs 500 seeded cases and 256 proptest cases (which shrink a failure to
+//! a small spec); `BT_PROPTEST_CASES=20000 cargo test --release -p bt-tests --test
+//! properties` is the soak.
 
-use bt_synth::ltl::TaskPart;
-use bt_synth::simulate::Strategy;
 use bt_synth::synth::synthesize;
+use bt_synth::verify::{verify_synthesis, Verdict};
 use bt_synth::{ErrorKind, Source, Spec};
-use bt_tests::gen::case;
-use bt_tests::run;
+use bt_tests::gen::{case, case_from, Case};
+use proptest::prelude::*;
+
+/// What happened to one case.
+#[derive(Debug, PartialEq, Eq)]
+enum Outcome {
+    Verified,
+    NoSolution,
+}
+
+/// Synthesize and verify one case; `Err` describes a failure with the spec.
+fn check(c: &Case) -> Result<Outcome, String> {
+    let spec = Spec::parse(Source::new("case.toml", c.text.clone()))
+        .map_err(|e| format!("the generated spec must load: {e}\n{}", c.text))?;
+    let syn = match synthesize(&spec) {
+        Ok(syn) => syn,
+        Err(e) if e.kind == ErrorKind::Unsatisfiable && e.explanation.is_some() => {
+            return Ok(Outcome::NoSolution)
+        }
+        Err(e) => {
+            return Err(format!(
+                "synthesis failed without an explanation: {e}\n{}",
+                c.text
+            ))
+        }
+    };
+    match verify_synthesis(&spec, &syn).map_err(|e| format!("verifier error: {e}\n{}", c.text))? {
+        Verdict::Verified { .. } => Ok(Outcome::Verified),
+        other => Err(format!(
+            "not verified: {}\n--- spec\n{}\n--- tree\n{}\n--- derived: {}",
+            serde_json::to_string(&other).unwrap_or_default(),
+            c.text,
+            syn.tree.to_text(&spec.symbols),
+            syn.derived_formula()
+        )),
+    }
+}
 
 fn cases() -> u64 {
     std::env::var("BT_PROPTEST_CASES")
@@ -17,57 +55,35 @@ fn cases() -> u64 {
 }
 
 #[test]
-fn random_specs_synthesize_or_are_explained_and_runs_stay_safe() {
-    let (mut solved, mut unsat) = (0, 0);
+fn seeded_random_specs_are_solved_and_verified_or_explained() {
+    let started = std::time::Instant::now();
+    let (mut verified, mut unsat) = (0, 0);
     for seed in 0..cases() {
-        let c = case(seed);
-        let spec = Spec::parse(Source::new(format!("case-{seed}.toml"), c.text.clone()))
-            .unwrap_or_else(|e| panic!("generated spec {seed} must load: {e}\n{}", c.text));
-        match synthesize(&spec) {
-            Err(e) => {
-                assert_eq!(
-                    e.kind,
-                    ErrorKind::Unsatisfiable,
-                    "seed {seed}: {e}\n{}",
-                    c.text
-                );
-                assert!(e.explanation.is_some(), "seed {seed}: {e}");
-                unsat += 1;
-            }
-            Ok(syn) => {
-                solved += 1;
-                for strategy in [Strategy::Random, Strategy::Adversarial] {
-                    let trace = run(&spec, &syn, strategy, 60, seed);
-                    for w in trace.windows(2) {
-                        let (l0, l1) = (spec.world.label(w[0].state), spec.world.label(w[1].state));
-                        for conj in &spec.task {
-                            let ok = match &conj.kind {
-                                TaskPart::Safety { p } => p.eval(l0, 0),
-                                TaskPart::ConditionalSafety { q, p } => {
-                                    !q.eval(l0, w[0].env) || p.eval(l0, 0)
-                                }
-                                TaskPart::NextResponse { q, p } => {
-                                    !q.eval(l0, w[0].env) || p.eval(l1, 0)
-                                }
-                                _ => true,
-                            };
-                            assert!(
-                                ok,
-                                "seed {seed} {strategy:?}: `{}` broken at {:?}\n{}\n{}",
-                                conj.text,
-                                w,
-                                c.text,
-                                syn.tree.to_text(&spec.symbols)
-                            );
-                        }
-                    }
-                }
-            }
+        match check(&case(seed)) {
+            Ok(Outcome::Verified) => verified += 1,
+            Ok(Outcome::NoSolution) => unsat += 1,
+            Err(e) => panic!("seed {seed}: {e}"),
         }
     }
-    println!("{solved} solved, {unsat} without solution");
+    println!(
+        "{} cases: {verified} verified, {unsat} without solution, in {:.1} s",
+        verified + unsat,
+        started.elapsed().as_secs_f64()
+    );
     assert!(
-        solved > 0 && unsat > 0,
+        verified > 0 && unsat > 0,
         "the generator covers both outcomes"
     );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn shrinkable_random_specs_are_solved_and_verified_or_explained(bytes in prop::collection::vec(any::<u8>(), 0..160)) {
+        let c = case_from(&bytes);
+        if let Err(e) = check(&c) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
 }

@@ -18,3 +18,19 @@ fn a_race_at_the_start_is_not_assumed_away_against_a_declared_promise() {
     assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
     assert_eq!(err.explanation.expect("explained").conjunct, "G(!e1 -> r3)");
 }
+
+#[test]
+fn a_race_is_not_assumed_away_against_a_declared_eventual_transition() {
+    let spec = load("race-against-eventual-transition.toml");
+    let syn = synthesize(&spec).expect("solvable: the agent idles in the r1 cell (2,0)");
+    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
+    assert!(verdict.is_verified(), "{verdict:?}");
+}
+
+#[test]
+fn a_derived_promise_never_contradicts_a_declared_persistence() {
+    let err =
+        synthesize(&load("derived-against-declared-persistence.toml")).expect_err("no solution");
+    assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
+    assert_eq!(err.explanation.expect("explained").conjunct, "F r3");
+}

@@ -14,8 +14,11 @@ use crate::world::{World, STAY};
 /// A liveness promise of the environment, usable to justify waiting.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Fairness {
-    /// `GF b` or `FG b`: while the agent waits, `b` eventually holds.
+    /// `GF b`: while the agent waits, `b` eventually holds.
     Eventually(BoolExpr),
+    /// `FG b`: while the agent waits, `b` eventually holds for ever (so a derived
+    /// promise must be compatible with it).
+    Persistently(BoolExpr),
     /// `G(b -> X c)` or `FG(b -> X c)`: while the agent waits in a state where `b`
     /// holds, `c` holds at the next tick (eventually always).
     Step(BoolExpr, BoolExpr),
@@ -77,11 +80,12 @@ pub fn attract(
                 left & !c.guard(s, STAY) == 0
                     && (justified(c, s, cov, possible, fair)
                         || collect.as_mut().is_some_and(|v| {
-                            v.push(Candidate {
-                                progress: cov,
-                                possible,
-                            });
-                            true
+                            // A derived `GF b` must leave room for the declared `FG`s.
+                            let progress = compatible(c, s, cov, fair);
+                            if progress != 0 {
+                                v.push(Candidate { progress, possible });
+                            }
+                            progress != 0
                         }))
             };
             if joins {
@@ -101,7 +105,7 @@ pub fn attract(
 fn justified(c: &Constraints, s: u32, cov: EnvMask, possible: EnvMask, fair: &[Fairness]) -> bool {
     let label = c.info(s).label;
     fair.iter().any(|f| match f {
-        Fairness::Eventually(b) => {
+        Fairness::Eventually(b) | Fairness::Persistently(b) => {
             let bm = c.space.mask(b, label) & possible;
             bm != 0 && bm & !cov == 0
         }
@@ -110,6 +114,15 @@ fn justified(c: &Constraints, s: u32, cov: EnvMask, possible: EnvMask, fair: &[F
             let cm = c.space.mask(next, label) & possible;
             possible & !cov & !bm == 0 && cm != 0 && cm & !cov == 0
         }
+    })
+}
+
+/// The part of `cov` that every declared `FG b` allows in `s`.
+fn compatible(c: &Constraints, s: u32, cov: EnvMask, fair: &[Fairness]) -> EnvMask {
+    let label = c.info(s).label;
+    fair.iter().fold(cov, |m, f| match f {
+        Fairness::Persistently(b) => m & c.space.mask(b, label),
+        _ => m,
     })
 }
 

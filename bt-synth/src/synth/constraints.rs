@@ -203,14 +203,18 @@ fn label_info(
     info
 }
 
-/// Whether some declared `GF b` or `FG b` cannot hold in a state labelled `label` when
-/// the environment is limited to the valuations in `left`.
+/// Whether some declared promise cannot be kept in a state labelled `label`, where the
+/// agent may stay, when the environment is limited to the valuations in `left`.
 fn starves_a_promise(spec: &Spec, space: &EnvSpace, label: u64, left: EnvMask) -> bool {
     spec.assumptions.iter().any(|a| match &a.kind {
         AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => {
             space.mask(b, label) & left == 0
         }
-        _ => false,
+        // While the agent stays, `b` holding on every valuation left forces `c` next.
+        AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
+            left & !space.mask(b, label) == 0 && space.mask(c, label) & left == 0
+        }
+        AssumptionPart::Always { .. } => false,
     })
 }
 

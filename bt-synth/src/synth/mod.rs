@@ -231,9 +231,8 @@ fn declared_fairness(spec: &Spec) -> Vec<Fairness> {
     spec.assumptions
         .iter()
         .filter_map(|a| match &a.kind {
-            AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => {
-                Some(Fairness::Eventually(b.clone()))
-            }
+            AssumptionPart::Recurrent { b } => Some(Fairness::Eventually(b.clone())),
+            AssumptionPart::Persistent { b } => Some(Fairness::Persistently(b.clone())),
             AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
                 Some(Fairness::Step(b.clone(), c.clone()))
             }
