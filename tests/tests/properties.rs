@@ -87,3 +87,89 @@ proptest! {
         }
     }
 }
+
+/// A memoryless tree: in each state, always the action `choice[state]`.
+fn memoryless(spec: &Spec, choice: &[u8]) -> bt_synth::tree::Tree {
+    use bt_synth::tree::{Action, Condition, Entry, MoveTable, Node, Tree};
+    let _ = spec;
+    Tree {
+        nodes: vec![
+            Node::Condition(Condition::Guard { mov: 0, rank: 0 }),
+            Node::Action(Action::Step { mov: 0, rank: 0 }),
+            Node::Sequence {
+                children: vec![0, 1],
+                memory: false,
+                label: "guarded action".into(),
+            },
+            Node::Fallback {
+                children: vec![2],
+                memory: false,
+                label: "Move".into(),
+            },
+        ],
+        root: 3,
+        flags: vec![],
+        moves: vec![MoveTable {
+            name: "Move".into(),
+            ranks: 1,
+            entries: choice
+                .iter()
+                .map(|&action| Entry { action, guard: 0 })
+                .collect(),
+            value: vec![0; choice.len()],
+        }],
+        regions: vec![],
+        guards: vec![bt_synth::ltl::BoolExpr::Const(true)],
+    }
+}
+
+/// Where synthesis says "no solution" on a small explicit world, no memoryless tree
+/// verifies under the declared assumptions either.
+#[test]
+fn no_memoryless_tree_wins_where_synthesis_finds_no_solution() {
+    let (mut checked, mut strategies) = (0, 0);
+    for seed in 0..cases() * 4 {
+        let c = case(seed);
+        let spec = Spec::parse(Source::new("case.toml", c.text.clone())).expect("loads");
+        let world = &spec.world;
+        if !matches!(world.layout(), bt_synth::world::Layout::Explicit { .. })
+            || world.num_states() > 4
+            || synthesize(&spec).is_ok()
+        {
+            continue;
+        }
+        checked += 1;
+        let declared: Vec<_> = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
+        let options: Vec<Vec<u8>> = (0..world.num_states() as u32)
+            .map(|s| world.moves(s).map(|(a, _)| a).collect())
+            .collect();
+        let mut pick = vec![0usize; options.len()];
+        loop {
+            let choice: Vec<u8> = pick.iter().zip(&options).map(|(&i, o)| o[i]).collect();
+            strategies += 1;
+            let verdict = bt_synth::verify::verify(&spec, &memoryless(&spec, &choice), &declared)
+                .expect("verifiable");
+            assert!(
+                !verdict.is_verified(),
+                "seed {seed}: synthesis says no solution, but the memoryless strategy {choice:?} verifies\n{}\n{}",
+                c.text,
+                synthesize(&spec).err().map(|e| e.to_string()).unwrap_or_default()
+            );
+            // Next combination.
+            let mut k = 0;
+            while k < pick.len() {
+                pick[k] += 1;
+                if pick[k] < options[k].len() {
+                    break;
+                }
+                pick[k] = 0;
+                k += 1;
+            }
+            if k == pick.len() {
+                break;
+            }
+        }
+    }
+    println!("{checked} unsolved small cases, {strategies} memoryless trees tried");
+    assert!(checked > 0);
+}

@@ -18,6 +18,17 @@ pub enum Race {
     Assume,
 }
 
+/// How synthesis treats the conjuncts it has a choice about.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Handling {
+    /// Race conjuncts (task index) and how each is handled.
+    pub races: HashMap<usize, Race>,
+    /// Conditional conjuncts (`G(q -> F p)`, `G(q -> GF p)`, `G(q -> FG p)`,
+    /// `G(q -> G p)`) whose trigger the agent keeps false by never entering a state
+    /// where it could hold, instead of serving them.
+    pub avoided: Vec<usize>,
+}
+
 /// Per distinct label: what the safety parts say about states with that label.
 #[derive(Clone, Debug)]
 pub struct LabelInfo {
@@ -56,7 +67,7 @@ pub struct Constraints {
 
 impl Constraints {
     /// Analyse `spec` with race conjuncts handled as `races` says (indexed by conjunct).
-    pub fn new(spec: &Spec, space: EnvSpace, races: &HashMap<usize, Race>) -> Constraints {
+    pub fn new(spec: &Spec, space: EnvSpace, handling: &Handling) -> Constraints {
         let world = &spec.world;
         let mut index: HashMap<u64, u32> = HashMap::new();
         let mut infos = Vec::new();
@@ -64,7 +75,7 @@ impl Constraints {
         for s in 0..world.num_states() as u32 {
             let label = world.label(s);
             let id = *index.entry(label).or_insert_with(|| {
-                infos.push(label_info(spec, &space, label, races));
+                infos.push(label_info(spec, &space, label, handling));
                 infos.len() as u32 - 1
             });
             label_of.push(id);
@@ -127,17 +138,28 @@ impl Constraints {
     }
 }
 
+/// The trigger `q` of a conditional conjunct, which the agent may keep false by never
+/// entering a state where it could hold.
+pub fn trigger(part: &TaskPart) -> Option<&BoolExpr> {
+    match part {
+        TaskPart::Response { q, .. }
+        | TaskPart::Recurrence { q, .. }
+        | TaskPart::Persistence { q, .. }
+        | TaskPart::Invariance { q, .. }
+            if *q != BoolExpr::Const(true) =>
+        {
+            Some(q)
+        }
+        _ => None,
+    }
+}
+
 /// Whether a task conjunct is a race: `G(q -> p)` with `q` mentioning the environment.
 pub fn is_race(part: &TaskPart) -> bool {
     matches!(part, TaskPart::ConditionalSafety { q, .. } if q.mentions_env())
 }
 
-fn label_info(
-    spec: &Spec,
-    space: &EnvSpace,
-    label: u64,
-    races: &HashMap<usize, Race>,
-) -> LabelInfo {
+fn label_info(spec: &Spec, space: &EnvSpace, label: u64, handling: &Handling) -> LabelInfo {
     let mut possible = space.full();
     for a in &spec.assumptions {
         if let AssumptionPart::Always { b } = &a.kind {
@@ -160,6 +182,12 @@ fn label_info(
         info.forbidden_by = Some(usize::MAX);
     }
     for (i, c) in spec.task.iter().enumerate() {
+        if handling.avoided.contains(&i) {
+            if trigger(&c.kind).is_some_and(|q| space.mask(q, label) & declared != 0) {
+                info.forbidden_by.get_or_insert(i);
+            }
+            continue;
+        }
         match &c.kind {
             TaskPart::Safety { p } | TaskPart::Invariance { p, .. } if !p.eval(label, 0) => {
                 info.forbidden_by.get_or_insert(i);
@@ -176,7 +204,7 @@ fn label_info(
                     info.forbidden_by.get_or_insert(i);
                     continue;
                 }
-                match races.get(&i).copied().unwrap_or(Race::Avoid) {
+                match handling.races.get(&i).copied().unwrap_or(Race::Avoid) {
                     Race::Avoid => {
                         info.forbidden_by.get_or_insert(i);
                     }

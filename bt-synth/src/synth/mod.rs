@@ -18,7 +18,7 @@ use std::time::Instant;
 use serde::Serialize;
 
 use attractor::{Candidate, Fairness};
-use constraints::{is_race, Constraints, Race};
+use constraints::{is_race, trigger, Constraints, Handling, Race};
 use envspace::{EnvSpace, MAX_ENV};
 use plan::Plan;
 
@@ -96,11 +96,12 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
         .collect();
 
     // Races: avoid their states where the task allows, otherwise assume the environment
-    // does not raise the trigger while the agent is inside. Plans run in collect mode:
-    // a plan that collected no unjustified wait is the plan under the declared
-    // assumptions alone.
-    let attempt = |races: &HashMap<usize, Race>| {
-        let c = Constraints::new(spec, space.clone(), races);
+    // does not raise the trigger while the agent is inside. Conditional conjuncts with a
+    // trigger only the agent controls: serve them where the task allows, otherwise never
+    // trigger them. Plans run in collect mode: a plan that collected no unjustified wait
+    // is the plan under the declared assumptions alone.
+    let attempt = |h: &Handling| {
+        let c = Constraints::new(spec, space.clone(), h);
         let mut found = Vec::new();
         let result = if avoidance_blocks_a_goal(spec, &c) {
             Err(plan::Stuck::Steady)
@@ -109,26 +110,66 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
         };
         (c, result, found)
     };
-    let mut races: HashMap<usize, Race> = race_ids.iter().map(|&i| (i, Race::Avoid)).collect();
-    let mut current = attempt(&races);
+    let avoidable: Vec<usize> = (0..spec.task.len())
+        .filter(|&i| trigger(&spec.task[i].kind).is_some())
+        .collect();
+    let mut h = Handling {
+        races: race_ids.iter().map(|&i| (i, Race::Avoid)).collect(),
+        avoided: Vec::new(),
+    };
+    let mut current = attempt(&h);
+    let mut first_failure = None;
     if current.1.is_err() && !race_ids.is_empty() {
-        for r in races.values_mut() {
-            *r = Race::Assume;
+        h.races.values_mut().for_each(|r| *r = Race::Assume);
+        current = attempt(&h);
+    }
+    if current.1.is_err() && !avoidable.is_empty() {
+        // Avoid triggers one more at a time, keeping each that leaves the start usable.
+        for &i in &avoidable {
+            h.avoided.push(i);
+            let tried = attempt(&h);
+            if tried.1.is_ok() {
+                first_failure = Some(std::mem::replace(&mut current, tried));
+                break;
+            }
+            if !tried.0.allowed(spec.world.initial()) {
+                h.avoided.pop();
+            }
         }
-        current = attempt(&races);
-        if let (c, Err(stuck), _) = &current {
+        if current.1.is_err() {
+            first_failure = Some(current);
+            current = attempt(&h);
+        }
+    }
+    if let (c, Err(stuck), _) = first_failure.as_ref().unwrap_or(&current) {
+        if current.1.is_err() {
             return Err(explain::explain(spec, c, stuck));
         }
-        for &i in &race_ids {
-            races.insert(i, Race::Avoid);
-            let tried = attempt(&races);
+    }
+    // Prefer avoiding race states and serving conditional conjuncts, one at a time.
+    for &i in &race_ids {
+        if h.races[&i] == Race::Assume {
+            h.races.insert(i, Race::Avoid);
+            let tried = attempt(&h);
             if tried.1.is_ok() {
                 current = tried;
             } else {
-                races.insert(i, Race::Assume);
+                h.races.insert(i, Race::Assume);
             }
         }
     }
+    for &i in &avoidable {
+        if let Some(k) = h.avoided.iter().position(|&a| a == i) {
+            h.avoided.remove(k);
+            let tried = attempt(&h);
+            if tried.1.is_ok() {
+                current = tried;
+            } else {
+                h.avoided.insert(k, i);
+            }
+        }
+    }
+    let races = h.races.clone();
     let (c, result, found) = current;
     let plan = match result {
         Ok(p) => p,
@@ -304,6 +345,11 @@ fn derive_fairness(
 /// cheap test that spares a full plan when avoiding a race cannot work.
 fn avoidance_blocks_a_goal(spec: &Spec, c: &Constraints) -> bool {
     spec.task.iter().any(|t| match &t.kind {
+        TaskPart::Recurrence { q, .. } | TaskPart::Response { q, .. }
+            if !constraints::satisfiable(q, c) =>
+        {
+            false
+        }
         TaskPart::Reach { p } | TaskPart::Recurrence { p, .. } | TaskPart::Response { p, .. } => {
             let mut any = false;
             let mut allowed = false;
