@@ -27,6 +27,8 @@ pub struct Handling {
     /// `G(q -> G p)`) whose trigger the agent keeps false by never entering a state
     /// where it could hold, instead of serving them.
     pub avoided: Vec<usize>,
+    /// Derived `GF b` promises that race states must leave the environment able to keep.
+    pub promises: Vec<BoolExpr>,
 }
 
 /// Per distinct label: what the safety parts say about states with that label.
@@ -46,6 +48,9 @@ pub struct LabelInfo {
     next_q: Vec<EnvMask>,
     /// For each `G(q -> X p)` conjunct: whether `p` holds here.
     next_p: Vec<bool>,
+    /// For each `G(q -> G p)` conjunct (bit `i` = the `i`-th one): whether `p` holds
+    /// here. A move may not go from a state where it holds to one where it does not.
+    invariant: u64,
 }
 
 /// The safety analysis of one spec under one choice of race handling.
@@ -80,6 +85,7 @@ impl Constraints {
             });
             label_of.push(id);
         }
+        drop_dead_invariants(spec, &space, &mut infos);
         let na = world.num_actions();
         let mut guard = vec![0u8; world.num_states() * na];
         let mut masks: Vec<EnvMask> = vec![0];
@@ -87,7 +93,9 @@ impl Constraints {
             let here = &infos[label_of[s as usize] as usize];
             for (a, t) in world.moves(s) {
                 let there = &infos[label_of[t as usize] as usize];
-                if there.forbidden_by.is_some() {
+                // `G(q -> G p)`: once in a `p` state the trigger may have held, so never
+                // leave `p` again (states without `p` are only those where `q` cannot hold).
+                if there.forbidden_by.is_some() || here.invariant & !there.invariant != 0 {
                     continue;
                 }
                 let mut ok = space.full() & !there.enter_block;
@@ -175,13 +183,24 @@ fn label_info(spec: &Spec, space: &EnvSpace, label: u64, handling: &Handling) ->
         races: Vec::new(),
         next_q: Vec::new(),
         next_p: Vec::new(),
+        invariant: 0,
     };
     if declared == 0 {
         // No environment valuation keeps the declared assumptions here: entering would
         // make the assumptions false, which is no way to win a task.
         info.forbidden_by = Some(usize::MAX);
     }
+    let mut invariants = 0u32;
     for (i, c) in spec.task.iter().enumerate() {
+        if let TaskPart::Invariance { p, .. } = &c.kind {
+            // Past 64 of them there is no bit left: those are planned as `G p`.
+            if invariants >= 64 && !p.eval(label, 0) {
+                info.forbidden_by.get_or_insert(i);
+            } else if invariants < 64 && p.eval(label, 0) {
+                info.invariant |= 1 << invariants;
+            }
+            invariants += 1;
+        }
         if handling.avoided.contains(&i) {
             if trigger(&c.kind).is_some_and(|q| space.mask(q, label) & declared != 0) {
                 info.forbidden_by.get_or_insert(i);
@@ -189,7 +208,12 @@ fn label_info(spec: &Spec, space: &EnvSpace, label: u64, handling: &Handling) ->
             continue;
         }
         match &c.kind {
-            TaskPart::Safety { p } | TaskPart::Invariance { p, .. } if !p.eval(label, 0) => {
+            TaskPart::Safety { p } if !p.eval(label, 0) => {
+                info.forbidden_by.get_or_insert(i);
+            }
+            TaskPart::Invariance { q, p }
+                if !p.eval(label, 0) && space.mask(q, label) & declared != 0 =>
+            {
                 info.forbidden_by.get_or_insert(i);
             }
             TaskPart::ConditionalSafety { q, p } => {
@@ -211,7 +235,15 @@ fn label_info(spec: &Spec, space: &EnvSpace, label: u64, handling: &Handling) ->
                     // Keeping `q` off here must leave the environment able to keep its
                     // declared promises, or an agent staying here would win only by
                     // making the assumptions impossible.
-                    Race::Assume if starves_a_promise(spec, space, label, info.possible & !qm) => {
+                    Race::Assume
+                        if starves_a_promise(
+                            spec,
+                            space,
+                            label,
+                            info.possible & !qm,
+                            &handling.promises,
+                        ) =>
+                    {
                         info.forbidden_by.get_or_insert(i);
                     }
                     Race::Assume => {
@@ -231,19 +263,52 @@ fn label_info(spec: &Spec, space: &EnvSpace, label: u64, handling: &Handling) ->
     info
 }
 
+/// A `G(q -> G p)` whose `q` holds in no state under any possible valuation constrains
+/// nothing: clear its bit so it does not keep the agent from leaving `p`.
+fn drop_dead_invariants(spec: &Spec, space: &EnvSpace, infos: &mut [LabelInfo]) {
+    let invariances = spec.task.iter().filter_map(|c| match &c.kind {
+        TaskPart::Invariance { q, .. } => Some(q),
+        _ => None,
+    });
+    for (k, q) in invariances.take(64).enumerate() {
+        let live = infos.iter().any(|i| {
+            let declared = spec
+                .assumptions
+                .iter()
+                .fold(space.full(), |m, a| match &a.kind {
+                    AssumptionPart::Always { b } => m & space.mask(b, i.label),
+                    _ => m,
+                });
+            space.mask(q, i.label) & declared != 0
+        });
+        if !live {
+            for i in infos.iter_mut() {
+                i.invariant &= !(1 << k);
+            }
+        }
+    }
+}
+
 /// Whether some declared promise cannot be kept in a state labelled `label`, where the
 /// agent may stay, when the environment is limited to the valuations in `left`.
-fn starves_a_promise(spec: &Spec, space: &EnvSpace, label: u64, left: EnvMask) -> bool {
-    spec.assumptions.iter().any(|a| match &a.kind {
-        AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => {
-            space.mask(b, label) & left == 0
-        }
-        // While the agent stays, `b` holding on every valuation left forces `c` next.
-        AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
-            left & !space.mask(b, label) == 0 && space.mask(c, label) & left == 0
-        }
-        AssumptionPart::Always { .. } => false,
-    })
+fn starves_a_promise(
+    spec: &Spec,
+    space: &EnvSpace,
+    label: u64,
+    left: EnvMask,
+    promises: &[BoolExpr],
+) -> bool {
+    promises.iter().any(|b| space.mask(b, label) & left == 0)
+        || spec.assumptions.iter().any(|a| match &a.kind {
+            AssumptionPart::Recurrent { b } | AssumptionPart::Persistent { b } => {
+                space.mask(b, label) & left == 0
+            }
+            // While the agent stays, `b` holding on every valuation left forces `c` next.
+            AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
+                left & !space.mask(b, label) == 0 && space.mask(c, label) & left == 0
+            }
+            AssumptionPart::Always { .. } => false,
+        })
 }
 
 /// `true` where `f` can hold in some state of the world under some possible valuation.

@@ -91,6 +91,73 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
     }
     let space = env_space(spec)?;
     let declared = declared_fairness(spec);
+    // A derived promise must not contradict what race states leave the environment:
+    // where it does, plan again with the promise counted as declared (a few rounds).
+    let mut promises: Vec<BoolExpr> = Vec::new();
+    let mut solved = solve(spec, &space, &declared, &promises)?;
+    for _ in 0..3 {
+        let conflict = solved.granted.iter().any(|b| {
+            solved.c.infos.iter().any(|i| {
+                i.forbidden_by.is_none()
+                    && !i.races.is_empty()
+                    && solved.c.space.mask(b, i.label) & i.possible == 0
+            })
+        });
+        if !conflict {
+            break;
+        }
+        promises.extend(solved.granted.iter().cloned());
+        solved = solve(spec, &space, &declared, &promises)?;
+    }
+    let Solved {
+        c,
+        plan,
+        granted,
+        alternatives,
+        races,
+    } = solved;
+
+    let mut derived = race_assumptions(spec, &c, &races);
+    for b in &granted {
+        derived.push(Derived {
+            formula: format!("GF {}", wrap(&b.display(&spec.symbols))),
+            reason: "the agent may have to wait for it before it can move on toward a goal"
+                .to_string(),
+            kind: AssumptionPart::Recurrent { b: b.clone() },
+        });
+    }
+    let tree = build::build(spec, &c, &plan);
+    let stats = Stats {
+        states: spec.world.num_states(),
+        nodes: tree.nodes.len(),
+        control_nodes: tree.control_nodes(),
+        micros: started.elapsed().as_micros(),
+    };
+    Ok(Synthesis {
+        tree,
+        derived,
+        alternatives,
+        stats,
+    })
+}
+
+/// What one round of planning settled.
+struct Solved {
+    c: Constraints,
+    plan: Plan,
+    granted: Vec<BoolExpr>,
+    alternatives: Vec<String>,
+    races: HashMap<usize, Race>,
+}
+
+/// Choose how races and conditional conjuncts are handled, plan, and derive the fairness
+/// promises the plan needs; `promises` are derived promises to respect as if declared.
+fn solve(
+    spec: &Spec,
+    space: &EnvSpace,
+    declared: &[Fairness],
+    promises: &[BoolExpr],
+) -> Result<Solved> {
     let race_ids: Vec<usize> = (0..spec.task.len())
         .filter(|&i| is_race(&spec.task[i].kind))
         .collect();
@@ -106,7 +173,7 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
         let result = if avoidance_blocks_a_goal(spec, &c) {
             Err(plan::Stuck::Steady)
         } else {
-            plan::plan(spec, &c, &declared, Some(&mut found))
+            plan::plan(spec, &c, declared, Some(&mut found))
         };
         (c, result, found)
     };
@@ -116,6 +183,7 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
     let mut h = Handling {
         races: race_ids.iter().map(|&i| (i, Race::Avoid)).collect(),
         avoided: Vec::new(),
+        promises: promises.to_vec(),
     };
     let mut current = attempt(&h);
     let mut first_failure = None;
@@ -181,30 +249,15 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
     let (plan, granted, alternatives) = if found.is_empty() {
         (plan, Vec::new(), Vec::new())
     } else {
-        derive_fairness(spec, &c, &declared, plan, &found)
+        derive_fairness(spec, &c, declared, plan, &found)
     };
 
-    let mut derived = race_assumptions(spec, &c, &races);
-    for b in &granted {
-        derived.push(Derived {
-            formula: format!("GF {}", wrap(&b.display(&spec.symbols))),
-            reason: "the agent may have to wait for it before it can move on toward a goal"
-                .to_string(),
-            kind: AssumptionPart::Recurrent { b: b.clone() },
-        });
-    }
-    let tree = build::build(spec, &c, &plan);
-    let stats = Stats {
-        states: spec.world.num_states(),
-        nodes: tree.nodes.len(),
-        control_nodes: tree.control_nodes(),
-        micros: started.elapsed().as_micros(),
-    };
-    Ok(Synthesis {
-        tree,
-        derived,
+    Ok(Solved {
+        c,
+        plan,
+        granted,
         alternatives,
-        stats,
+        races,
     })
 }
 
