@@ -85,9 +85,8 @@ fn the_hand_written_specs_verify() {
 }
 
 #[test]
-fn a_solution_synthesis_misses_verifies() {
-    // `reach-then-invariance.toml`: synthesis says no tree exists; this one does it.
-    // Walk east to K, then shuttle between K and Q.
+fn a_hand_built_solution_verifies_and_synthesis_finds_one_too() {
+    // `reach-then-invariance.toml`: walk east to K, then shuttle between K and Q.
     let spec = Spec::load(&test_spec("reach-then-invariance.toml")).unwrap();
     let w = &spec.world;
     let cell = |r: usize, c: usize| (r * 9 + c) as u32;
@@ -132,10 +131,9 @@ fn a_solution_synthesis_misses_verifies() {
     };
     let v = verify::verify(&spec, &tree, &[]).unwrap();
     assert!(v.is_verified(), "{}", v.summary());
-    match bt_synth::synth::synthesize(&spec) {
-        Ok(_) => println!("synthesis now solves reach-then-invariance.toml"),
-        Err(e) => println!("synthesis still misses reach-then-invariance.toml: {e}"),
-    }
+    // Synthesis once missed it (it planned `G(K -> G R)` as `G R`); now it must solve it.
+    let syn = bt_synth::synth::synthesize(&spec).expect("synthesis solves reach-then-invariance.toml");
+    assert!(verify::verify_synthesis(&spec, &syn).unwrap().is_verified());
 }
 
 #[test]
