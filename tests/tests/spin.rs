@@ -412,11 +412,45 @@ fn check(case: &Case) -> String {
             .sum()
     };
 
-    // MERGE(verify): here, once `bt_synth::verify` is in, compare its verdict on the
-    // same closed loop with SPIN's, e.g.
-    //     let ours = bt_synth::verify::verify(&case.spec, &case.tree, &case.assumptions);
-    //     assert_eq!(ours.is_verified(), whole.errors == 0, "verifier and SPIN disagree");
-    // and, for a violation, that the verifier's conjunct is one SPIN also refutes.
+    // Our verifier on the same closed loop must agree with SPIN, and a conjunct it
+    // reports broken must be one SPIN refutes too.
+    let ours = bt_synth::verify::verify(&case.spec, &case.tree, &case.assumptions)
+        .unwrap_or_else(|e| panic!("{}: our verifier fails: {e}", case.name));
+    match &ours {
+        bt_synth::verify::Verdict::Verified { .. } => {
+            assert_eq!(
+                whole.errors, 0,
+                "{}: our verifier says verified, SPIN finds a violation",
+                case.name
+            )
+        }
+        bt_synth::verify::Verdict::Counterexample { counterexample, .. } => {
+            assert!(
+                whole.errors >= 1,
+                "{}: our verifier breaks `{}`, SPIN finds nothing",
+                case.name,
+                counterexample.conjunct
+            );
+            let i = case
+                .spec
+                .task
+                .iter()
+                .position(|c| c.text == counterexample.conjunct)
+                .expect("a task conjunct");
+            assert!(
+                pan(&dir, &format!("task_{i}")).errors >= 1,
+                "{}: our verifier breaks `{}`, SPIN does not refute it",
+                case.name,
+                counterexample.conjunct
+            );
+        }
+        bt_synth::verify::Verdict::Vacuous { vacuity, .. } => {
+            panic!(
+                "{}: our verifier finds the assumptions vacuous: {}",
+                case.name, vacuity.reason
+            )
+        }
+    }
 
     let mut report = format!(
         "{:<42} spin -a {spin_secs:5.2} s, gcc {gcc_secs:5.2} s, pan -a {:5.2} s: {} states stored, {} transitions, depth {}, errors {}",

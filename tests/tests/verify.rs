@@ -132,7 +132,8 @@ fn a_hand_built_solution_verifies_and_synthesis_finds_one_too() {
     let v = verify::verify(&spec, &tree, &[]).unwrap();
     assert!(v.is_verified(), "{}", v.summary());
     // Synthesis once missed it (it planned `G(K -> G R)` as `G R`); now it must solve it.
-    let syn = bt_synth::synth::synthesize(&spec).expect("synthesis solves reach-then-invariance.toml");
+    let syn =
+        bt_synth::synth::synthesize(&spec).expect("synthesis solves reach-then-invariance.toml");
     assert!(verify::verify_synthesis(&spec, &syn).unwrap().is_verified());
 }
 
