@@ -34,3 +34,9 @@ fn a_derived_promise_never_contradicts_a_declared_persistence() {
     assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
     assert_eq!(err.explanation.expect("explained").conjunct, "F r3");
 }
+
+#[test]
+fn races_assumed_away_together_never_leave_the_environment_nothing() {
+    let err = synthesize(&load("two-races-at-start.toml")).expect_err("no solution");
+    assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
+}

@@ -117,12 +117,48 @@ fn justified(c: &Constraints, s: u32, cov: EnvMask, possible: EnvMask, fair: &[F
     })
 }
 
-/// The part of `cov` that every declared `FG b` allows in `s`.
+/// The part of `cov` that every declared `FG b`, and every transition assumption that
+/// binds the next tick while the agent waits in `s`, allows there.
 fn compatible(c: &Constraints, s: u32, cov: EnvMask, fair: &[Fairness]) -> EnvMask {
     let label = c.info(s).label;
+    let possible = c.possible(s);
     fair.iter().fold(cov, |m, f| match f {
         Fairness::Persistently(b) => m & c.space.mask(b, label),
+        Fairness::Step(b, next) if possible & !c.space.mask(b, label) == 0 => {
+            m & c.space.mask(next, label)
+        }
         _ => m,
+    })
+}
+
+/// Whether a promise (`GF b`, `FG b`) could not be kept if the agent stayed around `s`:
+/// `b` cannot hold in `s`, or the transition assumptions that `s` triggers whatever the
+/// environment does rule `b` out in every successor.
+pub fn starving(world: &World, c: &Constraints, s: u32, fair: &[Fairness]) -> bool {
+    let label = c.info(s).label;
+    let possible = c.possible(s);
+    let forced: Vec<&BoolExpr> = fair
+        .iter()
+        .filter_map(|f| match f {
+            Fairness::Step(b, next) if possible & !c.space.mask(b, label) == 0 => Some(next),
+            _ => None,
+        })
+        .collect();
+    fair.iter().any(|f| {
+        let (Fairness::Eventually(b) | Fairness::Persistently(b)) = f else {
+            return false;
+        };
+        if c.space.mask(b, label) & possible == 0 {
+            return true;
+        }
+        !forced.is_empty()
+            && world.post(s).all(|t| {
+                let lt = c.info(t).label;
+                let allowed = forced
+                    .iter()
+                    .fold(c.space.mask(b, lt), |m, n| m & c.space.mask(n, lt));
+                allowed & c.possible(t) == 0
+            })
     })
 }
 

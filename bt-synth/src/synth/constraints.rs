@@ -260,6 +260,12 @@ fn label_info(spec: &Spec, space: &EnvSpace, label: u64, handling: &Handling) ->
             _ => {}
         }
     }
+    // Races assumed away together may leave the environment nothing to choose here.
+    if info.possible == 0 {
+        if let Some(&last) = info.races.last() {
+            info.forbidden_by.get_or_insert(last);
+        }
+    }
     info
 }
 

@@ -3,7 +3,7 @@
 //! goal stays reachable (and every persistence formula holds), and, backwards from `W`,
 //! the region from which each reach goal and then the rest of the task can be met.
 
-use super::attractor::{attract, safe_fixpoint, Candidate, Fairness, INF};
+use super::attractor::{attract, safe_fixpoint, starving, Candidate, Fairness, INF};
 use super::constraints::{satisfiable, Constraints};
 use crate::ltl::TaskPart;
 use crate::spec::Spec;
@@ -72,7 +72,9 @@ pub fn plan(
     for (i, conj) in spec.task.iter().enumerate() {
         match &conj.kind {
             TaskPart::Reach { .. } => reach.push(i),
-            TaskPart::Recurrence { q, .. } | TaskPart::Response { q, .. } if satisfiable(q, c) => {
+            TaskPart::Recurrence { q, .. } if satisfiable(q, c) => steady_goals.push(i),
+            // A response can only be pending where its trigger holds without its goal.
+            TaskPart::Response { q, p } if satisfiable(&q.clone().and(p.clone().not()), c) => {
                 steady_goals.push(i)
             }
             TaskPart::Persistence { q, .. } if satisfiable(q, c) => persistence.push(i),
@@ -88,7 +90,11 @@ pub fn plan(
 
     // W: the greatest region inside the persistence formulas from which the agent can
     // stay safe and reach every steady goal again and again without leaving it.
-    let mut region = safe.clone();
+    // The agent stays in W for ever: the environment must be able to keep every promise
+    // there, or the task would hold only because the assumptions fail.
+    let mut region: Vec<bool> = (0..n as u32)
+        .map(|s| safe[s as usize] && !starving(world, c, s, fair))
+        .collect();
     for &i in &persistence {
         for (r, p) in region.iter_mut().zip(c.states_where(goal_formula(spec, i))) {
             *r &= p;
