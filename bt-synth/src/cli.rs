@@ -180,6 +180,19 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
     Ok(s)
 }
 
+/// `bt-synth codegen SPEC`: the module `synthesize!` would generate, formatted.
+pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
+    let written = path.display().to_string();
+    let mut builder = crate::build::Builder::new().spec(written);
+    if let Some(m) = module {
+        builder = builder.module(m);
+    }
+    match builder.generate() {
+        Ok((_, source)) => Ok(source),
+        Err(e) => Err(Failure::from_error(e, false)),
+    }
+}
+
 /// Options of `bt-synth simulate`.
 pub struct SimulateOptions {
     /// Number of ticks.

@@ -30,6 +30,9 @@ pub enum ErrorKind {
     Unsatisfiable,
     /// The requested feature is not implemented yet.
     NotImplemented,
+    /// Code generation failed: a bad module name or option, or an output file that
+    /// could not be written.
+    Codegen,
 }
 
 /// Where in a spec file an error points.

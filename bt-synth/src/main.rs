@@ -58,6 +58,14 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Synthesize and print the generated Rust module (what `synthesize!` expands to).
+    Codegen {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// The module's name (default: the spec file's stem).
+        #[arg(long)]
+        module: Option<String>,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -112,6 +120,7 @@ fn main() -> ExitCode {
             },
             matches!(format, Format::Json),
         ),
+        Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };
     match outcome {
         Ok(text) => {

@@ -1,0 +1,166 @@
+//! Code generation: a synthesized tree as a typed, `no_std` Rust module.
+//!
+//! [`generate`] turns a spec and its [`Synthesis`] into the tokens of one module item;
+//! [`generate_module`] also loads and synthesizes the spec, and is what both the
+//! `synthesize!` macro and the build-script [`Builder`](crate::build::Builder) call, so
+//! the two produce the same module. [`format`] pretty-prints tokens as a source file.
+//!
+//! The generated module (see [`module`]) holds `State`, `Action`, `Env`, `tau`, the
+//! label queries, and `Tree`, whose `tick` is one private function per control node of
+//! the IR, each a `match` over its children's statuses with exactly `bt-runtime`'s node
+//! semantics (so it ticks the same as [`Machine`](crate::tree::Machine)). Per-state data
+//! (labels, transitions, move choices, regions) lives in `static` tables, so the code
+//! grows with the formula and only the tables with the map. Generated code names only
+//! `core::` items and the runtime crate (default `::bt_runtime`), never allocates, has no
+//! `unsafe`, and is deterministic: the same spec gives byte-identical output.
+
+mod model;
+pub mod module;
+mod names;
+mod tables;
+mod tick;
+mod types;
+
+use std::path::{Path, PathBuf};
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use crate::error::{Error, ErrorKind, Result};
+use crate::source::Source;
+use crate::spec::Spec;
+use crate::synth::{synthesize, Synthesis};
+
+/// How to generate a module.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// The module's name (a Rust identifier).
+    pub module: String,
+    /// Its visibility as tokens: `pub`, `pub(crate)`, or empty for private.
+    pub visibility: TokenStream,
+    /// Outer attributes to put on the module, as tokens.
+    pub attributes: TokenStream,
+    /// The runtime crate's path in generated code.
+    pub runtime: TokenStream,
+    /// The spec file to `include_str!` so Cargo rebuilds when it changes: an absolute
+    /// path (it appears only inside generated code, never in messages).
+    pub track: Option<PathBuf>,
+    /// The spec's name as the user wrote it, for the docs.
+    pub spec_name: String,
+}
+
+impl Options {
+    /// Options for a public module called `module`, using `::bt_runtime`.
+    pub fn new(module: impl Into<String>) -> Options {
+        Options {
+            module: module.into(),
+            visibility: quote!(pub),
+            attributes: TokenStream::new(),
+            runtime: quote!(::bt_runtime),
+            track: None,
+            spec_name: String::new(),
+        }
+    }
+}
+
+/// Where a spec comes from.
+#[derive(Clone, Debug)]
+pub enum SpecInput {
+    /// A file, read from `path`, named `display` in messages (the path as the user
+    /// wrote it, relative to their crate).
+    File {
+        /// Where to read it.
+        path: PathBuf,
+        /// Its name in messages and docs.
+        display: String,
+    },
+    /// Spec text given inline, named `name` in messages (e.g. `<inline>`).
+    Inline {
+        /// The TOML text.
+        text: String,
+        /// Its name in messages and docs.
+        name: String,
+    },
+}
+
+/// The tokens of the module for `spec` and its synthesis `syn`: one `mod` item.
+///
+/// Fails only if the tree is malformed (an internal error: synthesis never produces
+/// one) or a name in `opts` is not an identifier.
+pub fn generate(spec: &Spec, syn: &Synthesis, opts: &Options) -> Result<TokenStream> {
+    let model = model::Model::new(spec, syn, opts)?;
+    Ok(module::module(&model))
+}
+
+/// Load the spec from `input`, synthesize, and generate its module (what the macro and
+/// the build-script API both do). Errors are the library's, with the spec's display
+/// name and location; none contains an absolute path.
+pub fn generate_module(input: &SpecInput, opts: &Options) -> Result<TokenStream> {
+    let mut opts = opts.clone();
+    let spec = match input {
+        SpecInput::File { path, display } => {
+            let spec = Spec::load_named(path, display)?;
+            opts.track = Some(absolute(path));
+            opts.spec_name = display.clone();
+            spec
+        }
+        SpecInput::Inline { text, name } => {
+            opts.track = None;
+            opts.spec_name = name.clone();
+            Spec::parse(Source::new(name.clone(), text.clone()))?
+        }
+    };
+    let syn = synthesize(&spec)?;
+    generate(&spec, &syn, &opts)
+}
+
+/// `tokens` (a module item, or any items) as a formatted Rust source file.
+pub fn format(tokens: TokenStream) -> Result<String> {
+    let file: syn::File = syn::parse2(tokens).map_err(|e| {
+        Error::new(
+            ErrorKind::Codegen,
+            format!("internal error: generated code does not parse: {e}"),
+        )
+    })?;
+    Ok(prettyplease::unparse(&file))
+}
+
+/// Resolve a spec path as the user wrote it against the first of `bases` (crate
+/// directories) under which the file exists; an absolute path stands for itself. The
+/// error names the path as written, never a base.
+pub fn resolve(written: &str, bases: &[PathBuf]) -> Result<PathBuf> {
+    let path = Path::new(written);
+    if path.is_absolute() {
+        return Ok(path.to_path_buf());
+    }
+    for base in bases {
+        let candidate = base.join(path);
+        if candidate.is_file() {
+            return Ok(candidate);
+        }
+    }
+    let what = if bases.iter().any(|b| b.join(path).exists()) {
+        "is not a file"
+    } else {
+        "not found"
+    };
+    Err(Error::new(
+        ErrorKind::Io,
+        format!("cannot read spec `{written}`: {what}"),
+    )
+    .with_help("spec paths are relative to the crate's directory (where its Cargo.toml is)"))
+}
+
+/// `name` as a snake-case identifier (a spec file's stem as a module name).
+pub fn snake_name(name: &str) -> String {
+    names::snake(name, "spec")
+}
+
+/// `path` made absolute and canonical where possible, for `include_str!`.
+fn absolute(path: &Path) -> PathBuf {
+    path.canonicalize().unwrap_or_else(|_| {
+        std::env::current_dir()
+            .map(|d| d.join(path))
+            .unwrap_or_else(|_| path.to_path_buf())
+    })
+}

@@ -1,0 +1,201 @@
+//! The generated module's skeleton: its documentation (task, assumptions, guarantee),
+//! the spec constants, the rebuild tracking, and the order of its items.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use super::model::Model;
+use super::types::doc;
+use super::{tables, tick, types};
+use crate::ltl::{Symbols, TaskPart};
+use crate::world::Layout;
+
+/// The whole module item.
+pub fn module(m: &Model) -> TokenStream {
+    let attrs = &m.opts.attributes;
+    let vis = &m.opts.visibility;
+    let name = &m.module;
+    let rt = &m.rt;
+    let docs = doc(&module_doc(m));
+    let track = m.opts.track.as_ref().map(|p| {
+        let p = p.display().to_string();
+        quote! {
+            // Makes Cargo rebuild the crate when the spec changes.
+            const _: &str = include_str!(#p);
+        }
+    });
+    let task = m
+        .spec
+        .task
+        .iter()
+        .map(|c| c.text.as_str())
+        .collect::<Vec<_>>()
+        .join(" & ");
+    let declared: Vec<&str> = m.spec.assumptions.iter().map(|a| a.text.as_str()).collect();
+    let derived: Vec<&str> = m.syn.derived.iter().map(|d| d.formula.as_str()).collect();
+    let all = declared.iter().chain(&derived);
+    let state = types::state(m);
+    let action = types::action(m);
+    let env = types::env(m);
+    let tau = types::tau(m);
+    let tree = tick::tree(m);
+    let tables = tables::tables(m);
+    quote! {
+        #attrs
+        #docs
+        #vis mod #name {
+            #track
+
+            /// The status a tick returns (the runtime's).
+            pub use #rt::Status;
+
+            /// The task, its conjuncts as the spec writes them.
+            pub const TASK: &str = #task;
+
+            /// Every environment assumption the guarantee rests on: the declared ones
+            /// ([`DECLARED_ASSUMPTIONS`]), then those synthesis derived
+            /// ([`DERIVED_ASSUMPTIONS`]).
+            pub const ASSUMPTIONS: &[&str] = &[#(#all),*];
+
+            /// The assumptions the spec declares.
+            pub const DECLARED_ASSUMPTIONS: &[&str] = &[#(#declared),*];
+
+            /// The assumptions synthesis derived: what the environment must also do.
+            pub const DERIVED_ASSUMPTIONS: &[&str] = &[#(#derived),*];
+
+            #state
+            #action
+            #tau
+            #env
+            #tree
+            #tables
+        }
+    }
+}
+
+/// The module's documentation.
+fn module_doc(m: &Model) -> String {
+    let spec = m.spec;
+    let world = m.world();
+    let sym = &spec.symbols;
+    let list = |names: &[String]| {
+        if names.is_empty() {
+            "none".to_string()
+        } else {
+            names
+                .iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+    };
+    let shape = match world.layout() {
+        Layout::Grid { rows, cols, .. } => format!("a {rows} x {cols} grid"),
+        Layout::Explicit { .. } => "an explicit transition system".to_string(),
+    };
+    let mut d = String::new();
+    let from = if m.opts.spec_name.is_empty() {
+        String::new()
+    } else {
+        format!(" from `{}`", m.opts.spec_name)
+    };
+    d.push_str(&format!(
+        "Behavior tree synthesized by bt-synth{from}.\n\n\
+         World: {shape} of {} states starting in `{}`; actions {}. Agent propositions: {}. \
+         Environment propositions: {}.\n\n",
+        world.num_states(),
+        world.state_name(world.initial()),
+        list(world.actions()),
+        list(&sym.agent),
+        list(&sym.env),
+    ));
+    d.push_str("# Task\n\n");
+    let task: Vec<&str> = spec.task.iter().map(|c| c.text.as_str()).collect();
+    d.push_str(&format!("`{}`\n\n", task.join(" & ")));
+
+    d.push_str("# Guarantee\n\n");
+    d.push_str(
+        "On every run in which the environment keeps all the assumptions below, starting in \
+         `State::INITIAL` with `Tree::new()`, ticking the tree once per step and moving by \
+         `tau(state, action)`:\n\n",
+    );
+    for c in &spec.task {
+        d.push_str(&format!("- `{}`: {}\n", c.text, in_words(&c.kind, sym)));
+    }
+    d.push('\n');
+
+    d.push_str("# Assumptions\n\n");
+    if spec.assumptions.is_empty() {
+        d.push_str("Declared in the spec: none.\n\n");
+    } else {
+        d.push_str("Declared in the spec:\n\n");
+        for a in &spec.assumptions {
+            d.push_str(&format!("- `{}`\n", a.text));
+        }
+        d.push('\n');
+    }
+    if m.syn.derived.is_empty() {
+        d.push_str("Derived by synthesis: none (the declared ones suffice).\n\n");
+    } else {
+        d.push_str("Derived by synthesis (needed beyond the declared ones):\n\n");
+        for a in &m.syn.derived {
+            d.push_str(&format!("- `{}`: {}\n", a.formula, a.reason));
+        }
+        d.push('\n');
+    }
+    d.push_str("All of them, declared first, are `ASSUMPTIONS`.\n\n");
+    d.push_str("# Use\n\n");
+    d.push_str(
+        "```text\n\
+         let mut tree = Tree::new();\n\
+         let mut state = State::INITIAL;\n\
+         loop {\n\
+         \x20   let env = Env::from_bits(sensors());\n\
+         \x20   let (_status, action) = tree.tick(state, &env);\n\
+         \x20   state = tau(state, action); // or: perform `action`, observe the new state\n\
+         }\n\
+         ```",
+    );
+    d
+}
+
+/// What a task conjunct guarantees, in words.
+fn in_words(part: &TaskPart, sym: &Symbols) -> String {
+    let f = |e: &crate::ltl::BoolExpr| format!("`{}`", e.display(sym));
+    let when = |q: &crate::ltl::BoolExpr| {
+        if matches!(q, crate::ltl::BoolExpr::Const(true)) {
+            None
+        } else {
+            Some(f(q))
+        }
+    };
+    match part {
+        TaskPart::Safety { p } => format!("{} holds at every step.", f(p)),
+        TaskPart::Reach { p } => format!("{} holds at some step.", f(p)),
+        TaskPart::Response { q, p } => {
+            format!("whenever {} holds, {} holds then or later.", f(q), f(p))
+        }
+        TaskPart::Recurrence { q, p } => match when(q) {
+            None => format!("{} holds infinitely often.", f(p)),
+            Some(q) => format!("once {q} has held, {} holds infinitely often.", f(p)),
+        },
+        TaskPart::Persistence { q, p } => match when(q) {
+            None => format!("from some step on, {} holds forever.", f(p)),
+            Some(q) => format!(
+                "once {q} has held, from some step on {} holds forever.",
+                f(p)
+            ),
+        },
+        TaskPart::NextResponse { q, p } => {
+            format!("whenever {} holds, {} holds at the next step.", f(q), f(p))
+        }
+        TaskPart::ConditionalSafety { q, p } => {
+            format!("at every step where {} holds, {} holds.", f(q), f(p))
+        }
+        TaskPart::Invariance { q, p } => format!(
+            "once {} has held, {} holds at every step from then on.",
+            f(q),
+            f(p)
+        ),
+    }
+}

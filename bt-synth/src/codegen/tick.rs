@@ -1,0 +1,441 @@
+//! `Tree` in the generated module: its memory as fields, `tick`, and one private
+//! function per control node, each a `match` over its children's statuses.
+//!
+//! The semantics are `bt-runtime`'s exactly (see its crate docs): a sequence moves on
+//! while children succeed and returns the first `Failure` or `Running`; a fallback is
+//! the dual; a node with memory starts at its slot (0 if out of range), stores the
+//! running child's index when it returns `Running` and 0 when it returns anything else.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use super::model::Model;
+use super::types::{doc, ulit};
+use crate::ltl::{BoolExpr, Prop};
+use crate::tree::{Action, Condition, Node, NodeId};
+
+/// What a piece of generated code reads: the state, the environment, the chosen action.
+#[derive(Clone, Copy, Default)]
+struct Uses {
+    state: bool,
+    env: bool,
+    action: bool,
+    formula: bool,
+}
+
+impl Uses {
+    fn or(self, o: Uses) -> Uses {
+        Uses {
+            state: self.state || o.state,
+            env: self.env || o.env,
+            action: self.action || o.action,
+            formula: self.formula || o.formula,
+        }
+    }
+}
+
+/// A Boolean formula as a Rust expression over `state` and `env`, and whether it reads
+/// each. Constants are folded first, so no `x == true` or `!!x` appears.
+pub fn formula(m: &Model, e: &BoolExpr) -> (TokenStream, bool, bool) {
+    let e = fold(e);
+    let (mut s, mut v) = (false, false);
+    e.any_prop(&mut |p| {
+        match p {
+            Prop::Agent(_) => s = true,
+            Prop::Env(_) => v = true,
+        }
+        false
+    });
+    (expr(m, &e), s, v)
+}
+
+fn fold(e: &BoolExpr) -> BoolExpr {
+    match e {
+        BoolExpr::Const(_) | BoolExpr::Prop(_) => e.clone(),
+        BoolExpr::Not(a) => fold(a).not(),
+        BoolExpr::And(a, b) => fold(a).and(fold(b)),
+        BoolExpr::Or(a, b) => fold(a).or(fold(b)),
+        BoolExpr::Implies(a, b) => fold(a).not().or(fold(b)),
+        BoolExpr::Iff(a, b) => match (fold(a), fold(b)) {
+            (BoolExpr::Const(x), y) | (y, BoolExpr::Const(x)) => {
+                if x {
+                    y
+                } else {
+                    y.not()
+                }
+            }
+            (x, y) => BoolExpr::Iff(Box::new(x), Box::new(y)),
+        },
+    }
+}
+
+fn is_atom(e: &BoolExpr) -> bool {
+    match e {
+        BoolExpr::Const(_) | BoolExpr::Prop(_) => true,
+        BoolExpr::Not(a) => !matches!(**a, BoolExpr::Iff(..)),
+        _ => false,
+    }
+}
+
+/// `e` as an operand: parenthesized unless an atom or the same chain (`kind`).
+fn operand(m: &Model, e: &BoolExpr, same: fn(&BoolExpr) -> bool) -> TokenStream {
+    let t = expr(m, e);
+    if is_atom(e) || same(e) {
+        t
+    } else {
+        quote!((#t))
+    }
+}
+
+fn expr(m: &Model, e: &BoolExpr) -> TokenStream {
+    match e {
+        BoolExpr::Const(true) => quote!(true),
+        BoolExpr::Const(false) => quote!(false),
+        BoolExpr::Prop(Prop::Agent(i)) => {
+            let f = &m.props[*i as usize];
+            quote!(state.#f())
+        }
+        BoolExpr::Prop(Prop::Env(i)) => {
+            let f = &m.env_fields[*i as usize];
+            quote!(env.#f)
+        }
+        BoolExpr::Not(a) => match &**a {
+            BoolExpr::Iff(x, y) => {
+                let (x, y) = (operand(m, x, |_| false), operand(m, y, |_| false));
+                quote!(#x != #y)
+            }
+            a => {
+                let t = operand(m, a, |_| false);
+                quote!(!#t)
+            }
+        },
+        BoolExpr::And(a, b) => {
+            let same = |e: &BoolExpr| matches!(e, BoolExpr::And(..));
+            let (a, b) = (operand(m, a, same), operand(m, b, same));
+            quote!(#a && #b)
+        }
+        BoolExpr::Or(a, b) => {
+            let same = |e: &BoolExpr| matches!(e, BoolExpr::Or(..));
+            let (a, b) = (operand(m, a, same), operand(m, b, same));
+            quote!(#a || #b)
+        }
+        BoolExpr::Implies(a, b) => expr(m, &BoolExpr::Or(Box::new((**a).clone().not()), b.clone())),
+        BoolExpr::Iff(a, b) => {
+            let (a, b) = (operand(m, a, |_| false), operand(m, b, |_| false));
+            quote!(#a == #b)
+        }
+    }
+}
+
+/// A leaf as an expression of type `Status`, and what it reads.
+fn leaf(m: &Model, id: NodeId) -> (TokenStream, Uses) {
+    let status = quote!(Status);
+    let tree = m.tree();
+    let mut uses = Uses::default();
+    let t = match &tree.nodes[id as usize] {
+        Node::Condition(Condition::Formula(f)) => {
+            let (e, s, v) = formula(m, f);
+            uses.state = s;
+            uses.env = v;
+            uses.formula = true;
+            quote!(#status::from_bool(#e))
+        }
+        Node::Condition(Condition::Flag(i)) => {
+            let f = &m.flags[*i as usize];
+            quote!(#status::from_bool(self.#f))
+        }
+        Node::Condition(Condition::InRegion(r)) => {
+            let r = &m.regions[*r as usize];
+            uses.state = true;
+            quote!(#status::from_bool(in_region(&#r, state)))
+        }
+        Node::Condition(Condition::Guard { mov, rank }) => {
+            let t = &m.tables[*mov as usize];
+            let r = ulit(*rank as usize);
+            uses.state = true;
+            uses.env = true;
+            quote!(#status::from_bool(guard(#t[state.index()][#r], state, env)))
+        }
+        Node::Action(Action::SetFlag(i)) => {
+            let f = &m.flags[*i as usize];
+            quote!(set_flag(&mut self.#f, true))
+        }
+        Node::Action(Action::ClearFlag(i)) => {
+            let f = &m.flags[*i as usize];
+            quote!(set_flag(&mut self.#f, false))
+        }
+        Node::Action(Action::Step { mov, rank }) => {
+            let t = &m.tables[*mov as usize];
+            let r = ulit(*rank as usize);
+            uses.state = true;
+            uses.action = true;
+            quote!(step(#t[state.index()][#r], action))
+        }
+        Node::Sequence { .. } | Node::Fallback { .. } => unreachable!("not a leaf"),
+    };
+    (t, uses)
+}
+
+/// Node `id` as an expression of type `Status`, and what it reads: a call for control
+/// nodes (which take all three arguments), the leaf itself otherwise.
+fn child(m: &Model, id: NodeId) -> (TokenStream, Uses) {
+    match &m.node_fns[id as usize] {
+        Some(f) => (
+            quote!(self.#f(state, env, action)),
+            Uses {
+                state: true,
+                env: true,
+                action: true,
+                formula: false,
+            },
+        ),
+        None => leaf(m, id),
+    }
+}
+
+/// The private function of control node `id`.
+fn control(m: &Model, id: NodeId) -> TokenStream {
+    let tree = m.tree();
+    let (is_seq, children, memory) = match &tree.nodes[id as usize] {
+        Node::Sequence {
+            children, memory, ..
+        } => (true, children, *memory),
+        Node::Fallback {
+            children, memory, ..
+        } => (false, children, *memory),
+        _ => unreachable!("not a control node"),
+    };
+    let name = m.node_fns[id as usize].as_ref().expect("control node");
+    // The status that moves a node on to its next child, and that it returns when every
+    // child did so.
+    let next = if is_seq {
+        quote!(Status::Success)
+    } else {
+        quote!(Status::Failure)
+    };
+    let len = children.len();
+    let mut uses = Uses::default();
+    let mut body = TokenStream::new();
+    let slot = m.memory[id as usize].as_ref();
+    if let (Some(slot), true) = (slot, len >= 2) {
+        let n = ulit(len);
+        body.extend(quote! {
+            let from = if self.#slot < #n { self.#slot } else { 0 };
+        });
+    }
+    for (i, &c) in children.iter().enumerate() {
+        let (scrutinee, u) = child(m, c);
+        uses = uses.or(u);
+        let block = match slot {
+            None => quote! {
+                match #scrutinee {
+                    #next => {}
+                    status => return status,
+                }
+            },
+            Some(slot) if i == 0 => quote! {
+                match #scrutinee {
+                    #next => {}
+                    status => {
+                        self.#slot = 0;
+                        return status;
+                    }
+                }
+            },
+            Some(slot) => {
+                let i = ulit(i);
+                quote! {
+                    match #scrutinee {
+                        #next => {}
+                        Status::Running => {
+                            self.#slot = #i;
+                            return Status::Running;
+                        }
+                        status => {
+                            self.#slot = 0;
+                            return status;
+                        }
+                    }
+                }
+            }
+        };
+        body.extend(match (slot, len >= 2, i) {
+            (None, _, _) | (Some(_), false, _) => block,
+            (Some(_), true, 0) => quote!(if from == 0 { #block }),
+            (Some(_), true, i) => {
+                let i = ulit(i);
+                quote!(if from <= #i { #block })
+            }
+        });
+    }
+    if let Some(slot) = slot {
+        body.extend(quote!(self.#slot = 0;));
+    }
+    body.extend(next.clone());
+
+    let arg = |used: bool, name: &str| {
+        let id = quote::format_ident!("{}{}", if used { "" } else { "_" }, name);
+        quote!(#id)
+    };
+    let (state, env, action) = (
+        arg(uses.state, "state"),
+        arg(uses.env, "env"),
+        arg(uses.action, "action"),
+    );
+    let symbols = &m.spec.symbols;
+    let kids: Vec<String> = children
+        .iter()
+        .map(|&c| format!("`{}`", tree.describe(c, symbols)))
+        .collect();
+    let what = match (is_seq, memory) {
+        (true, false) => "A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.",
+        (false, false) => "A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.",
+        (true, true) => "A sequence with memory: like a sequence, but it starts at the child that was running when it last returned, kept in its slot (0 after it returns `Success` or `Failure`).",
+        (false, true) => "A fallback with memory: like a fallback, but it starts at the child that was running when it last returned, kept in its slot (0 after it returns `Success` or `Failure`).",
+    };
+    let d = doc(&format!(
+        "`{}` (node {id}). {what}\n\nChildren: {}.",
+        tree.describe(id, symbols),
+        if kids.is_empty() {
+            "none".to_string()
+        } else {
+            kids.join(", ")
+        }
+    ));
+    let allow = uses.formula.then(|| {
+        quote!(#[allow(clippy::nonminimal_bool, clippy::overly_complex_bool_expr, clippy::eq_op)])
+    });
+    quote! {
+        #d
+        #allow
+        fn #name(&mut self, #state: State, #env: &Env, #action: &mut Action) -> Status {
+            #body
+        }
+    }
+}
+
+/// `Tree`: its fields, `new`, `tick` and the node functions.
+pub fn tree(m: &Model) -> TokenStream {
+    let tree = m.tree();
+    let symbols = &m.spec.symbols;
+    let mut fields = Vec::new();
+    let mut inits = Vec::new();
+    for (id, slot) in m.memory.iter().enumerate() {
+        if let Some(slot) = slot {
+            let len = tree.children(id as NodeId).len();
+            let ty = super::model::uint_for(len.saturating_sub(1) as u64);
+            let d = doc(&format!(
+                "Memory of `{}` (node {id}): the child to start at on its next tick, 0 to \
+                 start over.",
+                tree.describe(id as NodeId, symbols)
+            ));
+            fields.push(quote!(#d pub #slot: #ty));
+            inits.push(quote!(#slot: 0));
+        }
+    }
+    for (i, f) in m.flags.iter().enumerate() {
+        let flag = &tree.flags[i];
+        let d = doc(&format!(
+            "The memory flag `{}`: {}",
+            flag.name,
+            sentence(&flag.doc)
+        ));
+        fields.push(quote!(#d pub #f: bool));
+        inits.push(quote!(#f: false));
+    }
+    let fns = (0..tree.nodes.len() as NodeId)
+        .filter(|&id| m.node_fns[id as usize].is_some())
+        .map(|id| control(m, id));
+    let fns: Vec<TokenStream> = fns.collect();
+
+    let root = tree.root;
+    let (root_expr, uses) = child(m, root);
+    let state = if uses.state {
+        quote!(state)
+    } else {
+        quote!(_state)
+    };
+    let env = if uses.env { quote!(env) } else { quote!(_env) };
+    let tick_body = if uses.action {
+        quote! {
+            let mut chosen = Action::Stay;
+            let action = &mut chosen;
+            let status = #root_expr;
+            (status, chosen)
+        }
+    } else {
+        quote!((#root_expr, Action::Stay))
+    };
+    let allow = uses.formula.then(|| {
+        quote!(#[allow(clippy::nonminimal_bool, clippy::overly_complex_bool_expr, clippy::eq_op)])
+    });
+    let set_flag = tree
+        .nodes
+        .iter()
+        .any(|n| matches!(n, Node::Action(Action::SetFlag(_) | Action::ClearFlag(_))))
+        .then(|| {
+            quote! {
+                /// A flag-setting leaf: set `flag` to `value`; always succeeds.
+                #[inline]
+                fn set_flag(flag: &mut bool, value: bool) -> Status {
+                    *flag = value;
+                    Status::Success
+                }
+            }
+        });
+    let text = tree.to_text(symbols);
+    let d = doc(&format!(
+        "The synthesized behavior tree, with its memory (memory nodes' slots and the \
+         auxiliary flags) as fields.\n\n\
+         Tick it once per step with the current state and environment; apply the action it \
+         returns with [`tau`]. `Tree::new()` is the initial memory. It is `Copy`, `Eq` and \
+         `Hash`, so its memory can be snapshot, compared and explored.\n\n\
+         ```text\n{text}```"
+    ));
+    quote! {
+        #d
+        #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+        pub struct Tree {
+            #(#fields,)*
+        }
+
+        impl Default for Tree {
+            fn default() -> Tree {
+                Tree::new()
+            }
+        }
+
+        impl Tree {
+            /// The initial memory: every memory node at its first child, every flag clear.
+            pub const fn new() -> Tree {
+                Tree { #(#inits,)* }
+            }
+
+            /// Ticks the tree once in `state` with the environment `env`: the root's status
+            /// and the action chosen (`Action::Stay` when no action ran). The next state
+            /// is `tau(state, action)`.
+            #allow
+            pub fn tick(&mut self, #state: State, #env: &Env) -> (Status, Action) {
+                #tick_body
+            }
+
+            #(#fns)*
+        }
+
+        #set_flag
+    }
+}
+
+/// `s` as a sentence: capitalised first letter and a final full stop.
+fn sentence(s: &str) -> String {
+    let mut out = String::new();
+    let mut cs = s.trim().chars();
+    if let Some(c) = cs.next() {
+        out.extend(c.to_uppercase());
+        out.push_str(cs.as_str());
+    }
+    if !out.ends_with('.') {
+        out.push('.');
+    }
+    out
+}
