@@ -1,3 +1,107 @@
-//! Shared helpers for the integration tests.
+//! Shared helpers for the integration tests, and the modules that `build.rs` generates
+//! with the build-script API (the paper's examples and random specs), for the
+//! differential test of generated code against the interpreter.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+
+use bt_runtime::Status;
+use bt_synth::tree::{Machine, Tree};
+use bt_synth::Spec;
+
+/// One tick of a run: the state ticked in, the root's status, the action's index.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Step {
+    /// The state's index.
+    pub state: u32,
+    /// What the tree returned.
+    pub status: Status,
+    /// The action's index.
+    pub action: u8,
+}
+
+/// A run, one [`Step`] per tick.
+pub type Trace = Vec<Step>;
+
+/// A generated module: its name, its spec file, and a function running its `Tree` over
+/// a sequence of environment bit sets from the start state, moving by its `tau`.
+pub struct Case {
+    /// The module's name.
+    pub module: &'static str,
+    /// The spec it was generated from (absolute).
+    pub spec: &'static str,
+    /// Runs the generated tree.
+    pub run: fn(&[u64]) -> Trace,
+}
+
+/// A runner for generated module `$m` (any module `synthesize!` or the builder made).
+#[macro_export]
+macro_rules! runner {
+    ($m:ident) => {
+        |envs: &[u64]| -> $crate::Trace {
+            let mut tree = $m::Tree::new();
+            let mut state = $m::State::INITIAL;
+            let mut out = ::std::vec::Vec::with_capacity(envs.len());
+            for &bits in envs {
+                // Truncation is the point: `Env::from_bits` takes the smallest integer.
+                let env = $m::Env::from_bits(bits as _);
+                let (status, action) = tree.tick(state, &env);
+                out.push($crate::Step {
+                    state: state.index() as u32,
+                    status,
+                    action: action.index() as u8,
+                });
+                state = $m::tau(state, action);
+            }
+            out
+        }
+    };
+}
+
+/// The modules `build.rs` generated, and [`generated::CASES`] listing them.
+pub mod generated {
+    include!(concat!(env!("OUT_DIR"), "/generated.rs"));
+}
+
+/// `n` environment bit sets from a SplitMix64 stream seeded with `seed`, each with only
+/// the low `props` bits possibly set.
+pub fn env_inputs(seed: u64, n: usize, props: usize) -> Vec<u64> {
+    let mut x = seed;
+    let mask = if props >= 64 { u64::MAX } else { (1 << props) - 1 };
+    (0..n)
+        .map(|_| {
+            x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = x;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            (z ^ (z >> 31)) & mask
+        })
+        .collect()
+}
+
+/// The same run through the interpreter ([`Machine`], which ticks `bt-runtime`'s data
+/// interpreter): the reference semantics.
+pub fn machine_trace(spec: &Spec, tree: &Tree, envs: &[u64]) -> Trace {
+    let machine = Machine::new(tree);
+    let mut memory = machine.initial_memory();
+    let world = &spec.world;
+    let mut state = world.initial();
+    envs.iter()
+        .map(|&env| {
+            let out = machine.tick(world, &mut memory, state, env);
+            let step = Step {
+                state,
+                status: out.status,
+                action: out.action,
+            };
+            state = world.tau(state, out.action).unwrap_or(state);
+            step
+        })
+        .collect()
+}
+
+/// The first tick where two runs differ, with both steps, if any.
+pub fn first_difference(a: &Trace, b: &Trace) -> Option<(usize, Option<Step>, Option<Step>)> {
+    (0..a.len().max(b.len()))
+        .find(|&i| a.get(i) != b.get(i))
+        .map(|i| (i, a.get(i).copied(), b.get(i).copied()))
+}

@@ -43,6 +43,8 @@ pub fn module(m: &Model) -> TokenStream {
     quote! {
         #attrs
         #docs
+        // The module is an API; a crate uses only part of it.
+        #[allow(dead_code)]
         #vis mod #name {
             #track
 

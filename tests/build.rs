@@ -1,0 +1,91 @@
+//! Generates, with the build-script API, the modules the tests compare against the
+//! interpreter: the paper's examples, and random small specs (fixed seed) that
+//! synthesize. Writes `OUT_DIR/generated.rs`, which `lib.rs` includes.
+
+mod random_specs;
+
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+use bt_synth::build::Builder;
+use bt_synth::{Source, Spec};
+
+/// The paper's examples, as module name and spec path (relative to this crate).
+const PAPER: [(&str, &str); 5] = [
+    ("paper_example_1", "../examples/specs/paper-example-1.toml"),
+    ("paper_example_2", "../examples/specs/paper-example-2.toml"),
+    ("paper_example_3", "../examples/specs/paper-example-3.toml"),
+    ("paper_example_3_left", "../examples/specs/paper-example-3-left.toml"),
+    ("paper_example_3_right", "../examples/specs/paper-example-3-right.toml"),
+];
+
+/// How many random specs to keep, and how many to try at most.
+const RANDOM: usize = 24;
+const TRIES: usize = 4000;
+
+fn main() {
+    println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=random_specs.rs");
+    let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("OUT_DIR"));
+    let manifest = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("dir"));
+    let mut cases: Vec<(String, PathBuf)> = Vec::new();
+    for (module, spec) in PAPER {
+        if let Err(e) = Builder::new().spec(spec).module(module).compile() {
+            panic!("{e}");
+        }
+        cases.push((module.to_string(), manifest.join(spec)));
+    }
+
+    let dir = out.join("random");
+    std::fs::create_dir_all(&dir).expect("create OUT_DIR/random");
+    let mut rng = random_specs::Rng::new(0x5EED_0B75);
+    let mut kept = 0;
+    for _ in 0..TRIES {
+        if kept == RANDOM {
+            break;
+        }
+        let text = random_specs::random_spec(&mut rng);
+        let Ok(spec) = Spec::parse(Source::new("random.toml", text.clone())) else {
+            continue;
+        };
+        if bt_synth::synth::synthesize(&spec).is_err() {
+            continue;
+        }
+        let module = format!("random_{kept}");
+        let path = dir.join(format!("{module}.toml"));
+        write_if_changed(&path, &text);
+        let built = Builder::new()
+            .spec(path.display().to_string())
+            .module(&module)
+            .emit_rerun_if_changed(false)
+            .compile();
+        if let Err(e) = built {
+            panic!("{e}");
+        }
+        cases.push((module, path));
+        kept += 1;
+    }
+    assert_eq!(kept, RANDOM, "too few random specs synthesize");
+
+    let mut index = String::new();
+    for (module, _) in &cases {
+        let _ = writeln!(index, "include!(concat!(env!(\"OUT_DIR\"), \"/{module}.rs\"));");
+    }
+    index.push_str("/// Every generated module: its name, its spec file and a runner.\n");
+    index.push_str("pub const CASES: &[crate::Case] = &[\n");
+    for (module, path) in &cases {
+        let _ = writeln!(
+            index,
+            "    crate::Case {{ module: {module:?}, spec: {:?}, run: crate::runner!({module}) }},",
+            path.display().to_string()
+        );
+    }
+    index.push_str("];\n");
+    write_if_changed(&out.join("generated.rs"), &index);
+}
+
+fn write_if_changed(path: &Path, text: &str) {
+    if std::fs::read_to_string(path).ok().as_deref() != Some(text) {
+        std::fs::write(path, text).expect("write to OUT_DIR");
+    }
+}

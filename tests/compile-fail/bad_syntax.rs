@@ -1,0 +1,4 @@
+// The macro's own syntax: `from` or `=` must follow the module name.
+bt_runtime::synthesize!(mod mission "specs/contradiction.toml");
+
+fn main() {}

@@ -1,0 +1,4 @@
+// A is walled off from the start.
+bt_runtime::synthesize!(mod mission from "specs/unreachable-target.toml");
+
+fn main() {}
