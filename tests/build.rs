@@ -15,8 +15,14 @@ const PAPER: [(&str, &str); 5] = [
     ("paper_example_1", "../examples/specs/paper-example-1.toml"),
     ("paper_example_2", "../examples/specs/paper-example-2.toml"),
     ("paper_example_3", "../examples/specs/paper-example-3.toml"),
-    ("paper_example_3_left", "../examples/specs/paper-example-3-left.toml"),
-    ("paper_example_3_right", "../examples/specs/paper-example-3-right.toml"),
+    (
+        "paper_example_3_left",
+        "../examples/specs/paper-example-3-left.toml",
+    ),
+    (
+        "paper_example_3_right",
+        "../examples/specs/paper-example-3-right.toml",
+    ),
 ];
 
 /// How many random specs to keep, and how many to try at most.
@@ -69,7 +75,10 @@ fn main() {
 
     let mut index = String::new();
     for (module, _) in &cases {
-        let _ = writeln!(index, "include!(concat!(env!(\"OUT_DIR\"), \"/{module}.rs\"));");
+        let _ = writeln!(
+            index,
+            "include!(concat!(env!(\"OUT_DIR\"), \"/{module}.rs\"));"
+        );
     }
     index.push_str("/// Every generated module: its name, its spec file and a runner.\n");
     index.push_str("pub const CASES: &[crate::Case] = &[\n");

@@ -66,7 +66,11 @@ pub mod generated {
 /// the low `props` bits possibly set.
 pub fn env_inputs(seed: u64, n: usize, props: usize) -> Vec<u64> {
     let mut x = seed;
-    let mask = if props >= 64 { u64::MAX } else { (1 << props) - 1 };
+    let mask = if props >= 64 {
+        u64::MAX
+    } else {
+        (1 << props) - 1
+    };
     (0..n)
         .map(|_| {
             x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);

@@ -124,6 +124,8 @@ pub fn synthesize(input: TokenStream) -> TokenStream {
     }
 }
 
+// The error is built once, on the failure path, and turned into a `compile_error!`.
+#[allow(clippy::result_large_err)]
 fn expand(input: &Input) -> bt_synth::Result<proc_macro2::TokenStream> {
     let mut opts = Options::new(input.name.to_string());
     opts.visibility = input.vis.to_token_stream();

@@ -38,9 +38,21 @@ fn example(file: &str) -> std::path::PathBuf {
 
 #[test]
 fn macro_modules_tick_like_the_interpreter() {
-    compare("example 1", &example("paper-example-1.toml"), runner!(example_1));
-    compare("example 2", &example("paper-example-2.toml"), runner!(example_2));
-    compare("example 3", &example("paper-example-3.toml"), runner!(example_3));
+    compare(
+        "example 1",
+        &example("paper-example-1.toml"),
+        runner!(example_1),
+    );
+    compare(
+        "example 2",
+        &example("paper-example-2.toml"),
+        runner!(example_2),
+    );
+    compare(
+        "example 3",
+        &example("paper-example-3.toml"),
+        runner!(example_3),
+    );
 }
 
 #[test]
@@ -61,7 +73,11 @@ fn runs_move_and_use_the_environment() {
     assert!(envs.contains(&0) && envs.contains(&1));
     let moving = CASES
         .iter()
-        .filter(|c| (c.run)(&env_inputs(7, 200, 2)).iter().any(|s| s.action != 0))
+        .filter(|c| {
+            (c.run)(&env_inputs(7, 200, 2))
+                .iter()
+                .any(|s| s.action != 0)
+        })
         .count();
     assert!(moving * 2 > CASES.len(), "only {moving} cases ever move");
 }

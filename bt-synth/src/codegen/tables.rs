@@ -219,7 +219,13 @@ fn guard_fn(m: &Model) -> TokenStream {
     quote! {
         #d
         #[inline]
-        #[allow(clippy::nonminimal_bool, clippy::overly_complex_bool_expr, clippy::eq_op)]
+        // Guards come from the spec as written; some fold to constants.
+        #[allow(
+            clippy::nonminimal_bool,
+            clippy::overly_complex_bool_expr,
+            clippy::eq_op,
+            clippy::match_like_matches_macro
+        )]
         fn guard(entry: #ty, #state: State, #env: &Env) -> bool {
             if entry & #mask == 0 {
                 return false;
