@@ -3,7 +3,7 @@
 //!
 //! ```no_run
 //! // build.rs
-//! fn main() -> Result<(), bt_synth::Error> {
+//! fn main() -> Result<(), bt_synth::build::BuildError> {
 //!     bt_synth::build::Builder::new()
 //!         .spec("specs/patrol.toml")
 //!         .module("patrol")
@@ -19,15 +19,55 @@
 //!
 //! The module is exactly what `synthesize!(pub mod patrol from "specs/patrol.toml")`
 //! expands to (both call [`codegen::generate_module`]), formatted with prettyplease.
-//! Errors are [`Error`] values whose `Display` is the macro's `compile_error!` message;
-//! a build script that returns one from `main` fails the build with it.
+//! Errors are [`BuildError`] values wrapping the library's [`Error`]: their `Display`
+//! is the macro's `compile_error!` message, and so is their `Debug`, so a build script
+//! whose `main` returns one fails the build showing that message.
 
 use std::path::PathBuf;
 
 use quote::ToTokens;
 
 use crate::codegen::{self, Options, SpecInput};
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, ErrorKind};
+
+/// A failed build: the library's [`Error`], shown by `Display` *and* `Debug` as the
+/// message `synthesize!` would give (`main` returning `Err` prints the `Debug` form).
+#[derive(Clone, PartialEq, Eq)]
+pub struct BuildError(pub Error);
+
+impl BuildError {
+    /// The library's error.
+    pub fn error(&self) -> &Error {
+        &self.0
+    }
+}
+
+impl From<Error> for BuildError {
+    fn from(e: Error) -> Self {
+        BuildError(e)
+    }
+}
+
+impl std::fmt::Display for BuildError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        std::fmt::Display::fmt(&self.0, f)
+    }
+}
+
+impl std::fmt::Debug for BuildError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        std::fmt::Display::fmt(&self.0, f)
+    }
+}
+
+impl std::error::Error for BuildError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.0)
+    }
+}
+
+/// The builder's `Result`.
+pub type Result<T> = std::result::Result<T, BuildError>;
 
 /// Generates one module from one spec file.
 #[derive(Clone, Debug)]
@@ -101,8 +141,10 @@ impl Builder {
 
     fn written_spec(&self) -> Result<&str> {
         self.spec.as_deref().ok_or_else(|| {
-            Error::new(ErrorKind::Codegen, "no spec given")
-                .with_help("call .spec(\"specs/name.toml\") on the builder")
+            BuildError(
+                Error::new(ErrorKind::Codegen, "no spec given")
+                    .with_help("call .spec(\"specs/name.toml\") on the builder"),
+            )
         })
     }
 
@@ -168,13 +210,13 @@ impl Builder {
         let file = dir.join(format!("{}.rs", self.module_name(written)));
         if std::fs::read_to_string(&file).ok().as_deref() != Some(source.as_str()) {
             std::fs::write(&file, source).map_err(|e| {
-                Error::new(
+                BuildError(Error::new(
                     ErrorKind::Codegen,
                     format!(
                         "cannot write the module for `{written}` to OUT_DIR: {}",
                         e.kind()
                     ),
-                )
+                ))
             })?;
         }
         Ok(file)
@@ -187,5 +229,10 @@ fn parse<T: syn::parse::Parse + ToTokens>(
 ) -> Result<proc_macro2::TokenStream> {
     syn::parse_str::<T>(text)
         .map(|t| t.to_token_stream())
-        .map_err(|e| Error::new(ErrorKind::Codegen, format!("invalid {what} `{text}`: {e}")))
+        .map_err(|e| {
+            BuildError(Error::new(
+                ErrorKind::Codegen,
+                format!("invalid {what} `{text}`: {e}"),
+            ))
+        })
 }

@@ -189,7 +189,7 @@ pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
     }
     match builder.generate() {
         Ok((_, source)) => Ok(source),
-        Err(e) => Err(Failure::from_error(e, false)),
+        Err(e) => Err(Failure::from_error(e.0, false)),
     }
 }
 

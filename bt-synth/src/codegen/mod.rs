@@ -3,7 +3,7 @@
 //! [`generate`] turns a spec and its [`Synthesis`] into the tokens of one module item;
 //! [`generate_module`] also loads and synthesizes the spec, and is what both the
 //! `synthesize!` macro and the build-script [`Builder`](crate::build::Builder) call, so
-//! the two produce the same module. [`format`] pretty-prints tokens as a source file.
+//! the two produce the same module. [`format()`] pretty-prints tokens as a source file.
 //!
 //! The generated module (see [`module`]) holds `State`, `Action`, `Env`, `tau`, the
 //! label queries, and `Tree`, whose `tick` is one private function per control node of
