@@ -3,11 +3,14 @@
 //! synthesize. Writes `OUT_DIR/generated.rs`, which `lib.rs` includes.
 
 mod random_specs;
+mod random_trees;
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
 use bt_synth::build::Builder;
+use bt_synth::codegen::{self, Options};
+use bt_synth::synth::{Stats, Synthesis};
 use bt_synth::{Source, Spec};
 
 /// The paper's examples, as module name and spec path (relative to this crate).
@@ -29,17 +32,22 @@ const PAPER: [(&str, &str); 5] = [
 const RANDOM: usize = 24;
 const TRIES: usize = 4000;
 
+/// How many random trees (IR built directly, not by synthesis).
+const TREES: usize = 24;
+
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=random_specs.rs");
+    println!("cargo:rerun-if-changed=random_trees.rs");
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("OUT_DIR"));
     let manifest = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("dir"));
-    let mut cases: Vec<(String, PathBuf)> = Vec::new();
+    // (module, spec file, tree JSON for IR not made by synthesis)
+    let mut cases: Vec<(String, PathBuf, Option<PathBuf>)> = Vec::new();
     for (module, spec) in PAPER {
         if let Err(e) = Builder::new().spec(spec).module(module).compile() {
             panic!("{e}");
         }
-        cases.push((module.to_string(), manifest.join(spec)));
+        cases.push((module.to_string(), manifest.join(spec), None));
     }
 
     let dir = out.join("random");
@@ -68,13 +76,41 @@ fn main() {
         if let Err(e) = built {
             panic!("{e}");
         }
-        cases.push((module, path));
+        cases.push((module, path, None));
         kept += 1;
     }
     assert_eq!(kept, RANDOM, "too few random specs synthesize");
 
+    let world = out.join("random").join("ir_world.toml");
+    write_if_changed(&world, random_trees::WORLD);
+    let spec = Spec::parse(Source::new("ir_world.toml", random_trees::WORLD)).expect("IR world");
+    let mut rng = random_specs::Rng::new(0x7EE5);
+    for k in 0..TREES {
+        let tree = random_trees::random_tree(&mut rng, &spec);
+        let module = format!("ir_{k}");
+        let json = out.join("random").join(format!("{module}.json"));
+        write_if_changed(&json, &serde_json::to_string(&tree).expect("tree JSON"));
+        let syn = Synthesis {
+            stats: Stats {
+                states: spec.world.num_states(),
+                nodes: tree.nodes.len(),
+                control_nodes: tree.control_nodes(),
+                micros: 0,
+            },
+            tree,
+            derived: Vec::new(),
+            alternatives: Vec::new(),
+        };
+        let mut opts = Options::new(&module);
+        opts.spec_name = "ir_world.toml".to_string();
+        let tokens = codegen::generate(&spec, &syn, &opts).unwrap_or_else(|e| panic!("{e}"));
+        let source = codegen::format(tokens).unwrap_or_else(|e| panic!("{e}"));
+        write_if_changed(&out.join(format!("{module}.rs")), &source);
+        cases.push((module, world.clone(), Some(json)));
+    }
+
     let mut index = String::new();
-    for (module, _) in &cases {
+    for (module, _, _) in &cases {
         let _ = writeln!(
             index,
             "include!(concat!(env!(\"OUT_DIR\"), \"/{module}.rs\"));"
@@ -82,10 +118,14 @@ fn main() {
     }
     index.push_str("/// Every generated module: its name, its spec file and a runner.\n");
     index.push_str("pub const CASES: &[crate::Case] = &[\n");
-    for (module, path) in &cases {
+    for (module, path, tree) in &cases {
+        let tree = match tree {
+            Some(t) => format!("Some({:?})", t.display().to_string()),
+            None => "None".to_string(),
+        };
         let _ = writeln!(
             index,
-            "    crate::Case {{ module: {module:?}, spec: {:?}, run: crate::runner!({module}) }},",
+            "    crate::Case {{ module: {module:?}, spec: {:?}, tree: {tree}, run: crate::runner!({module}) }},",
             path.display().to_string()
         );
     }

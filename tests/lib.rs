@@ -1,6 +1,8 @@
 //! Shared helpers for the integration tests, and the modules that `build.rs` generates
 //! with the build-script API (the paper's examples and random specs), for the
-//! differential test of generated code against the interpreter.
+//! differential test of generated code against the interpreter, and modules generated
+//! from random tree IR (shapes synthesis never makes: fallbacks with memory, empty
+//! nodes, cleared flags, regions).
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -29,6 +31,8 @@ pub struct Case {
     pub module: &'static str,
     /// The spec it was generated from (absolute).
     pub spec: &'static str,
+    /// For a tree built at random rather than synthesized, its IR as JSON (absolute).
+    pub tree: Option<&'static str>,
     /// Runs the generated tree.
     pub run: fn(&[u64]) -> Trace,
 }
