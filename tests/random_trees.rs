@@ -37,7 +37,9 @@ fn formula(rng: &mut Rng, spec: &Spec, depth: u32, agent: bool) -> BoolExpr {
     if leaf {
         return match rng.below(10) {
             0 => BoolExpr::Const(rng.chance(50)),
-            1..=4 if agent => BoolExpr::Prop(Prop::Agent(rng.below(spec.symbols.agent.len()) as u16)),
+            1..=4 if agent => {
+                BoolExpr::Prop(Prop::Agent(rng.below(spec.symbols.agent.len()) as u16))
+            }
             _ => BoolExpr::Prop(Prop::Env(rng.below(spec.symbols.env.len()) as u16)),
         };
     }
@@ -85,7 +87,11 @@ impl Gen<'_> {
             let leaf = self.leaf();
             return self.push(leaf);
         }
-        let n = if top { 2 + self.rng.below(3) } else { self.rng.below(5) };
+        let n = if top {
+            2 + self.rng.below(3)
+        } else {
+            self.rng.below(5)
+        };
         let children: Vec<NodeId> = (0..n).map(|_| self.node(depth - 1, false)).collect();
         let memory = self.rng.chance(50);
         let label = format!("random {}", self.nodes.len());

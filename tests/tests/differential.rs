@@ -24,7 +24,11 @@ fn compare(name: &str, path: &Path, tree: Option<&str>, generated: fn(&[u64]) ->
     let spec = Spec::load(path).unwrap_or_else(|e| panic!("{name}: {e}"));
     let tree: Tree = match tree {
         Some(json) => serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap(),
-        None => synthesize(&spec).unwrap_or_else(|e| panic!("{name}: {e}")).tree,
+        None => {
+            synthesize(&spec)
+                .unwrap_or_else(|e| panic!("{name}: {e}"))
+                .tree
+        }
     };
     for seed in [1, 2, 3] {
         let envs = env_inputs(seed, TICKS, spec.symbols.env.len());
