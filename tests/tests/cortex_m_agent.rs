@@ -15,7 +15,8 @@ use bt_synth::Spec;
 fn alarm(seed: &mut u32, alarm: bool, in_b_or_c: bool) -> bool {
     *seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
     let wants = *seed >> 29 == 0;
-    wants && !(!alarm && in_b_or_c)
+    // It may stay on, but not rise while the agent is in B or C.
+    wants && (alarm || !in_b_or_c)
 }
 
 #[test]
