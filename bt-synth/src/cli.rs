@@ -180,17 +180,22 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
     Ok(s)
 }
 
-/// `bt-synth codegen SPEC`: the module `synthesize!` would generate, formatted.
+/// `bt-synth codegen SPEC`: the module `synthesize!` would generate, formatted. The
+/// path is relative to the current directory, and named as given.
 pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
+    use crate::codegen::{self, Options, SpecInput};
     let written = path.display().to_string();
-    let mut builder = crate::build::Builder::new().spec(written);
-    if let Some(m) = module {
-        builder = builder.module(m);
-    }
-    match builder.generate() {
-        Ok((_, source)) => Ok(source),
-        Err(e) => Err(Failure::from_error(e.0, false)),
-    }
+    let module = module.map_or_else(
+        || codegen::snake_name(&path.file_stem().unwrap_or_default().to_string_lossy()),
+        str::to_string,
+    );
+    let input = SpecInput::File {
+        path: path.to_path_buf(),
+        display: written,
+    };
+    codegen::generate_module(&input, &Options::new(module))
+        .and_then(codegen::format)
+        .map_err(|e| Failure::from_error(e, false))
 }
 
 /// Options of `bt-synth simulate`.
