@@ -164,3 +164,6 @@ fn absolute(path: &Path) -> PathBuf {
             .unwrap_or_else(|_| path.to_path_buf())
     })
 }
+
+#[cfg(test)]
+mod tests;
