@@ -70,7 +70,7 @@ fn rejects_malformed_trees() {
 #[test]
 fn resolve_names_the_path_as_written() {
     let base = std::env::temp_dir();
-    let e = resolve("specs/none.toml", &[base.clone()]).unwrap_err();
+    let e = resolve("specs/none.toml", std::slice::from_ref(&base)).unwrap_err();
     assert_eq!(e.kind, ErrorKind::Io);
     assert!(e.message.contains("`specs/none.toml`"), "{e}");
     assert!(!e.to_string().contains(&*base.to_string_lossy()), "{e}");
