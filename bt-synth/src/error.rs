@@ -34,6 +34,9 @@ pub enum ErrorKind {
     Tree,
     /// A tree fails verification: a counterexample, or assumptions that make it vacuous.
     Unverified,
+    /// Code generation failed: a bad module name or option, or an output file that
+    /// could not be written.
+    Codegen,
 }
 
 /// Where in a spec file an error points.

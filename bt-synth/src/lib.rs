@@ -4,12 +4,16 @@
 //!
 //! The library is laid out by pipeline phase: [`spec`] reads a TOML spec, [`world`]
 //! builds the transition system, [`ltl`] parses and classifies formulas, [`synth`]
-//! builds the tree, [`verify`] model-checks the closed loop of a tree, independently
-//! of how the tree was made, and [`export`] writes the closed loop for other tools.
+//! builds the tree ([`tree`]), [`verify`] model-checks the closed loop of a tree,
+//! independently of how the tree was made, [`export`] writes the closed loop for other
+//! tools, and [`codegen`] turns a tree into a typed Rust module for the `synthesize!`
+//! macro and for build scripts ([`build`]).
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod build;
 pub mod cli;
+pub mod codegen;
 pub mod error;
 pub mod export;
 pub mod ltl;

@@ -86,6 +86,14 @@ enum Command {
         #[arg(short, long)]
         output: Option<PathBuf>,
     },
+    /// Synthesize and print the generated Rust module (what `synthesize!` expands to).
+    Codegen {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// The module's name (default: the spec file's stem).
+        #[arg(long)]
+        module: Option<String>,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -166,6 +174,7 @@ fn main() -> ExitCode {
             },
             output.as_deref(),
         ),
+        Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };
     match outcome {
         Ok(text) => {
