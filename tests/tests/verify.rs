@@ -18,8 +18,13 @@ const EXAMPLES: [&str; 5] = [
     "paper-example-3-right.toml",
 ];
 
-/// Hand-written specs that synthesize (`reach-then-invariance.toml` does not yet).
-const TEST_SPECS: [&str; 3] = ["response.toml", "invariance.toml", "explicit.toml"];
+/// Hand-written specs that synthesize.
+const TEST_SPECS: [&str; 4] = [
+    "response.toml",
+    "invariance.toml",
+    "explicit.toml",
+    "reach-then-invariance.toml",
+];
 
 fn example(name: &str) -> PathBuf {
     Path::new(bt_examples::SPEC_DIR).join(name)
@@ -75,6 +80,42 @@ fn the_examples_verify() {
         assert!(out.contains("verdict: verified"), "{out}");
         assert!(out.contains("product: "), "{out}");
     }
+}
+
+#[test]
+fn every_shipped_spec_that_has_a_solution_verifies() {
+    // Everything in examples/specs (the README's spec among them) and tests/specs.
+    let mut checked = 0;
+    for dir in [
+        Path::new(bt_examples::SPEC_DIR).to_path_buf(),
+        test_spec(""),
+    ] {
+        let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        paths.sort();
+        for path in paths
+            .into_iter()
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        {
+            // Some test specs are malformed on purpose (the compile-fail suite uses them).
+            let Ok(spec) = Spec::load(&path) else {
+                continue;
+            };
+            if let Ok(syn) = bt_synth::synth::synthesize(&spec) {
+                let verdict = verify::verify_synthesis(&spec, &syn).unwrap();
+                assert!(
+                    verdict.is_verified(),
+                    "{}: {}",
+                    path.display(),
+                    verdict.summary()
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 10, "{checked}");
 }
 
 #[test]
