@@ -2,7 +2,11 @@
 //! interpreter: the paper's examples, and random small specs (fixed seed) that
 //! synthesize. Writes `OUT_DIR/generated.rs`, which `lib.rs` includes.
 
-mod random_specs;
+// The property tests' generator: the differential test draws its random specs from the
+// same source.
+#[allow(dead_code)]
+#[path = "gen.rs"]
+mod gen;
 mod random_trees;
 
 use std::fmt::Write;
@@ -37,7 +41,7 @@ const TREES: usize = 24;
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
-    println!("cargo:rerun-if-changed=random_specs.rs");
+    println!("cargo:rerun-if-changed=gen.rs");
     println!("cargo:rerun-if-changed=random_trees.rs");
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("OUT_DIR"));
     let manifest = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("dir"));
@@ -52,13 +56,12 @@ fn main() {
 
     let dir = out.join("random");
     std::fs::create_dir_all(&dir).expect("create OUT_DIR/random");
-    let mut rng = random_specs::Rng::new(0x5EED_0B75);
     let mut kept = 0;
-    for _ in 0..TRIES {
+    for seed in 0..TRIES as u64 {
         if kept == RANDOM {
             break;
         }
-        let text = random_specs::random_spec(&mut rng);
+        let text = gen::case(0x5EED_0B75 + seed).text;
         let Ok(spec) = Spec::parse(Source::new("random.toml", text.clone())) else {
             continue;
         };
@@ -84,7 +87,7 @@ fn main() {
     let world = out.join("random").join("ir_world.toml");
     write_if_changed(&world, random_trees::WORLD);
     let spec = Spec::parse(Source::new("ir_world.toml", random_trees::WORLD)).expect("IR world");
-    let mut rng = random_specs::Rng::new(0x7EE5);
+    let mut rng = bt_synth::simulate::Rng::new(0x7EE5);
     for k in 0..TREES {
         let tree = random_trees::random_tree(&mut rng, &spec);
         let module = format!("ir_{k}");

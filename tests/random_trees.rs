@@ -6,7 +6,12 @@ use bt_synth::ltl::{BoolExpr, Prop};
 use bt_synth::tree::{Action, Condition, Entry, Flag, MoveTable, Node, NodeId, Region, Tree};
 use bt_synth::Spec;
 
-use crate::random_specs::Rng;
+use bt_synth::simulate::Rng;
+
+/// True with probability `percent` / 100.
+fn chance(rng: &mut Rng, percent: u64) -> bool {
+    rng.next_u64() % 100 < percent
+}
 
 /// The world the random trees run in: a small grid with three labels and two
 /// environment propositions.
@@ -33,10 +38,10 @@ map = """
 "##;
 
 fn formula(rng: &mut Rng, spec: &Spec, depth: u32, agent: bool) -> BoolExpr {
-    let leaf = depth == 0 || rng.chance(35);
+    let leaf = depth == 0 || chance(rng, 35);
     if leaf {
         return match rng.below(10) {
-            0 => BoolExpr::Const(rng.chance(50)),
+            0 => BoolExpr::Const(chance(rng, 50)),
             1..=4 if agent => {
                 BoolExpr::Prop(Prop::Agent(rng.below(spec.symbols.agent.len()) as u16))
             }
@@ -83,7 +88,7 @@ impl Gen<'_> {
 
     /// A subtree; the root (`top`) is always a control node with children.
     fn node(&mut self, depth: u32, top: bool) -> NodeId {
-        if !top && (depth == 0 || self.rng.chance(30)) {
+        if !top && (depth == 0 || chance(self.rng, 30)) {
             let leaf = self.leaf();
             return self.push(leaf);
         }
@@ -93,9 +98,9 @@ impl Gen<'_> {
             self.rng.below(5)
         };
         let children: Vec<NodeId> = (0..n).map(|_| self.node(depth - 1, false)).collect();
-        let memory = self.rng.chance(50);
+        let memory = chance(self.rng, 50);
         let label = format!("random {}", self.nodes.len());
-        let node = if self.rng.chance(50) {
+        let node = if chance(self.rng, 50) {
             Node::Sequence {
                 children,
                 memory,
@@ -122,7 +127,7 @@ pub fn random_tree(rng: &mut Rng, spec: &Spec) -> Tree {
             let ranks = 1 + rng.below(3) as u8;
             let entries = (0..n * ranks as usize)
                 .map(|_| {
-                    if rng.chance(25) {
+                    if chance(rng, 25) {
                         Entry::EMPTY
                     } else {
                         Entry {
@@ -144,7 +149,7 @@ pub fn random_tree(rng: &mut Rng, spec: &Spec) -> Tree {
         .map(|r| {
             let mut bits = vec![0u64; n.div_ceil(64)];
             for s in 0..n {
-                if rng.chance(40) {
+                if chance(rng, 40) {
                     bits[s / 64] |= 1 << (s % 64);
                 }
             }
