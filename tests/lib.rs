@@ -179,3 +179,36 @@ pub const STRATEGIES: [Strategy; 3] = [
     Strategy::Adversarial,
     Strategy::Cooperative,
 ];
+
+/// A memoryless tree: one move whose single slot, always enabled, takes `entries[s]` in
+/// state `s` (an empty entry means the move fails there and the agent stays).
+pub fn memoryless_tree(entries: Vec<bt_synth::tree::Entry>) -> Tree {
+    use bt_synth::tree::{Action, Condition, MoveTable, Node};
+    let states = entries.len();
+    Tree {
+        nodes: vec![
+            Node::Condition(Condition::Guard { mov: 0, rank: 0 }),
+            Node::Action(Action::Step { mov: 0, rank: 0 }),
+            Node::Sequence {
+                children: vec![0, 1],
+                memory: false,
+                label: "guarded action".into(),
+            },
+            Node::Fallback {
+                children: vec![2],
+                memory: false,
+                label: "Move".into(),
+            },
+        ],
+        root: 3,
+        flags: Vec::new(),
+        moves: vec![MoveTable {
+            name: "Move".into(),
+            ranks: 1,
+            entries,
+            value: vec![0; states],
+        }],
+        regions: Vec::new(),
+        guards: vec![bt_synth::ltl::BoolExpr::Const(true)],
+    }
+}

@@ -12,6 +12,16 @@ use bt_synth::{ErrorKind, Source, Spec};
 use bt_tests::gen::{case, case_from, Case};
 use proptest::prelude::*;
 
+/// The memoryless tree taking action `choice[s]` in state `s`.
+fn memoryless(choice: &[u8]) -> bt_synth::tree::Tree {
+    bt_tests::memoryless_tree(
+        choice
+            .iter()
+            .map(|&action| bt_synth::tree::Entry { action, guard: 0 })
+            .collect(),
+    )
+}
+
 /// What happened to one case.
 #[derive(Debug, PartialEq, Eq)]
 enum Outcome {
@@ -85,40 +95,6 @@ proptest! {
         if let Err(e) = check(&c) {
             return Err(TestCaseError::fail(e));
         }
-    }
-}
-
-/// A memoryless tree: in each state, always the action `choice[state]`.
-fn memoryless(choice: &[u8]) -> bt_synth::tree::Tree {
-    use bt_synth::tree::{Action, Condition, Entry, MoveTable, Node, Tree};
-    Tree {
-        nodes: vec![
-            Node::Condition(Condition::Guard { mov: 0, rank: 0 }),
-            Node::Action(Action::Step { mov: 0, rank: 0 }),
-            Node::Sequence {
-                children: vec![0, 1],
-                memory: false,
-                label: "guarded action".into(),
-            },
-            Node::Fallback {
-                children: vec![2],
-                memory: false,
-                label: "Move".into(),
-            },
-        ],
-        root: 3,
-        flags: vec![],
-        moves: vec![MoveTable {
-            name: "Move".into(),
-            ranks: 1,
-            entries: choice
-                .iter()
-                .map(|&action| Entry { action, guard: 0 })
-                .collect(),
-            value: vec![0; choice.len()],
-        }],
-        regions: vec![],
-        guards: vec![bt_synth::ltl::BoolExpr::Const(true)],
     }
 }
 

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use bt_synth::cli::{self, CheckOptions};
-use bt_synth::tree::{Action, Condition, Entry, MoveTable, Node, Tree};
+use bt_synth::tree::Entry;
 use bt_synth::verify::{self, VacuityKind, Verdict};
 use bt_synth::{ErrorKind, Spec};
 
@@ -144,32 +144,7 @@ fn a_hand_built_solution_verifies_and_synthesis_finds_one_too() {
             guard: 0,
         };
     }
-    let tree = Tree {
-        nodes: vec![
-            Node::Condition(Condition::Guard { mov: 0, rank: 0 }),
-            Node::Action(Action::Step { mov: 0, rank: 0 }),
-            Node::Sequence {
-                children: vec![0, 1],
-                memory: false,
-                label: "guarded action".into(),
-            },
-            Node::Fallback {
-                children: vec![2],
-                memory: false,
-                label: "Move".into(),
-            },
-        ],
-        root: 3,
-        flags: Vec::new(),
-        moves: vec![MoveTable {
-            name: "Move".into(),
-            ranks: 1,
-            entries,
-            value: vec![0; w.num_states()],
-        }],
-        regions: Vec::new(),
-        guards: vec![bt_synth::ltl::BoolExpr::Const(true)],
-    };
+    let tree = bt_tests::memoryless_tree(entries);
     let v = verify::verify(&spec, &tree, &[]).unwrap();
     assert!(v.is_verified(), "{}", v.summary());
     // Synthesis once missed it (it planned `G(K -> G R)` as `G R`); now it must solve it.
