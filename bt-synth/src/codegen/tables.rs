@@ -216,6 +216,16 @@ fn guard_fn(m: &Model) -> TokenStream {
          {}.",
         listed.join(", ")
     ));
+    if arms.is_empty() {
+        // No table has a filled slot: every guard leaf fails.
+        return quote! {
+            #d
+            #[inline]
+            fn guard(_entry: #ty, _state: State, _env: &Env) -> bool {
+                false
+            }
+        };
+    }
     quote! {
         #d
         #[inline]
