@@ -90,13 +90,13 @@ impl<'a> Model<'a> {
         let mut formulas: Vec<&BoolExpr> = Vec::new();
         let mut was: Vec<BoolExpr> = Vec::new();
         for c in &spec.task {
-            formulas.extend(task_formulas(&c.kind));
+            formulas.extend(c.kind.formulas());
             if let TaskPart::NextResponse { q, .. } = &c.kind {
                 push_unique(&mut was, q);
             }
         }
         for a in assumptions {
-            formulas.extend(assumption_formulas(a));
+            formulas.extend(a.formulas());
             if let AssumptionPart::Transition { b, .. }
             | AssumptionPart::EventualTransition { b, .. } = a
             {
@@ -699,29 +699,6 @@ fn safe(text: &str) -> String {
 fn push_unique(list: &mut Vec<BoolExpr>, e: &BoolExpr) {
     if !list.contains(e) {
         list.push(e.clone());
-    }
-}
-
-fn task_formulas(part: &TaskPart) -> Vec<&BoolExpr> {
-    match part {
-        TaskPart::Safety { p } | TaskPart::Reach { p } => vec![p],
-        TaskPart::Response { q, p }
-        | TaskPart::Recurrence { q, p }
-        | TaskPart::Persistence { q, p }
-        | TaskPart::NextResponse { q, p }
-        | TaskPart::ConditionalSafety { q, p }
-        | TaskPart::Invariance { q, p } => vec![q, p],
-    }
-}
-
-fn assumption_formulas(part: &AssumptionPart) -> Vec<&BoolExpr> {
-    match part {
-        AssumptionPart::Always { b }
-        | AssumptionPart::Recurrent { b }
-        | AssumptionPart::Persistent { b } => vec![b],
-        AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
-            vec![b, c]
-        }
     }
 }
 

@@ -98,6 +98,19 @@ pub enum TaskPart {
 }
 
 impl TaskPart {
+    /// Its Boolean formulas: `q` (where there is one), then `p`.
+    pub fn formulas(&self) -> Vec<&BoolExpr> {
+        match self {
+            TaskPart::Safety { p } | TaskPart::Reach { p } => vec![p],
+            TaskPart::Response { q, p }
+            | TaskPart::Recurrence { q, p }
+            | TaskPart::Persistence { q, p }
+            | TaskPart::NextResponse { q, p }
+            | TaskPart::ConditionalSafety { q, p }
+            | TaskPart::Invariance { q, p } => vec![q, p],
+        }
+    }
+
     /// The paper's name of this part, as `bt-synth parse` prints it.
     pub fn part_name(&self) -> &'static str {
         match self {
@@ -163,6 +176,18 @@ pub enum AssumptionPart {
 }
 
 impl AssumptionPart {
+    /// Its Boolean formulas: `b`, then `c` where there is one.
+    pub fn formulas(&self) -> Vec<&BoolExpr> {
+        match self {
+            AssumptionPart::Always { b }
+            | AssumptionPart::Recurrent { b }
+            | AssumptionPart::Persistent { b } => vec![b],
+            AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
+                vec![b, c]
+            }
+        }
+    }
+
     /// The paper's name of this part.
     pub fn part_name(&self) -> &'static str {
         match self {

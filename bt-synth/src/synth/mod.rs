@@ -279,30 +279,11 @@ fn env_space(spec: &Spec) -> Result<EnvSpace> {
             false
         });
     };
-    for c in &spec.task {
-        match &c.kind {
-            TaskPart::Safety { p } | TaskPart::Reach { p } => note(p),
-            TaskPart::Response { q, p }
-            | TaskPart::Recurrence { q, p }
-            | TaskPart::Persistence { q, p }
-            | TaskPart::NextResponse { q, p }
-            | TaskPart::ConditionalSafety { q, p }
-            | TaskPart::Invariance { q, p } => {
-                note(q);
-                note(p)
-            }
-        }
+    for f in spec.task.iter().flat_map(|c| c.kind.formulas()) {
+        note(f);
     }
-    for a in &spec.assumptions {
-        match &a.kind {
-            AssumptionPart::Always { b }
-            | AssumptionPart::Recurrent { b }
-            | AssumptionPart::Persistent { b } => note(b),
-            AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
-                note(b);
-                note(c)
-            }
-        }
+    for f in spec.assumptions.iter().flat_map(|a| a.kind.formulas()) {
+        note(f);
     }
     props.sort_unstable();
     props.dedup();

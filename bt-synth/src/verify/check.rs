@@ -275,18 +275,10 @@ fn internal(what: &str) -> Error {
 fn check_formulas(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<()> {
     let mut formulas: Vec<&BoolExpr> = Vec::new();
     for c in &spec.task {
-        match &c.kind {
-            TaskPart::Safety { p } | TaskPart::Reach { p } => formulas.push(p),
-            TaskPart::Response { q, p }
-            | TaskPart::Recurrence { q, p }
-            | TaskPart::Persistence { q, p }
-            | TaskPart::NextResponse { q, p }
-            | TaskPart::ConditionalSafety { q, p }
-            | TaskPart::Invariance { q, p } => formulas.extend([q, p]),
-        }
+        formulas.extend(c.kind.formulas());
     }
     for a in assumptions {
-        formulas.extend(assumption_formulas(a));
+        formulas.extend(a.formulas());
     }
     for f in formulas {
         if let Err(p) = check_formula(f, &spec.symbols) {
@@ -305,36 +297,14 @@ fn check_formulas(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<()> {
     Ok(())
 }
 
-fn assumption_formulas(a: &AssumptionPart) -> Vec<&BoolExpr> {
-    match a {
-        AssumptionPart::Always { b }
-        | AssumptionPart::Recurrent { b }
-        | AssumptionPart::Persistent { b } => vec![b],
-        AssumptionPart::Transition { b, c } | AssumptionPart::EventualTransition { b, c } => {
-            vec![b, c]
-        }
-    }
-}
-
 /// The environment propositions that the task, the assumptions or the tree read.
 fn read_env_props(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> Vec<u16> {
     let mut out = Vec::new();
-    for c in &spec.task {
-        match &c.kind {
-            TaskPart::Safety { p } | TaskPart::Reach { p } => env_props(p, &mut out),
-            TaskPart::Response { q, p }
-            | TaskPart::Recurrence { q, p }
-            | TaskPart::Persistence { q, p }
-            | TaskPart::NextResponse { q, p }
-            | TaskPart::ConditionalSafety { q, p }
-            | TaskPart::Invariance { q, p } => {
-                env_props(q, &mut out);
-                env_props(p, &mut out);
-            }
-        }
+    for f in spec.task.iter().flat_map(|c| c.kind.formulas()) {
+        env_props(f, &mut out);
     }
     for a in assumptions {
-        for f in assumption_formulas(a) {
+        for f in a.formulas() {
             env_props(f, &mut out);
         }
     }
