@@ -95,19 +95,42 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
     // where it does, plan again with the promise counted as declared (a few rounds).
     let mut promises: Vec<BoolExpr> = Vec::new();
     let mut solved = solve(spec, &space, &declared, &promises)?;
-    for _ in 0..3 {
-        let conflict = solved.granted.iter().any(|b| {
-            solved.c.infos.iter().any(|i| {
+    let conflicts = |s: &Solved| {
+        s.granted.iter().any(|b| {
+            s.c.infos.iter().any(|i| {
                 i.forbidden_by.is_none()
                     && !i.races.is_empty()
-                    && solved.c.space.mask(b, i.label) & i.possible == 0
+                    && s.c.space.mask(b, i.label) & i.possible == 0
             })
-        });
-        if !conflict {
+        })
+    };
+    for _ in 0..3 {
+        if !conflicts(&solved) {
             break;
         }
         promises.extend(solved.granted.iter().cloned());
         solved = solve(spec, &space, &declared, &promises)?;
+    }
+    if conflicts(&solved) {
+        let reason =
+            "every plan found needs an environment promise that a race state it uses rules out, \
+                      so the assumptions would be contradictory"
+                .to_string();
+        let mut err = Error::new(
+            ErrorKind::Unsatisfiable,
+            format!("no behavior tree satisfies the task: {reason}"),
+        );
+        err.explanation = Some(Box::new(crate::error::Explanation {
+            conjunct: "the task".to_string(),
+            state: spec.world.state_name(spec.world.initial()),
+            reason,
+            chain: solved
+                .granted
+                .iter()
+                .map(|b| format!("needs GF {}", b.display(&spec.symbols)))
+                .collect(),
+        }));
+        return Err(err);
     }
     let Solved {
         c,
@@ -186,32 +209,23 @@ fn solve(
         promises: promises.to_vec(),
     };
     let mut current = attempt(&h);
-    let mut first_failure = None;
     if current.1.is_err() && !race_ids.is_empty() {
         h.races.values_mut().for_each(|r| *r = Race::Assume);
         current = attempt(&h);
     }
     if current.1.is_err() && !avoidable.is_empty() {
         // Avoid triggers one more at a time, keeping each that leaves the start usable.
+        // If none of that helps, the failure to serve them all is what gets explained.
         for &i in &avoidable {
             h.avoided.push(i);
             let tried = attempt(&h);
             if tried.1.is_ok() {
-                first_failure = Some(std::mem::replace(&mut current, tried));
+                current = tried;
                 break;
             }
             if !tried.0.allowed(spec.world.initial()) {
                 h.avoided.pop();
             }
-        }
-        if current.1.is_err() {
-            first_failure = Some(current);
-            current = attempt(&h);
-        }
-    }
-    if let (c, Err(stuck), _) = first_failure.as_ref().unwrap_or(&current) {
-        if current.1.is_err() {
-            return Err(explain::explain(spec, c, stuck));
         }
     }
     // Prefer avoiding race states and serving conditional conjuncts, one at a time.
