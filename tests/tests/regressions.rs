@@ -40,3 +40,15 @@ fn races_assumed_away_together_never_leave_the_environment_nothing() {
     let err = synthesize(&load("two-races-at-start.toml")).expect_err("no solution");
     assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
 }
+
+#[test]
+fn a_response_the_steady_region_cannot_serve_is_served_on_the_way_in() {
+    let spec = load("response-served-on-entry.toml");
+    let syn = synthesize(&spec).expect("solvable: s0 -> s1 -> s3, then stay");
+    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
+    assert!(verdict.is_verified(), "{verdict:?}");
+    assert!(syn
+        .tree
+        .to_text(&spec.symbols)
+        .contains("serving G((r3 | r2) -> F (r2 | !r1)) before the steady region"));
+}

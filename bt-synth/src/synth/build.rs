@@ -117,11 +117,16 @@ pub fn build(spec: &Spec, c: &Constraints, plan: &Plan) -> Tree {
             let met = b.seq(vec![cp, set], false, "met");
             let was = b.cond(Condition::Flag(flag));
             let mov = b.move_from_levels(&format!("Move to {name}"), level);
-            bt2.push(b.fallback(
-                vec![met, was, mov],
-                false,
-                &format!("BT2: {}", spec.task[*i].text),
-            ));
+            // A response served on the way into the steady region (which its trigger
+            // never reaches) is met once after every earlier trigger.
+            let label = match spec.task[*i].kind {
+                TaskPart::Response { .. } => format!(
+                    "BT2: F {name}, serving {} before the steady region",
+                    spec.task[*i].text
+                ),
+                _ => format!("BT2: {}", spec.task[*i].text),
+            };
+            bt2.push(b.fallback(vec![met, was, mov], false, &label));
         }
         root.push(b.seq(bt2, false, "BT2: reach"));
     }

@@ -325,6 +325,19 @@ pub fn satisfiable(f: &BoolExpr, c: &Constraints) -> bool {
 }
 
 impl Constraints {
+    /// The states where `f` (over any propositions) can hold under a possible valuation.
+    pub fn states_possibly(&self, f: &BoolExpr) -> Vec<bool> {
+        let by_label: Vec<bool> = self
+            .infos
+            .iter()
+            .map(|i| self.space.mask(f, i.label) & i.possible != 0)
+            .collect();
+        self.label_of
+            .iter()
+            .map(|&l| by_label[l as usize])
+            .collect()
+    }
+
     /// The states whose labels satisfy the agent formula `f` (evaluated once per label).
     pub fn states_where(&self, f: &BoolExpr) -> Vec<bool> {
         let by_label: Vec<bool> = self.infos.iter().map(|i| f.eval(i.label, 0)).collect();

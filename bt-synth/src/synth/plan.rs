@@ -51,11 +51,35 @@ pub enum Stuck {
 
 /// Plan the task under `c` and the `fair` promises. With `collect`, unjustified waits are
 /// allowed and recorded (derive mode's first pass).
+///
+/// Responses `G(q -> F p)` are served inside the steady region where possible; otherwise
+/// the region is kept free of their triggers, and each is served once, after the reach
+/// goals, on the way in (every earlier trigger is then followed by `p`).
 pub fn plan(
     spec: &Spec,
     c: &Constraints,
     fair: &[Fairness],
     mut collect: Option<&mut Vec<Candidate>>,
+) -> Result<Plan, Stuck> {
+    match plan_with(spec, c, fair, collect.as_deref_mut(), false) {
+        Err(e) if has_pending_responses(spec, c) => {
+            plan_with(spec, c, fair, collect, true).map_err(|_| e)
+        }
+        result => result,
+    }
+}
+
+/// Whether some response can be pending (its trigger can hold without its goal).
+fn has_pending_responses(spec: &Spec, c: &Constraints) -> bool {
+    spec.task.iter().any(|t| matches!(&t.kind, TaskPart::Response { q, p } if satisfiable(&q.clone().and(p.clone().not()), c)))
+}
+
+fn plan_with(
+    spec: &Spec,
+    c: &Constraints,
+    fair: &[Fairness],
+    mut collect: Option<&mut Vec<Candidate>>,
+    quiet: bool,
 ) -> Result<Plan, Stuck> {
     let world = &spec.world;
     let n = world.num_states();
@@ -69,13 +93,19 @@ pub fn plan(
     let mut steady_goals = Vec::new();
     let mut persistence = Vec::new();
     let mut reach = Vec::new();
+    // Quiet responses, with the states where they may become pending.
+    let mut served_on_entry: Vec<(usize, Vec<bool>)> = Vec::new();
     for (i, conj) in spec.task.iter().enumerate() {
         match &conj.kind {
             TaskPart::Reach { .. } => reach.push(i),
             TaskPart::Recurrence { q, .. } if satisfiable(q, c) => steady_goals.push(i),
             // A response can only be pending where its trigger holds without its goal.
             TaskPart::Response { q, p } if satisfiable(&q.clone().and(p.clone().not()), c) => {
-                steady_goals.push(i)
+                if quiet {
+                    served_on_entry.push((i, c.states_possibly(&q.clone().and(p.clone().not()))));
+                } else {
+                    steady_goals.push(i)
+                }
             }
             TaskPart::Persistence { q, .. } if satisfiable(q, c) => persistence.push(i),
             _ => {}
@@ -85,6 +115,7 @@ pub fn plan(
     let goal_sets: std::collections::HashMap<usize, Vec<bool>> = steady_goals
         .iter()
         .chain(&reach)
+        .chain(served_on_entry.iter().map(|(i, _)| i))
         .map(|&i| (i, c.states_where(goal_formula(spec, i))))
         .collect();
 
@@ -92,8 +123,12 @@ pub fn plan(
     // stay safe and reach every steady goal again and again without leaving it.
     // The agent stays in W for ever: the environment must be able to keep every promise
     // there, or the task would hold only because the assumptions fail.
+    // Past the last serving phase the agent never enters a quiet response's trigger.
+    let calm: Vec<bool> = (0..n)
+        .map(|s| safe[s] && !served_on_entry.iter().any(|(_, trig)| trig[s]))
+        .collect();
     let mut region: Vec<bool> = (0..n as u32)
-        .map(|s| safe[s as usize] && !starving(world, c, s, fair))
+        .map(|s| calm[s as usize] && !starving(world, c, s, fair))
         .collect();
     for &i in &persistence {
         for (r, p) in region.iter_mut().zip(c.states_where(goal_formula(spec, i))) {
@@ -140,14 +175,24 @@ pub fn plan(
     // with one (the agent finishes the reach goals anywhere it can still enter W from).
     // First try finishing the reach goals inside W (no BT5); only where that fails,
     // finish anywhere W can be entered from, and enter it (BT5).
+    let mut bases: std::collections::HashMap<usize, Vec<bool>> = std::collections::HashMap::new();
+    let mut base = safe.clone();
+    for (i, trig) in &served_on_entry {
+        bases.insert(*i, base.clone());
+        for (b, t) in base.iter_mut().zip(trig) {
+            *b &= !t;
+        }
+    }
     let mut enter_lv: Option<Vec<u32>> = None;
     let mut last_err = Stuck::Enter;
-    for order in orders(&reach) {
+    for mut order in orders(&reach) {
+        order.extend(served_on_entry.iter().map(|(i, _)| *i));
         if let Ok((phases, cost)) = chain(
             spec,
             c,
             fair,
             &safe,
+            &bases,
             &region,
             &goal_sets,
             &order,
@@ -164,13 +209,14 @@ pub fn plan(
             });
         }
         let lv = enter_lv
-            .get_or_insert_with(|| attract(world, c, &safe, &region, fair, collect.as_deref_mut()));
+            .get_or_insert_with(|| attract(world, c, &calm, &region, fair, collect.as_deref_mut()));
         let entered: Vec<bool> = lv.iter().map(|&l| l != INF).collect();
         match chain(
             spec,
             c,
             fair,
             &safe,
+            &bases,
             &entered,
             &goal_sets,
             &order,
@@ -202,6 +248,7 @@ fn chain(
     c: &Constraints,
     fair: &[Fairness],
     safe: &[bool],
+    bases: &std::collections::HashMap<usize, Vec<bool>>,
     after: &[bool],
     goal_sets: &std::collections::HashMap<usize, Vec<bool>>,
     order: &[usize],
@@ -213,9 +260,10 @@ fn chain(
     let mut phases = Vec::with_capacity(order.len());
     for &i in order.iter().rev() {
         let goal = &goal_sets[&i];
+        let base = bases.get(&i).map_or(safe, Vec::as_slice);
         // A goal state outside `need` would end the phase where the rest fails: avoid it.
         let arena: Vec<bool> = (0..world.num_states())
-            .map(|s| safe[s] && (!goal[s] || need[s]))
+            .map(|s| base[s] && (!goal[s] || need[s]))
             .collect();
         let lv = attract(world, c, &arena, goal, fair, collect.as_deref_mut());
         if lv.iter().all(|&l| l == INF) {
