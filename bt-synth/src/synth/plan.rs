@@ -171,10 +171,9 @@ fn plan_with(
         .map(|(&conjunct, level)| SteadyGoal { conjunct, level })
         .collect();
 
-    // Backwards from W through the reach goals; first without an entering phase, then
-    // with one (the agent finishes the reach goals anywhere it can still enter W from).
-    // First try finishing the reach goals inside W (no BT5); only where that fails,
-    // finish anywhere W can be entered from, and enter it (BT5).
+    // Backwards from W through the reach goals (then the responses served on the way
+    // in, each phase after one keeping clear of its trigger). First try finishing inside
+    // W (no BT5); only where that fails, finish anywhere W can be entered from (BT5).
     let mut bases: std::collections::HashMap<usize, Vec<bool>> = std::collections::HashMap::new();
     let mut base = safe.clone();
     for (i, trig) in &served_on_entry {
