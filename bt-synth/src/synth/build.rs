@@ -36,14 +36,7 @@ pub fn build(spec: &Spec, c: &Constraints, plan: &Plan) -> Tree {
     let mut b = Builder {
         spec,
         c,
-        tree: Tree {
-            nodes: Vec::new(),
-            root: 0,
-            flags: Vec::new(),
-            moves: Vec::new(),
-            regions: Vec::new(),
-            guards: Vec::new(),
-        },
+        tree: Tree::default(),
         guards: HashMap::new(),
         by_mask: HashMap::new(),
     };

@@ -20,8 +20,8 @@ pub use validate::MAX_TREE_DEPTH;
 /// Index of a node in [`Tree::nodes`].
 pub type NodeId = u16;
 
-/// A behavior tree with its tables.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// A behavior tree with its tables. `Tree::default()` is empty: no nodes yet (root 0).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Tree {
     /// All nodes; children refer to them by index.
     pub nodes: Vec<Node>,

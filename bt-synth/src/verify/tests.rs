@@ -67,14 +67,7 @@ impl<'a> Build<'a> {
     fn new(spec: &'a Spec) -> Self {
         Build {
             spec,
-            tree: Tree {
-                nodes: Vec::new(),
-                root: 0,
-                flags: Vec::new(),
-                moves: Vec::new(),
-                regions: Vec::new(),
-                guards: Vec::new(),
-            },
+            tree: Tree::default(),
         }
     }
 
