@@ -25,6 +25,15 @@ map = """
 "G" = ["goal"]
 "##;
 
+/// The tree's move table toward `goal`.
+fn move_to_goal(syn: &bt_synth::synth::Synthesis) -> &bt_synth::tree::MoveTable {
+    syn.tree
+        .moves
+        .iter()
+        .find(|m| m.name == "Move to goal")
+        .expect("a move to the goal")
+}
+
 #[test]
 fn values_are_what_the_agent_can_guarantee_not_hopeful() {
     let spec = inline("two-ways.toml", TWO_WAYS);
@@ -32,12 +41,7 @@ fn values_are_what_the_agent_can_guarantee_not_hopeful() {
     // The environment may raise `alarm` whenever the agent is next to B, so the short way
     // (4 moves) is not guaranteed; the long way (8 moves) is, and needs no assumption.
     assert_eq!(syn.derived_formula(), "true");
-    let reach = syn
-        .tree
-        .moves
-        .iter()
-        .find(|m| m.name == "Move to goal")
-        .expect("a move to the goal");
+    let reach = move_to_goal(&syn);
     assert_eq!(reach.value[spec.world.initial() as usize], 8);
     for strategy in STRATEGIES {
         let trace = run(&spec, &syn, strategy, 40, 1);
@@ -63,12 +67,7 @@ fn a_declared_assumption_makes_the_short_way_guaranteed() {
     );
     let syn = solve(&spec);
     assert_eq!(syn.derived_formula(), "true");
-    let reach = syn
-        .tree
-        .moves
-        .iter()
-        .find(|m| m.name == "Move to goal")
-        .expect("a move to the goal");
+    let reach = move_to_goal(&syn);
     assert_eq!(
         reach.value[spec.world.initial() as usize],
         4,
