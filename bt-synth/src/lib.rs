@@ -16,6 +16,7 @@ pub mod cli;
 pub mod codegen;
 pub mod error;
 pub mod export;
+pub mod game;
 pub mod ltl;
 pub mod simulate;
 pub mod source;

@@ -1,15 +1,23 @@
 //! Synthesis: from a spec to a behavior tree of the paper's form (eq. 13) and the
 //! environment assumptions it needs beyond the declared ones.
 //!
-//! Phases: [`constraints`] (what the safety parts allow), [`attractor`] (value
-//! functions the agent can guarantee), [`plan`] (the requirement function as a chain
-//! of regions), `derive` (which environment assumptions to add), [`build`] (the tree).
+//! Synthesis solves the exact game of [`crate::game`] under the declared assumptions
+//! ([`exact`]). In strict mode that is the verdict. In derive mode, when the declared
+//! assumptions do not suffice, [`mine`] looks for the weakest assumptions in the
+//! fragment's forms that do. Every tree is verified before it is returned.
+//!
+//! The earlier planner ([`constraints`], [`attractor`], [`plan`], [`build`]) is kept as
+//! a proposer: derive mode tries the assumptions it derives as candidates, and its
+//! explanations give the reasons where the game finds no solution.
 
 pub mod attractor;
 pub mod build;
 pub mod constraints;
+mod core;
 pub mod envspace;
+pub mod exact;
 mod explain;
+mod mine;
 pub mod plan;
 
 use std::collections::HashMap;
@@ -40,10 +48,18 @@ pub struct Derived {
 }
 
 /// Figures about one synthesis run.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Stats {
     /// World states.
     pub states: usize,
+    /// World edges (distinct moves between different states).
+    pub world_edges: usize,
+    /// Positions of the game solved last (state x valuation x monitor bits).
+    pub positions: usize,
+    /// Edges of that game (agent moves and environment answers).
+    pub game_edges: usize,
+    /// Time the verifier took, in microseconds.
+    pub verify_micros: u128,
     /// Tree nodes.
     pub nodes: usize,
     /// Control (sequence and fallback) nodes.
@@ -80,15 +96,83 @@ impl Synthesis {
     }
 }
 
-/// Synthesize a tree for `spec`.
+/// Synthesize a tree for `spec`: solve the game under the declared assumptions; in
+/// derive mode, if that loses, add the weakest assumptions that make it win. The tree
+/// is verified before it is returned: a tree the verifier rejects is an internal error
+/// ([`ErrorKind::Unverified`]) naming the spec, never a result.
 pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
     let started = Instant::now();
-    if spec.mode == Mode::Strict {
-        return Err(Error::new(
-            ErrorKind::NotImplemented,
-            "strict mode is not implemented yet; use mode = \"derive\"",
-        ));
+    let declared: Vec<AssumptionPart> = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
+    let solved = exact::solve_spec(spec, &declared)?;
+    let mut size = solved.size;
+    let (tree, derived, alternatives) = match (solved.tree, spec.mode) {
+        (Some(tree), _) => (tree, Vec::new(), Vec::new()),
+        (None, Mode::Strict) => return Err(core::no_solution(spec, &declared, true)?),
+        (None, Mode::Derive) => {
+            let Some(m) = mine::mine(spec, &declared)? else {
+                return Err(core::no_solution(spec, &declared, false)?);
+            };
+            let all: Vec<AssumptionPart> = declared
+                .iter()
+                .cloned()
+                .chain(m.derived.iter().map(|d| d.kind.clone()))
+                .collect();
+            let again = exact::solve_spec(spec, &all)?;
+            size = again.size;
+            let Some(tree) = again.tree else {
+                return Err(internal(
+                    spec,
+                    "the game with the derived assumptions does not win",
+                ));
+            };
+            (tree, m.derived, m.alternatives)
+        }
+    };
+    let mut synthesis = Synthesis {
+        stats: Stats {
+            states: spec.world.num_states(),
+            world_edges: spec.world.num_edges(),
+            positions: size.positions,
+            game_edges: size.edges,
+            nodes: tree.nodes.len(),
+            control_nodes: tree.control_nodes(),
+            micros: started.elapsed().as_micros(),
+            verify_micros: 0,
+        },
+        tree,
+        derived,
+        alternatives,
+    };
+    let checked = Instant::now();
+    let verdict = crate::verify::verify_synthesis(spec, &synthesis)?;
+    synthesis.stats.verify_micros = checked.elapsed().as_micros();
+    if !verdict.is_verified() {
+        let e = crate::verify::unverified_error(&verdict, "the synthesized tree");
+        let mut err = internal(spec, &e.message);
+        err.notes.extend(e.notes);
+        return Err(err);
     }
+    Ok(synthesis)
+}
+
+/// An internal error: synthesis produced something it must not return. It carries the
+/// spec so that the fault can be reproduced.
+fn internal(spec: &Spec, what: &str) -> Error {
+    Error::new(
+        ErrorKind::Unverified,
+        format!(
+            "internal error in synthesis of `{}`: {what}; please report it with the spec",
+            spec.source.name
+        ),
+    )
+    .with_note(format!("spec:\n{}", spec.source.text))
+}
+
+/// The earlier planner: fast, sound when verified, but not complete. Derive mode uses
+/// the assumptions it proposes as candidates for the exact game, and its explanations
+/// where the game finds no solution.
+pub(crate) fn heuristic(spec: &Spec) -> Result<Synthesis> {
+    let started = Instant::now();
     let space = env_space(spec)?;
     let declared = declared_fairness(spec);
     // A derived promise must not contradict what race states leave the environment:
@@ -155,6 +239,7 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
         nodes: tree.nodes.len(),
         control_nodes: tree.control_nodes(),
         micros: started.elapsed().as_micros(),
+        ..Stats::default()
     };
     Ok(Synthesis {
         tree,

@@ -1,0 +1,645 @@
+//! The game graph of a spec: positions, the agent's actions, the environment's answers,
+//! the monitor bits and the winning conditions, all as flat tables indexed by a state's
+//! label class (states with equal labels behave alike) so that no edge is stored.
+//!
+//! Position `p = (m * S + s) * V + e`; an environment node (the agent has moved to `t`
+//! from a situation that triggered the transition assumptions in pattern `tr`) is
+//! `n = (m * S + t) * T + tr`.
+
+use std::collections::HashMap;
+
+use crate::error::{Error, ErrorKind, Result};
+use crate::ltl::{AssumptionPart, BoolExpr, Prop, TaskPart};
+use crate::spec::Spec;
+use crate::synth::envspace::{EnvSpace, MAX_ENV};
+use crate::world::World;
+
+/// Most monitor bits a game may need (positions grow as `2^bits`).
+pub const MAX_BITS: usize = 16;
+
+/// Most positions a game may have.
+pub const MAX_POSITIONS: usize = 1 << 27;
+
+/// What a monitor bit records.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BitKind {
+    /// `F p` has been met (task conjunct index).
+    Done(usize),
+    /// `G(q -> F p)` has an unmet trigger.
+    Pending(usize),
+    /// The trigger of `G(q -> GF p)`, `G(q -> G p)` or `G(q -> FG p)` has held.
+    Triggered(usize),
+    /// The last step broke the declared `FG(b -> X c)` (index into the assumptions).
+    Broke(usize),
+}
+
+/// A condition on positions: holds where the state-and-valuation part holds, or where a
+/// bit of `any` is set, or (when `none` is not 0) where no bit of `none` is set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cond {
+    /// Per label class: the valuations at which the formula part holds.
+    pub ce: Vec<u64>,
+    /// Holds when one of these bits is set.
+    pub any: u32,
+    /// Holds when none of these bits is set (ignored when 0).
+    pub none: u32,
+}
+
+impl Cond {
+    /// Whether it holds at label class `c`, valuation `e`, bits `m`.
+    #[inline]
+    pub fn holds(&self, c: usize, e: usize, m: u32) -> bool {
+        self.ce[c] >> e & 1 == 1 || m & self.any != 0 || (self.none != 0 && m & self.none == 0)
+    }
+}
+
+/// A Büchi goal of the agent, with the task conjunct it comes from.
+#[derive(Clone, Debug)]
+pub struct Goal {
+    /// The task conjunct.
+    pub conjunct: usize,
+    /// Where it is met.
+    pub cond: Cond,
+}
+
+/// The game of one spec under a list of assumptions.
+pub struct Arena<'a> {
+    /// The world.
+    pub world: &'a World,
+    /// The relevant environment valuations.
+    pub space: EnvSpace,
+    /// Number of valuations `V`.
+    pub nv: usize,
+    /// Number of states `S`.
+    pub ns: usize,
+    /// The monitor bits.
+    pub bits: Vec<BitKind>,
+    /// `2^bits`.
+    pub nm: usize,
+    /// Label class of each state.
+    pub class_of: Vec<u32>,
+    /// Label of each class.
+    pub class_label: Vec<u64>,
+    /// Number of trigger patterns `T` (pattern 0 triggers nothing).
+    pub ntrig: usize,
+    /// `[class * V + e]`: the trigger pattern index of a position.
+    pub trig_of: Vec<u16>,
+    /// `[class(t) * T + tr]`: the valuations the environment may pick at `t`.
+    pub allowed: Vec<u64>,
+    /// `[(class(t) * T + tr) * V + e']`: the monitor update `m' = (m & keep) | set`.
+    pub upd: Vec<(u32, u32)>,
+    /// `[class * V + e]`: a safety conjunct fails at any such position.
+    pub bad_ce: Vec<bool>,
+    /// Per class: triggered `G(q -> G p)` bits whose `p` fails there.
+    pub inv_fail: Vec<u32>,
+    /// `[class(s) * V + e]`: the `G(q -> X p)` conjuncts triggered.
+    pub nr_trig: Vec<u64>,
+    /// Per class of the next state: the `G(q -> X p)` whose `p` fails there.
+    pub nr_fail: Vec<u64>,
+    /// The agent's Büchi goals (empty: safety only).
+    pub goals: Vec<Goal>,
+    /// The co-Büchi set (`FG p`, `G(q -> FG p)`): eventually always inside.
+    pub stay: Vec<Cond>,
+    /// The environment's `GF b` (per class: valuations where `b` holds).
+    pub fair: Vec<(usize, Vec<u64>)>,
+    /// The environment's `FG b` (per class) and the `Broke` bits it must keep clear.
+    pub persist: Option<(Vec<u64>, u32)>,
+    /// Every move into `t`, self moves included: `inc[inc_start[t]..inc_start[t + 1]]`.
+    inc_start: Vec<u32>,
+    inc: Vec<(u32, u8)>,
+    /// The initial positions (one per valuation the `G b` allow at the start).
+    pub initial: Vec<usize>,
+}
+
+/// Valuations (as a mask over `space`) at which `f` holds for label `label`.
+fn mask(space: &EnvSpace, f: &BoolExpr, label: u64) -> u64 {
+    space.mask(f, label)
+}
+
+impl<'a> Arena<'a> {
+    /// The game of `spec` under `assumptions` (declared and any extra ones).
+    pub fn new(spec: &'a Spec, assumptions: &[AssumptionPart]) -> Result<Arena<'a>> {
+        let world = &spec.world;
+        let space = env_space(spec, assumptions)?;
+        let nv = space.size();
+        let ns = world.num_states();
+
+        // Label classes.
+        let mut class_ids: HashMap<u64, u32> = HashMap::new();
+        let mut class_label = Vec::new();
+        let class_of: Vec<u32> = (0..ns as u32)
+            .map(|s| {
+                let l = world.label(s);
+                *class_ids.entry(l).or_insert_with(|| {
+                    class_label.push(l);
+                    class_label.len() as u32 - 1
+                })
+            })
+            .collect();
+        let nc = class_label.len();
+
+        // Monitor bits, in task order.
+        let mut bits = Vec::new();
+        let mut bit_of: HashMap<usize, usize> = HashMap::new();
+        for (i, c) in spec.task.iter().enumerate() {
+            let kind = match &c.kind {
+                TaskPart::Reach { .. } => Some(BitKind::Done(i)),
+                TaskPart::Response { .. } => Some(BitKind::Pending(i)),
+                TaskPart::Recurrence { q, .. } | TaskPart::Persistence { q, .. }
+                    if *q != BoolExpr::Const(true) =>
+                {
+                    Some(BitKind::Triggered(i))
+                }
+                TaskPart::Invariance { .. } => Some(BitKind::Triggered(i)),
+                _ => None,
+            };
+            if let Some(k) = kind {
+                bit_of.insert(i, bits.len());
+                bits.push(k);
+            }
+        }
+        let transitions: Vec<(usize, &BoolExpr, &BoolExpr, bool)> = assumptions
+            .iter()
+            .enumerate()
+            .filter_map(|(j, a)| match a {
+                AssumptionPart::Transition { b, c } => Some((j, b, c, true)),
+                AssumptionPart::EventualTransition { b, c } => Some((j, b, c, false)),
+                _ => None,
+            })
+            .collect();
+        let mut broke_bit: Vec<Option<usize>> = vec![None; transitions.len()];
+        for (k, t) in transitions.iter().enumerate() {
+            if !t.3 {
+                broke_bit[k] = Some(bits.len());
+                bits.push(BitKind::Broke(t.0));
+            }
+        }
+        if bits.len() > MAX_BITS {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                format!(
+                    "the task and assumptions need {} monitor bits; the exact game supports at most {MAX_BITS}",
+                    bits.len()
+                ),
+            ));
+        }
+        if transitions.len() > 16 {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                "more than 16 transition assumptions G(b -> X c) / FG(b -> X c)",
+            ));
+        }
+        let nm = 1usize << bits.len();
+        let positions = nm.saturating_mul(ns).saturating_mul(nv);
+        if positions > MAX_POSITIONS {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                format!(
+                    "the game would have {positions} positions ({ns} states x {nv} valuations x {nm} monitor values); the limit is {MAX_POSITIONS}"
+                ),
+            ));
+        }
+
+        // Trigger patterns of the transition assumptions, per (class, valuation).
+        let mut pattern_ids: HashMap<u32, u16> = HashMap::from([(0, 0)]);
+        let mut patterns: Vec<u32> = vec![0];
+        let mut trig_of = vec![0u16; nc * nv];
+        for c in 0..nc {
+            for e in 0..nv {
+                let env = space.valuation(e);
+                let pat = transitions
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, t)| t.1.eval(class_label[c], env))
+                    .fold(0u32, |acc, (k, _)| acc | 1 << k);
+                let id = *pattern_ids.entry(pat).or_insert_with(|| {
+                    patterns.push(pat);
+                    patterns.len() as u16 - 1
+                });
+                trig_of[c * nv + e] = id;
+            }
+        }
+        let ntrig = patterns.len();
+
+        let always: Vec<&BoolExpr> = assumptions
+            .iter()
+            .filter_map(|a| match a {
+                AssumptionPart::Always { b } => Some(b),
+                _ => None,
+            })
+            .collect();
+        let full = space.full();
+        let mut allowed = vec![0u64; nc * ntrig];
+        let mut upd = vec![(0u32, 0u32); nc * ntrig * nv];
+        for c in 0..nc {
+            let label = class_label[c];
+            let base = always.iter().fold(full, |m, b| m & mask(&space, b, label));
+            for (tr, &pat) in patterns.iter().enumerate() {
+                let mut ok = base;
+                for (k, t) in transitions.iter().enumerate() {
+                    if t.3 && pat >> k & 1 == 1 {
+                        ok &= mask(&space, t.2, label);
+                    }
+                }
+                allowed[c * ntrig + tr] = ok;
+                for e in 0..nv {
+                    let env = space.valuation(e);
+                    let mut keep = 0u32;
+                    let mut set = 0u32;
+                    for (b, kind) in bits.iter().enumerate() {
+                        let bit = 1u32 << b;
+                        match kind {
+                            BitKind::Done(i) => {
+                                let TaskPart::Reach { p } = &spec.task[*i].kind else {
+                                    continue;
+                                };
+                                if p.eval(label, env) {
+                                    set |= bit;
+                                } else {
+                                    keep |= bit;
+                                }
+                            }
+                            BitKind::Pending(i) => {
+                                let TaskPart::Response { q, p } = &spec.task[*i].kind else {
+                                    continue;
+                                };
+                                if p.eval(label, env) {
+                                } else if q.eval(label, env) {
+                                    set |= bit;
+                                } else {
+                                    keep |= bit;
+                                }
+                            }
+                            BitKind::Triggered(i) => {
+                                let q = spec.task[*i].kind.formulas()[0];
+                                if q.eval(label, env) {
+                                    set |= bit;
+                                } else {
+                                    keep |= bit;
+                                }
+                            }
+                            BitKind::Broke(j) => {
+                                let k = transitions.iter().position(|t| t.0 == *j).unwrap_or(0);
+                                if pat >> k & 1 == 1 && !transitions[k].2.eval(label, env) {
+                                    set |= bit;
+                                }
+                            }
+                        }
+                    }
+                    upd[(c * ntrig + tr) * nv + e] = (keep, set);
+                }
+            }
+        }
+
+        // Safety.
+        let mut bad_ce = vec![false; nc * nv];
+        let mut inv_fail = vec![0u32; nc];
+        let mut nr: Vec<(&BoolExpr, &BoolExpr)> = Vec::new();
+        for (i, t) in spec.task.iter().enumerate() {
+            match &t.kind {
+                TaskPart::Safety { p } => {
+                    for c in 0..nc {
+                        let m = mask(&space, p, class_label[c]);
+                        for e in 0..nv {
+                            bad_ce[c * nv + e] |= m >> e & 1 == 0;
+                        }
+                    }
+                }
+                TaskPart::ConditionalSafety { q, p } => {
+                    for c in 0..nc {
+                        let m = mask(&space, &q.clone().and(p.clone().not()), class_label[c]);
+                        for e in 0..nv {
+                            bad_ce[c * nv + e] |= m >> e & 1 == 1;
+                        }
+                    }
+                }
+                TaskPart::Invariance { p, .. } => {
+                    for c in 0..nc {
+                        if mask(&space, p, class_label[c]) != full {
+                            // `p` is over agent propositions: it fails at the whole class.
+                            inv_fail[c] |= 1 << bit_of[&i];
+                        }
+                    }
+                }
+                TaskPart::NextResponse { q, p } => nr.push((q, p)),
+                _ => {}
+            }
+        }
+        if nr.len() > 64 {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                "more than 64 conjuncts of the form G(q -> X p)",
+            ));
+        }
+        let mut nr_trig = vec![0u64; nc * nv];
+        let mut nr_fail = vec![0u64; nc];
+        for (j, (q, p)) in nr.iter().enumerate() {
+            for c in 0..nc {
+                let qm = mask(&space, q, class_label[c]);
+                for e in 0..nv {
+                    if qm >> e & 1 == 1 {
+                        nr_trig[c * nv + e] |= 1 << j;
+                    }
+                }
+                if !p.eval(class_label[c], 0) {
+                    nr_fail[c] |= 1 << j;
+                }
+            }
+        }
+
+        // Winning conditions.
+        let per_class = |f: &BoolExpr| -> Vec<u64> {
+            class_label.iter().map(|&l| mask(&space, f, l)).collect()
+        };
+        let none = vec![0u64; nc];
+        let mut goals = Vec::new();
+        let mut stay = Vec::new();
+        for (i, t) in spec.task.iter().enumerate() {
+            let bit = bit_of.get(&i).map(|&b| 1u32 << b).unwrap_or(0);
+            match &t.kind {
+                TaskPart::Reach { .. } => goals.push(Goal {
+                    conjunct: i,
+                    cond: Cond {
+                        ce: none.clone(),
+                        any: bit,
+                        none: 0,
+                    },
+                }),
+                TaskPart::Response { .. } => goals.push(Goal {
+                    conjunct: i,
+                    cond: Cond {
+                        ce: none.clone(),
+                        any: 0,
+                        none: bit,
+                    },
+                }),
+                TaskPart::Recurrence { p, .. } => goals.push(Goal {
+                    conjunct: i,
+                    cond: Cond {
+                        ce: per_class(p),
+                        any: 0,
+                        none: bit,
+                    },
+                }),
+                TaskPart::Persistence { p, .. } => stay.push(Cond {
+                    ce: per_class(p),
+                    any: 0,
+                    none: bit,
+                }),
+                _ => {}
+            }
+        }
+        let mut fair = Vec::new();
+        let mut persist_ce: Option<Vec<u64>> = None;
+        let mut broke_mask = 0u32;
+        for (j, a) in assumptions.iter().enumerate() {
+            match a {
+                AssumptionPart::Recurrent { b } => fair.push((j, per_class(b))),
+                AssumptionPart::Persistent { b } => {
+                    let m = per_class(b);
+                    persist_ce = Some(match persist_ce {
+                        None => m,
+                        Some(prev) => prev.iter().zip(&m).map(|(x, y)| x & y).collect(),
+                    });
+                }
+                _ => {}
+            }
+        }
+        for b in broke_bit.iter().flatten() {
+            broke_mask |= 1 << b;
+        }
+        let persist = match (persist_ce, broke_mask) {
+            (None, 0) => None,
+            (ce, bm) => Some((ce.unwrap_or_else(|| vec![full; nc]), bm)),
+        };
+
+        // Every move into each state, self moves included.
+        let mut inc_start = vec![0u32; ns + 1];
+        for s in 0..ns as u32 {
+            for (_, t) in world.moves(s) {
+                inc_start[t as usize + 1] += 1;
+            }
+        }
+        for t in 0..ns {
+            inc_start[t + 1] += inc_start[t];
+        }
+        let mut fill = inc_start.clone();
+        let mut inc = vec![(0u32, 0u8); inc_start[ns] as usize];
+        for s in 0..ns as u32 {
+            for (a, t) in world.moves(s) {
+                inc[fill[t as usize] as usize] = (s, a);
+                fill[t as usize] += 1;
+            }
+        }
+
+        let mut arena = Arena {
+            world,
+            space,
+            nv,
+            ns,
+            bits,
+            nm,
+            class_of,
+            class_label,
+            ntrig,
+            trig_of,
+            allowed,
+            upd,
+            bad_ce,
+            inv_fail,
+            nr_trig,
+            nr_fail,
+            goals,
+            stay,
+            fair,
+            persist,
+            inc_start,
+            inc,
+            initial: Vec::new(),
+        };
+        let s0 = world.initial();
+        let c0 = arena.class_of[s0 as usize] as usize;
+        let a0 = arena.allowed[c0 * arena.ntrig];
+        arena.initial = (0..nv)
+            .filter(|&e| a0 >> e & 1 == 1)
+            .map(|e| {
+                // Every bit starts clear, so only the bits the start sets remain.
+                let (_, set) = arena.upd[c0 * arena.ntrig * nv + e];
+                arena.pos(set, s0, e)
+            })
+            .collect();
+        Ok(arena)
+    }
+
+    /// Number of positions.
+    pub fn num_positions(&self) -> usize {
+        self.nm * self.ns * self.nv
+    }
+
+    /// Number of environment nodes.
+    pub fn num_nodes(&self) -> usize {
+        self.nm * self.ns * self.ntrig
+    }
+
+    /// The position `(m, s, e)`.
+    #[inline]
+    pub fn pos(&self, m: u32, s: u32, e: usize) -> usize {
+        (m as usize * self.ns + s as usize) * self.nv + e
+    }
+
+    /// `(m, s, e)` of position `p`.
+    #[inline]
+    pub fn decode(&self, p: usize) -> (u32, u32, usize) {
+        let e = p % self.nv;
+        let rest = p / self.nv;
+        ((rest / self.ns) as u32, (rest % self.ns) as u32, e)
+    }
+
+    /// The label class of position `p`'s state.
+    #[inline]
+    pub fn class(&self, s: u32) -> usize {
+        self.class_of[s as usize] as usize
+    }
+
+    /// Whether a safety conjunct fails at `p`.
+    pub fn is_bad(&self, p: usize) -> bool {
+        let (m, s, e) = self.decode(p);
+        let c = self.class(s);
+        self.bad_ce[c * self.nv + e] || m & self.inv_fail[c] != 0
+    }
+
+    /// The environment node reached from `(m, s, e)` by moving to `t`, if the move keeps
+    /// the `G(q -> X p)` conjuncts and leaves the environment a legal answer.
+    #[inline]
+    pub fn node_after(&self, m: u32, s: u32, e: usize, t: u32) -> Option<usize> {
+        let cs = self.class(s);
+        let ct = self.class(t);
+        if self.nr_trig[cs * self.nv + e] & self.nr_fail[ct] != 0 {
+            return None;
+        }
+        let tr = self.trig_of[cs * self.nv + e] as usize;
+        if self.allowed[ct * self.ntrig + tr] == 0 {
+            return None;
+        }
+        Some((m as usize * self.ns + t as usize) * self.ntrig + tr)
+    }
+
+    /// The agent's legal actions at `p` with the environment node each leads to.
+    #[inline]
+    pub fn actions(&self, p: usize, mut f: impl FnMut(u8, usize)) {
+        let (m, s, e) = self.decode(p);
+        for (a, t) in self.world.moves(s) {
+            if let Some(n) = self.node_after(m, s, e, t) {
+                f(a, n);
+            }
+        }
+    }
+
+    /// The positions the environment may answer with at node `n`.
+    #[inline]
+    pub fn answers(&self, n: usize, mut f: impl FnMut(usize)) {
+        let tr = n % self.ntrig;
+        let rest = n / self.ntrig;
+        let t = (rest % self.ns) as u32;
+        let m = (rest / self.ns) as u32;
+        let ct = self.class(t);
+        let mut ok = self.allowed[ct * self.ntrig + tr];
+        while ok != 0 {
+            let e = ok.trailing_zeros() as usize;
+            ok &= ok - 1;
+            let (keep, set) = self.upd[(ct * self.ntrig + tr) * self.nv + e];
+            f(self.pos((m & keep) | set, t, e));
+        }
+    }
+
+    /// Number of answers at node `n`.
+    #[inline]
+    pub fn num_answers(&self, n: usize) -> u32 {
+        let tr = n % self.ntrig;
+        let t = (n / self.ntrig) % self.ns;
+        self.allowed[self.class_of[t] as usize * self.ntrig + tr].count_ones()
+    }
+
+    /// Every `(p, a)` whose action `a` at position `p` leads to node `n`.
+    #[inline]
+    pub fn node_preds(&self, n: usize, mut f: impl FnMut(usize, u8)) {
+        let tr = n % self.ntrig;
+        let rest = n / self.ntrig;
+        let t = (rest % self.ns) as u32;
+        let m = (rest / self.ns) as u32;
+        let ct = self.class(t);
+        let lo = self.inc_start[t as usize] as usize;
+        let hi = self.inc_start[t as usize + 1] as usize;
+        for &(s, a) in &self.inc[lo..hi] {
+            let cs = self.class(s);
+            for e in 0..self.nv {
+                if self.trig_of[cs * self.nv + e] as usize == tr
+                    && self.nr_trig[cs * self.nv + e] & self.nr_fail[ct] == 0
+                {
+                    f(self.pos(m, s, e), a);
+                }
+            }
+        }
+    }
+
+    /// Every node at which the environment may answer with position `q`.
+    #[inline]
+    pub fn position_preds(&self, q: usize, mut f: impl FnMut(usize)) {
+        let (m2, t, e) = self.decode(q);
+        let ct = self.class(t);
+        let all = (self.nm - 1) as u32;
+        for tr in 0..self.ntrig {
+            if self.allowed[ct * self.ntrig + tr] >> e & 1 == 0 {
+                continue;
+            }
+            let (keep, set) = self.upd[(ct * self.ntrig + tr) * self.nv + e];
+            if m2 & !keep & all != set {
+                continue;
+            }
+            // Bits outside `keep` were overwritten: any earlier value leads here.
+            let free = !keep & all;
+            let fixed = m2 & keep;
+            let mut sub = free;
+            loop {
+                let m = fixed | sub;
+                f((m as usize * self.ns + t as usize) * self.ntrig + tr);
+                if sub == 0 {
+                    break;
+                }
+                sub = (sub - 1) & free;
+            }
+        }
+    }
+}
+
+/// The environment valuations that matter: those the task and the assumptions mention.
+pub fn env_space(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<EnvSpace> {
+    let mut props = Vec::new();
+    let mut note = |e: &BoolExpr| {
+        e.any_prop(&mut |p| {
+            if let Prop::Env(i) = p {
+                props.push(i);
+            }
+            false
+        });
+    };
+    for f in spec.task.iter().flat_map(|c| c.kind.formulas()) {
+        note(f);
+    }
+    for f in assumptions.iter().flat_map(|a| a.formulas()) {
+        note(f);
+    }
+    props.sort_unstable();
+    props.dedup();
+    if props.len() > MAX_ENV {
+        return Err(spec.source.error(
+            ErrorKind::NotImplemented,
+            spec.task_span.clone(),
+            format!(
+                "the formulas mention {} environment propositions; synthesis supports at most {MAX_ENV}",
+                props.len()
+            ),
+        ));
+    }
+    Ok(EnvSpace::new(props))
+}

@@ -1,0 +1,424 @@
+//! From a winning strategy to a behavior tree of the paper's form (eq. 13):
+//! `→(monitors, BT2, BT4, BT6)`.
+//!
+//! - `monitors` update one flag per monitor bit from the current state and valuation,
+//!   first on every tick, exactly as the game updates its bits;
+//! - `BT2` is `→` of `?(p*, Move p)` for each `F p`, in task order;
+//! - `BT4` is `→*` of one child per `GF p`, `G(q -> GF p)` and `G(q -> F p)`: the memory
+//!   sequence is the strategy's goal counter;
+//! - `BT6` holds the agent in the winning region when every goal is met at once.
+//!
+//! A goal's strategy can depend on the monitor bits as well as on the state and the
+//! valuation. Each `Move` is then a fallback over the bit patterns the closed loop can
+//! reach, most bits first, each guarded by its flags: the first child whose flags are
+//! all set is the current pattern's. `FG p` needs no subtree: the moves keep to `p`.
+
+use std::collections::HashMap;
+
+use super::arena::{Arena, BitKind};
+use super::solve::{Solution, NO_ACTION};
+use crate::ltl::{AssumptionPart, BoolExpr, TaskPart};
+use crate::spec::Spec;
+use crate::tree::{Action, Condition, Entry, Flag, MoveTable, Node, NodeId, Tree};
+
+const INF: u32 = u32::MAX;
+
+struct Builder<'a, 'b> {
+    spec: &'a Spec,
+    g: &'b Arena<'a>,
+    sol: &'b Solution,
+    reach: Vec<bool>,
+    tree: Tree,
+    guards: HashMap<BoolExpr, u16>,
+    /// The flag of each monitor bit.
+    flag_of: Vec<u16>,
+}
+
+/// The tree implementing `sol` (which must win).
+pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[AssumptionPart]) -> Tree {
+    let reach = reachable(g, sol);
+    let mut b = Builder {
+        spec,
+        g,
+        sol,
+        reach,
+        tree: Tree::default(),
+        guards: HashMap::new(),
+        flag_of: Vec::new(),
+    };
+    let mut root = Vec::new();
+    if let Some(m) = b.monitors(assumptions) {
+        root.push(m);
+    }
+    let done_bits: u32 = g
+        .bits
+        .iter()
+        .enumerate()
+        .filter(|(_, k)| matches!(k, BitKind::Done(_)))
+        .fold(0, |acc, (i, _)| acc | 1 << i);
+
+    // BT2: the reach goals in task order; goal `k` runs once the earlier ones are met.
+    let mut bt2 = Vec::new();
+    let mut earlier = 0u32;
+    let mut first_other = None;
+    for (k, goal) in g.goals.iter().enumerate() {
+        let i = goal.conjunct;
+        let TaskPart::Reach { p } = &spec.task[i].kind else {
+            first_other.get_or_insert(k);
+            continue;
+        };
+        let bit = g
+            .bits
+            .iter()
+            .position(|b| *b == BitKind::Done(i))
+            .unwrap_or(0);
+        let flag = b.flag_of[bit];
+        let name = show(spec, p);
+        let was = b.cond(Condition::Flag(flag));
+        let need = earlier;
+        let sel = b.select(k, &format!("Move to {name}"), |m| {
+            m & need == need && m >> bit & 1 == 0
+        });
+        bt2.push(b.fallback(vec![was, sel], &format!("BT2: {}", spec.task[i].text)));
+        earlier |= 1 << bit;
+    }
+    if !bt2.is_empty() {
+        root.push(b.seq(bt2, false, "BT2: reach"));
+    }
+    let all_done = |m: u32| m & done_bits == done_bits;
+
+    // BT4: the recurrence and response goals, served in turn.
+    let mut bt4 = Vec::new();
+    for (k, goal) in g.goals.iter().enumerate() {
+        let i = goal.conjunct;
+        let text = spec.task[i].text.clone();
+        let child = match &spec.task[i].kind {
+            TaskPart::Reach { .. } => continue,
+            TaskPart::Response { p, .. } => {
+                let bit = b.bit_of(i);
+                let sel = b.select(k, &format!("Move to {}", show(spec, p)), all_done);
+                let pending = b.cond(Condition::Flag(b.flag_of[bit]));
+                let serve = b.seq(vec![pending, sel], false, "serve");
+                let t = b.cond(Condition::Formula(BoolExpr::Const(true)));
+                b.fallback(vec![serve, t], &format!("BT4: {text}"))
+            }
+            TaskPart::Recurrence { q, p } if *q != BoolExpr::Const(true) => {
+                let bit = b.bit_of(i);
+                let cp = b.cond(Condition::Formula(p.clone()));
+                let sel = b.select(k, &format!("Move to {}", show(spec, p)), all_done);
+                let on = b.cond(Condition::Flag(b.flag_of[bit]));
+                let go = b.seq(vec![on, sel], false, "go");
+                let t = b.cond(Condition::Formula(BoolExpr::Const(true)));
+                b.fallback(vec![cp, go, t], &format!("BT4: {text}"))
+            }
+            TaskPart::Recurrence { p, .. } => {
+                let cp = b.cond(Condition::Formula(p.clone()));
+                let sel = b.select(k, &format!("Move to {}", show(spec, p)), all_done);
+                b.fallback(vec![cp, sel], &format!("BT4: {text}"))
+            }
+            _ => continue,
+        };
+        bt4.push(child);
+    }
+    if !bt4.is_empty() {
+        root.push(b.seq(bt4, true, "BT4: steady cycle"));
+    }
+    // BT6: every goal met at once (or there is none): keep to the winning region,
+    // heading for the first goal of the cycle.
+    let hold_goal = first_other.unwrap_or(0);
+    let hold = b.select(hold_goal, "Hold safe", all_done);
+    if let Node::Fallback { label, .. } = &mut b.tree.nodes[hold as usize] {
+        *label = format!("BT6: {label}");
+    }
+    root.push(hold);
+    let id = b.seq(root, false, "root");
+    b.tree.root = id;
+    b.tree
+}
+
+/// The positions the closed loop can reach from the start, whatever goal it pursues.
+fn reachable(g: &Arena<'_>, sol: &Solution) -> Vec<bool> {
+    let mut seen = vec![false; g.num_positions()];
+    let mut stack: Vec<usize> = g.initial.clone();
+    for &p in &stack {
+        seen[p] = true;
+    }
+    while let Some(p) = stack.pop() {
+        let (m, s, e) = g.decode(p);
+        for act in &sol.strategy.act {
+            let a = act[p];
+            if a == NO_ACTION {
+                continue;
+            }
+            let Some(t) = g.world.tau(s, a) else { continue };
+            let Some(n) = g.node_after(m, s, e, t) else {
+                continue;
+            };
+            g.answers(n, |q| {
+                if !seen[q] && sol.win[q] {
+                    seen[q] = true;
+                    stack.push(q);
+                }
+            });
+        }
+    }
+    seen
+}
+
+fn show(spec: &Spec, f: &BoolExpr) -> String {
+    f.display(&spec.symbols)
+}
+
+impl Builder<'_, '_> {
+    fn add(&mut self, node: Node) -> NodeId {
+        self.tree.nodes.push(node);
+        (self.tree.nodes.len() - 1) as NodeId
+    }
+
+    fn cond(&mut self, c: Condition) -> NodeId {
+        self.add(Node::Condition(c))
+    }
+
+    fn seq(&mut self, children: Vec<NodeId>, memory: bool, label: &str) -> NodeId {
+        self.add(Node::Sequence {
+            children,
+            memory,
+            label: label.to_string(),
+        })
+    }
+
+    fn fallback(&mut self, children: Vec<NodeId>, label: &str) -> NodeId {
+        self.add(Node::Fallback {
+            children,
+            memory: false,
+            label: label.to_string(),
+        })
+    }
+
+    fn flag(&mut self, name: String, doc: String) -> u16 {
+        self.tree.flags.push(Flag { name, doc });
+        (self.tree.flags.len() - 1) as u16
+    }
+
+    fn bit_of(&self, conjunct: usize) -> usize {
+        self.g
+            .bits
+            .iter()
+            .position(|b| {
+                matches!(b, BitKind::Pending(i) | BitKind::Triggered(i) | BitKind::Done(i) if *i == conjunct)
+            })
+            .unwrap_or(0)
+    }
+
+    /// One flag per monitor bit, and the monitors that keep them equal to the game's bits.
+    fn monitors(&mut self, assumptions: &[AssumptionPart]) -> Option<NodeId> {
+        let spec = self.spec;
+        let yes = || Condition::Formula(BoolExpr::Const(true));
+        let mut children = Vec::new();
+        for kind in self.g.bits.clone() {
+            match kind {
+                BitKind::Done(i) => {
+                    let TaskPart::Reach { p } = &spec.task[i].kind else {
+                        continue;
+                    };
+                    let f = self.flag(
+                        format!("{}*", show(spec, p)),
+                        format!("`{}` has been met", spec.task[i].text),
+                    );
+                    self.flag_of.push(f);
+                    let cp = self.cond(Condition::Formula(p.clone()));
+                    let set = self.add(Node::Action(Action::SetFlag(f)));
+                    let met = self.seq(vec![cp, set], false, "met");
+                    let t = self.cond(yes());
+                    children.push(
+                        self.fallback(vec![met, t], &format!("monitor {}", spec.task[i].text)),
+                    );
+                }
+                BitKind::Pending(i) => {
+                    let TaskPart::Response { q, p } = &spec.task[i].kind else {
+                        continue;
+                    };
+                    let f = self.flag(
+                        format!("pending[{}]", show(spec, p)),
+                        format!("`{}`: triggered, not yet met", spec.task[i].text),
+                    );
+                    self.flag_of.push(f);
+                    let cp = self.cond(Condition::Formula(p.clone()));
+                    let clear = self.add(Node::Action(Action::ClearFlag(f)));
+                    let met = self.seq(vec![cp, clear], false, "met");
+                    let cq = self.cond(Condition::Formula(q.clone()));
+                    let set = self.add(Node::Action(Action::SetFlag(f)));
+                    let trig = self.seq(vec![cq, set], false, "triggered");
+                    let t = self.cond(yes());
+                    children.push(self.fallback(
+                        vec![met, trig, t],
+                        &format!("monitor {}", spec.task[i].text),
+                    ));
+                }
+                BitKind::Triggered(i) => {
+                    let q = spec.task[i].kind.formulas()[0].clone();
+                    let f = self.flag(
+                        format!("triggered[{}]", show(spec, &q)),
+                        format!("`{}`: its trigger has held", spec.task[i].text),
+                    );
+                    self.flag_of.push(f);
+                    let cq = self.cond(Condition::Formula(q));
+                    let set = self.add(Node::Action(Action::SetFlag(f)));
+                    let trig = self.seq(vec![cq, set], false, "triggered");
+                    let t = self.cond(yes());
+                    children.push(
+                        self.fallback(vec![trig, t], &format!("monitor {}", spec.task[i].text)),
+                    );
+                }
+                BitKind::Broke(j) => {
+                    let Some(AssumptionPart::EventualTransition { b, c }) = assumptions.get(j)
+                    else {
+                        continue;
+                    };
+                    let text = format!("FG({} -> X {})", show(spec, b), show(spec, c));
+                    let f = self.flag(
+                        format!("broke[{}]", show(spec, c)),
+                        format!("the last step broke `{text}` (memory beyond eq. 13: the strategy may depend on it)"),
+                    );
+                    self.flag_of.push(f);
+                    let prev = self.flag(
+                        format!("before[{}]", show(spec, b)),
+                        format!(
+                            "`{}` held at the previous tick (for `{text}`)",
+                            show(spec, b)
+                        ),
+                    );
+                    let was = self.cond(Condition::Flag(prev));
+                    let not_c = self.cond(Condition::Formula(c.clone().not()));
+                    let set = self.add(Node::Action(Action::SetFlag(f)));
+                    let broke = self.seq(vec![was, not_c, set], false, "broke");
+                    let clear = self.add(Node::Action(Action::ClearFlag(f)));
+                    children.push(self.fallback(vec![broke, clear], &format!("monitor {text}")));
+                    let cb = self.cond(Condition::Formula(b.clone()));
+                    let set = self.add(Node::Action(Action::SetFlag(prev)));
+                    let now = self.seq(vec![cb, set], false, "holds now");
+                    let clear = self.add(Node::Action(Action::ClearFlag(prev)));
+                    children.push(
+                        self.fallback(vec![now, clear], &format!("remember {}", show(spec, b))),
+                    );
+                }
+            }
+        }
+        (!children.is_empty()).then(|| self.seq(children, false, "monitors"))
+    }
+
+    /// Goal `k`'s strategy as a `Move` per reachable bit pattern accepted by `keep`,
+    /// selected by the pattern's flags.
+    fn select(&mut self, k: usize, name: &str, keep: impl Fn(u32) -> bool) -> NodeId {
+        let g = self.g;
+        let mut patterns: Vec<u32> = Vec::new();
+        let mut seen = vec![false; g.nm];
+        for p in 0..g.num_positions() {
+            if self.reach[p] && self.sol.strategy.act[k][p] != NO_ACTION {
+                let (m, _, _) = g.decode(p);
+                if !seen[m as usize] && keep(m) {
+                    seen[m as usize] = true;
+                    patterns.push(m);
+                }
+            }
+        }
+        if patterns.is_empty() {
+            patterns.push(0);
+        }
+        // Most bits first, so the first child whose flags are all set is the current one.
+        patterns.sort_by_key(|m| (std::cmp::Reverse(m.count_ones()), *m));
+        if patterns.len() == 1 && patterns[0] == 0 {
+            return self.move_node(k, 0, name);
+        }
+        let mut children = Vec::new();
+        for &m in &patterns {
+            let mov = self.move_node(k, m, &format!("{name} ({})", self.pattern_name(m)));
+            if m == 0 {
+                children.push(mov);
+                continue;
+            }
+            let mut seq = Vec::new();
+            for b in 0..g.bits.len() {
+                if m >> b & 1 == 1 {
+                    let f = self.flag_of[b];
+                    seq.push(self.cond(Condition::Flag(f)));
+                }
+            }
+            seq.push(mov);
+            children.push(self.seq(seq, false, "when"));
+        }
+        self.fallback(children, name)
+    }
+
+    fn pattern_name(&self, m: u32) -> String {
+        let names: Vec<&str> = (0..self.g.bits.len())
+            .filter(|b| m >> b & 1 == 1)
+            .map(|b| self.tree.flags[self.flag_of[b] as usize].name.as_str())
+            .collect();
+        if names.is_empty() {
+            "no flag".to_string()
+        } else {
+            names.join(", ")
+        }
+    }
+
+    /// The `Move` of goal `k` under bit pattern `m`: per state, the actions the strategy
+    /// takes, each guarded by the valuations it takes it at, by ascending rank.
+    fn move_node(&mut self, k: usize, m: u32, name: &str) -> NodeId {
+        let g = self.g;
+        let act = &self.sol.strategy.act[k];
+        let rank = &self.sol.strategy.rank[k];
+        let mut rows: Vec<Vec<(u8, u64, u32)>> = vec![Vec::new(); g.ns];
+        let mut care = vec![0u64; g.ns];
+        let mut value = vec![INF; g.ns];
+        for s in 0..g.ns as u32 {
+            for e in 0..g.nv {
+                let p = g.pos(m, s, e);
+                if !self.reach[p] || act[p] == NO_ACTION {
+                    continue;
+                }
+                care[s as usize] |= 1 << e;
+                let row = &mut rows[s as usize];
+                let r = rank[p];
+                value[s as usize] = value[s as usize].min(r);
+                match row.iter_mut().find(|o| o.0 == act[p]) {
+                    Some(o) => {
+                        o.1 |= 1 << e;
+                        o.2 = o.2.min(r);
+                    }
+                    None => row.push((act[p], 1 << e, r)),
+                }
+            }
+            rows[s as usize].sort_by_key(|o| (o.2, o.0));
+        }
+        let ranks = rows.iter().map(Vec::len).max().unwrap_or(0).max(1) as u8;
+        let mut entries = vec![Entry::EMPTY; g.ns * ranks as usize];
+        let full = g.space.full();
+        for (s, row) in rows.iter().enumerate() {
+            for (r, &(action, mask, _)) in row.iter().enumerate() {
+                let f = g.space.formula(mask, full & !care[s]);
+                let next = self.tree.guards.len() as u16;
+                let guard = *self.guards.entry(f.clone()).or_insert_with(|| {
+                    self.tree.guards.push(f);
+                    next
+                });
+                entries[s * ranks as usize + r] = Entry { action, guard };
+            }
+        }
+        let mov = self.tree.moves.len() as u16;
+        self.tree.moves.push(MoveTable {
+            name: name.to_string(),
+            ranks,
+            entries,
+            value,
+        });
+        let slots: Vec<NodeId> = (0..ranks)
+            .map(|rank| {
+                let c = self.cond(Condition::Guard { mov, rank });
+                let s = self.add(Node::Action(Action::Step { mov, rank }));
+                self.seq(vec![c, s], false, "guarded action")
+            })
+            .collect();
+        self.fallback(slots, name)
+    }
+}

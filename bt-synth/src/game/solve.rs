@@ -1,0 +1,332 @@
+//! The winning region and a winning strategy, by nested fixpoints.
+//!
+//! The agent wins a play when the environment breaks one of its liveness assumptions,
+//! or the task holds. With `GF a_i` and `FG C` assumed, and the task's Büchi goals
+//! `g_k` and co-Büchi set `H` (`FG p`), the condition is
+//! `GF !C | OR_i FG !a_i | (FG H & AND_k GF g_k)`, safety aside. It is solved from the
+//! inside out:
+//! - `reach(T)`: force a visit to `T`, or wait in `!a_i` for ever (GR(1)'s inner
+//!   `mu Y. OR_i nu X. T | CPre(Y) | (!a_i & CPre(X))`);
+//! - `gr1(R)`: reach `R`, or stay in `H` and visit every `g_k` in turn (GR(1)'s
+//!   `nu Z. AND_k mu Y. OR_i nu X. R | H & ((g_k & CPre(Z)) | CPre(Y) | (!a_i & CPre(X)))`);
+//! - `psi(T) = mu V. gr1(reach(V | T))`: leave `H` only finitely often;
+//! - `nu Z. psi(!C & CPre(Z))`: or break `FG C` infinitely often.
+//!
+//! Each least fixpoint is a worklist attractor and each greatest one a worklist safety
+//! game, both linear in the game's edges. The strategy is memoryless per goal: for goal
+//! `k`, an action in every winning position; the tree's memory sequence keeps `k`.
+
+use std::collections::VecDeque;
+
+use super::arena::Arena;
+
+/// No action recorded.
+pub const NO_ACTION: u8 = u8::MAX;
+
+/// A winning strategy: per goal (at least one: safety-only games have a single `true`
+/// goal), an action and a rank (the order in which the position was won: each action
+/// leads to lower ranks, or waits for the environment) in every winning position.
+#[derive(Clone, Debug, Default)]
+pub struct Strategy {
+    /// `act[k][p]`: the action for goal `k` at position `p`, or [`NO_ACTION`].
+    pub act: Vec<Vec<u8>>,
+    /// `rank[k][p]`: when `p` was won for goal `k`.
+    pub rank: Vec<Vec<u32>>,
+}
+
+/// The solved game.
+#[derive(Clone, Debug)]
+pub struct Solution {
+    /// The winning region.
+    pub win: Vec<bool>,
+    /// Whether every initial position is winning (and there is one).
+    pub wins: bool,
+    /// A winning strategy on `win`.
+    pub strategy: Strategy,
+}
+
+struct Solver<'a, 'b> {
+    g: &'b Arena<'a>,
+    /// Per node scratch counters.
+    cnt: Vec<u32>,
+    /// Per position scratch counters.
+    good: Vec<u8>,
+    strat: Strategy,
+    clock: u32,
+    h: Option<Vec<bool>>,
+}
+
+/// Solve the game.
+pub fn solve(g: &Arena<'_>) -> Solution {
+    let np = g.num_positions();
+    let goals = g.goals.len().max(1);
+    let h = (!g.stay.is_empty()).then(|| {
+        (0..np)
+            .map(|p| {
+                let (m, s, e) = g.decode(p);
+                let c = g.class(s);
+                g.stay.iter().all(|cond| cond.holds(c, e, m))
+            })
+            .collect()
+    });
+    let mut solver = Solver {
+        g,
+        cnt: vec![0; g.num_nodes()],
+        good: vec![0; np],
+        strat: Strategy {
+            act: vec![vec![NO_ACTION; np]; goals],
+            rank: vec![vec![u32::MAX; np]; goals],
+        },
+        clock: 0,
+        h,
+    };
+    let universe: Vec<bool> = (0..np).map(|p| !g.is_bad(p)).collect();
+    let win = solver.top(&universe);
+    let wins = !g.initial.is_empty() && g.initial.iter().all(|&p| win[p]);
+    Solution {
+        win,
+        wins,
+        strategy: solver.strat,
+    }
+}
+
+impl Solver<'_, '_> {
+    fn top(&mut self, universe: &[bool]) -> Vec<bool> {
+        let g = self.g;
+        let Some((ce, broke)) = g.persist.clone() else {
+            let none = vec![false; universe.len()];
+            return self.psi(&none, universe);
+        };
+        let mut zc = universe.to_vec();
+        loop {
+            let mut t = vec![false; zc.len()];
+            for p in 0..zc.len() {
+                if !zc[p] {
+                    continue;
+                }
+                let (m, s, e) = g.decode(p);
+                let c_holds = ce[g.class(s)] >> e & 1 == 1 && m & broke == 0;
+                if !c_holds {
+                    if let Some(a) = self.cpre_action(p, &zc) {
+                        t[p] = true;
+                        self.record_all(p, a);
+                    }
+                }
+            }
+            let w = self.psi(&t, &zc);
+            if w == zc {
+                return w;
+            }
+            zc = w;
+        }
+    }
+
+    fn psi(&mut self, t: &[bool], universe: &[bool]) -> Vec<bool> {
+        let Some(h) = self.h.clone() else {
+            return self.gr1(t, universe, None);
+        };
+        let hu: Vec<bool> = h.iter().zip(universe).map(|(a, b)| *a && *b).collect();
+        let mut v = t.to_vec();
+        loop {
+            let r = self.reach(&v, universe, None);
+            let z = self.gr1(&r, universe, Some(&hu));
+            if z == v {
+                return z;
+            }
+            v = z;
+        }
+    }
+
+    /// Positions of `universe` that can force a visit to `target`, or a wait in `!a_i`
+    /// for ever. `goal`: the strategy table to write, or all of them.
+    fn reach(&mut self, target: &[bool], universe: &[bool], goal: Option<usize>) -> Vec<bool> {
+        let g = self.g;
+        let mut y = target.to_vec();
+        loop {
+            self.attr(&mut y, universe, goal);
+            let mut grew = false;
+            for i in 0..g.fair.len() {
+                let a_ce = &g.fair[i].1;
+                let cand: Vec<bool> = (0..y.len())
+                    .map(|p| {
+                        if !universe[p] || y[p] {
+                            return false;
+                        }
+                        let (_, s, e) = g.decode(p);
+                        a_ce[g.class(s)] >> e & 1 == 0
+                    })
+                    .collect();
+                if !cand.iter().any(|&c| c) {
+                    continue;
+                }
+                let x = self.safety(&y, &cand);
+                self.clock += 1;
+                for p in 0..x.len() {
+                    if x[p] && !y[p] {
+                        if let Some(a) = self.cpre_action(p, &x) {
+                            self.record(goal, p, a);
+                            grew = true;
+                        }
+                    }
+                }
+                for p in 0..x.len() {
+                    y[p] |= x[p];
+                }
+            }
+            if !grew {
+                return y;
+            }
+        }
+    }
+
+    /// `nu Z. AND_k ...`: reach `r`, or stay in `h` (all of `universe` when `None`)
+    /// visiting every goal in turn.
+    fn gr1(&mut self, r: &[bool], universe: &[bool], h: Option<&[bool]>) -> Vec<bool> {
+        let g = self.g;
+        let goals = g.goals.len().max(1);
+        let mut z = universe.to_vec();
+        loop {
+            let mut changed = false;
+            for k in 0..goals {
+                let mut y = r.to_vec();
+                for p in 0..z.len() {
+                    if !z[p] || r[p] || h.is_some_and(|h| !h[p]) {
+                        continue;
+                    }
+                    let (m, s, e) = g.decode(p);
+                    let met = g
+                        .goals
+                        .get(k)
+                        .is_none_or(|goal| goal.cond.holds(g.class(s), e, m));
+                    if met {
+                        if let Some(a) = self.cpre_action(p, &z) {
+                            y[p] = true;
+                            self.strat.act[k][p] = a;
+                            self.strat.rank[k][p] = 0;
+                        }
+                    }
+                }
+                let u: Vec<bool> = match h {
+                    Some(h) => z.iter().zip(h).map(|(a, b)| *a && *b).collect(),
+                    None => z.clone(),
+                };
+                let y = self.reach(&y, &u, Some(k));
+                if y != z {
+                    changed = true;
+                    z = y;
+                }
+            }
+            if !changed {
+                return z;
+            }
+        }
+    }
+
+    fn record(&mut self, goal: Option<usize>, p: usize, a: u8) {
+        match goal {
+            Some(k) => {
+                self.strat.act[k][p] = a;
+                self.strat.rank[k][p] = self.clock;
+            }
+            None => self.record_all(p, a),
+        }
+    }
+
+    fn record_all(&mut self, p: usize, a: u8) {
+        for k in 0..self.strat.act.len() {
+            self.strat.act[k][p] = a;
+            self.strat.rank[k][p] = self.clock;
+        }
+    }
+
+    /// An action at `p` after which every answer is in `x`.
+    fn cpre_action(&self, p: usize, x: &[bool]) -> Option<u8> {
+        let mut found = None;
+        self.g.actions(p, |a, n| {
+            if found.is_none() {
+                let mut all = true;
+                self.g.answers(n, |q| all &= x[q]);
+                if all {
+                    found = Some(a);
+                }
+            }
+        });
+        found
+    }
+
+    /// Grow `y` by the positions of `within` that can force a visit to `y`.
+    fn attr(&mut self, y: &mut [bool], within: &[bool], goal: Option<usize>) {
+        let g = self.g;
+        for n in 0..self.cnt.len() {
+            self.cnt[n] = g.num_answers(n);
+        }
+        let mut queue: VecDeque<usize> = (0..y.len()).filter(|&p| y[p]).collect();
+        while let Some(q) = queue.pop_front() {
+            self.clock += 1;
+            let mut won = Vec::new();
+            g.position_preds(q, |n| {
+                self.cnt[n] -= 1;
+                if self.cnt[n] == 0 {
+                    won.push(n);
+                }
+            });
+            for n in won {
+                let mut joined = Vec::new();
+                g.node_preds(n, |p, a| {
+                    if within[p] && !y[p] {
+                        y[p] = true;
+                        joined.push((p, a));
+                    }
+                });
+                for (p, a) in joined {
+                    self.record(goal, p, a);
+                    queue.push_back(p);
+                }
+            }
+        }
+    }
+
+    /// `nu X. fixed | (cand & CPre(X))`.
+    fn safety(&mut self, fixed: &[bool], cand: &[bool]) -> Vec<bool> {
+        let g = self.g;
+        let mut x: Vec<bool> = fixed.iter().zip(cand).map(|(a, b)| *a || *b).collect();
+        for n in 0..self.cnt.len() {
+            let mut c = 0;
+            g.answers(n, |q| c += u32::from(!x[q]));
+            self.cnt[n] = c;
+        }
+        let mut queue = Vec::new();
+        for p in 0..x.len() {
+            if cand[p] && !fixed[p] {
+                let mut good = 0u8;
+                g.actions(p, |_, n| good += u8::from(self.cnt[n] == 0));
+                self.good[p] = good;
+                if good == 0 {
+                    x[p] = false;
+                    queue.push(p);
+                }
+            }
+        }
+        while let Some(q) = queue.pop() {
+            let mut lost = Vec::new();
+            g.position_preds(q, |n| {
+                self.cnt[n] += 1;
+                if self.cnt[n] == 1 {
+                    lost.push(n);
+                }
+            });
+            for n in lost {
+                g.node_preds(n, |p, _| {
+                    if x[p] && cand[p] && !fixed[p] {
+                        self.good[p] -= 1;
+                        if self.good[p] == 0 {
+                            x[p] = false;
+                            queue.push(p);
+                        }
+                    }
+                });
+            }
+        }
+        x
+    }
+}

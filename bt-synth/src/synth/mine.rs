@@ -1,0 +1,125 @@
+//! Derive mode: the environment assumptions to add when the declared ones do not let the
+//! agent win, found on the exact game (after Chatterjee, Henzinger and Jobstmann,
+//! CONCUR 2008: safety first, then fairness, each pruned to what is needed).
+//!
+//! Candidates come in the fragment's assumption forms: the race assumptions and `GF b`
+//! the planner proposes, plus `GF l` for every literal of a relevant environment
+//! proposition. The game decides: a set is kept only if the agent wins under it, every
+//! conjunct is needed (dropping it loses), and the environment can keep the whole set
+//! whatever the agent does ([`crate::game::keep`]).
+
+use super::exact::wins;
+use super::{heuristic, Derived};
+use crate::error::Result;
+use crate::game::{arena::Arena, keep::keepable};
+use crate::ltl::{AssumptionPart, BoolExpr, Prop};
+use crate::spec::Spec;
+
+/// What derive mode found: the assumptions to add and the alternatives.
+pub struct Mined {
+    /// Each needed, and keepable together with the declared ones.
+    pub derived: Vec<Derived>,
+    /// Other conjuncts that would have served instead.
+    pub alternatives: Vec<String>,
+}
+
+/// The assumptions to add to `declared` so that the agent wins, or `None`.
+pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
+    let proposed = heuristic(spec).ok();
+    let mut pool: Vec<Derived> = proposed
+        .as_ref()
+        .map(|h| h.derived.clone())
+        .unwrap_or_default();
+    let alternatives = proposed
+        .as_ref()
+        .map(|h| h.alternatives.clone())
+        .unwrap_or_default();
+    if !wins_under(spec, declared, &pool)? {
+        for d in literal_fairness(spec, declared)? {
+            if !pool.iter().any(|p| p.kind == d.kind) {
+                pool.push(d);
+            }
+        }
+        if !wins_under(spec, declared, &pool)? {
+            return Ok(None);
+        }
+    }
+    // Safety assumptions are the stronger demands: try dropping them first, then
+    // fairness, each while the agent still wins.
+    let mut order: Vec<usize> = (0..pool.len()).collect();
+    order.sort_by_key(|&i| !is_safety(&pool[i].kind));
+    let mut keep = vec![true; pool.len()];
+    for i in order {
+        keep[i] = false;
+        let rest: Vec<Derived> = pool
+            .iter()
+            .zip(&keep)
+            .filter(|(_, &k)| k)
+            .map(|(d, _)| d.clone())
+            .collect();
+        if !wins_under(spec, declared, &rest)? {
+            keep[i] = true;
+        }
+    }
+    let derived: Vec<Derived> = pool
+        .into_iter()
+        .zip(&keep)
+        .filter(|(_, &k)| k)
+        .map(|(d, _)| d)
+        .collect();
+    let all: Vec<AssumptionPart> = declared
+        .iter()
+        .cloned()
+        .chain(derived.iter().map(|d| d.kind.clone()))
+        .collect();
+    if !keepable(&Arena::new(spec, &all)?) {
+        return Ok(None);
+    }
+    let alternatives = if derived.is_empty() {
+        Vec::new()
+    } else {
+        alternatives
+            .into_iter()
+            .filter(|a| !derived.iter().any(|d| &d.formula == a))
+            .collect()
+    };
+    Ok(Some(Mined {
+        derived,
+        alternatives,
+    }))
+}
+
+fn is_safety(kind: &AssumptionPart) -> bool {
+    matches!(
+        kind,
+        AssumptionPart::Always { .. } | AssumptionPart::Transition { .. }
+    )
+}
+
+fn wins_under(spec: &Spec, declared: &[AssumptionPart], extra: &[Derived]) -> Result<bool> {
+    let all: Vec<AssumptionPart> = declared
+        .iter()
+        .cloned()
+        .chain(extra.iter().map(|d| d.kind.clone()))
+        .collect();
+    wins(spec, &all)
+}
+
+/// `GF e` and `GF !e` for every environment proposition the formulas mention.
+fn literal_fairness(spec: &Spec, declared: &[AssumptionPart]) -> Result<Vec<Derived>> {
+    let space = crate::game::arena::env_space(spec, declared)?;
+    let mut out = Vec::new();
+    for &i in space.props() {
+        for positive in [false, true] {
+            let lit = BoolExpr::Prop(Prop::Env(i));
+            let b = if positive { lit } else { lit.not() };
+            out.push(Derived {
+                formula: format!("GF {}", b.display(&spec.symbols)),
+                reason: "the agent may have to wait for it before it can move on toward a goal"
+                    .to_string(),
+                kind: AssumptionPart::Recurrent { b },
+            });
+        }
+    }
+    Ok(out)
+}
