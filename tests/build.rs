@@ -99,6 +99,7 @@ fn main() {
                 nodes: tree.nodes.len(),
                 control_nodes: tree.control_nodes(),
                 micros: 0,
+                ..Stats::default()
             },
             tree,
             derived: Vec::new(),

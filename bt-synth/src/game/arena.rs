@@ -86,6 +86,10 @@ pub struct Arena<'a> {
     pub trig_of: Vec<u16>,
     /// `[class(t) * T + tr]`: the valuations the environment may pick at `t`.
     pub allowed: Vec<u64>,
+    /// `[class(t) * T + tr]`: whether the agent may move there: the environment has a
+    /// legal answer, and one that keeps the declared `FG` assumptions (so a strategy
+    /// never forces the environment to break them).
+    pub open: Vec<bool>,
     /// `[(class(t) * T + tr) * V + e']`: the monitor update `m' = (m & keep) | set`.
     pub upd: Vec<(u32, u32)>,
     /// `[class * V + e]`: a safety conjunct fails at any such position.
@@ -432,7 +436,26 @@ impl<'a> Arena<'a> {
             }
         }
 
+        let mut open = vec![false; nc * ntrig];
+        for c in 0..nc {
+            for tr in 0..ntrig {
+                let ok = allowed[c * ntrig + tr];
+                let calm = match &persist {
+                    None => ok,
+                    Some((ce, broke)) => (0..nv)
+                        .filter(|&e| {
+                            ok >> e & 1 == 1
+                                && ce[c] >> e & 1 == 1
+                                && upd[(c * ntrig + tr) * nv + e].1 & broke == 0
+                        })
+                        .fold(0u64, |m, e| m | 1 << e),
+                };
+                open[c * ntrig + tr] = calm != 0;
+            }
+        }
+
         let mut arena = Arena {
+            open,
             world,
             space,
             nv,
@@ -518,7 +541,7 @@ impl<'a> Arena<'a> {
             return None;
         }
         let tr = self.trig_of[cs * self.nv + e] as usize;
-        if self.allowed[ct * self.ntrig + tr] == 0 {
+        if !self.open[ct * self.ntrig + tr] {
             return None;
         }
         Some((m as usize * self.ns + t as usize) * self.ntrig + tr)
@@ -568,6 +591,9 @@ impl<'a> Arena<'a> {
         let t = (rest % self.ns) as u32;
         let m = (rest / self.ns) as u32;
         let ct = self.class(t);
+        if !self.open[ct * self.ntrig + tr] {
+            return;
+        }
         let lo = self.inc_start[t as usize] as usize;
         let hi = self.inc_start[t as usize + 1] as usize;
         for &(s, a) in &self.inc[lo..hi] {

@@ -58,6 +58,16 @@ struct Solver<'a, 'b> {
 
 /// Solve the game.
 pub fn solve(g: &Arena<'_>) -> Solution {
+    solve_within(g, None)
+}
+
+/// Solve the game with the agent kept inside `allowed` (all positions when `None`).
+///
+/// [`super::keep::env_wins`] is the region to pass when a strategy found without it
+/// wins only vacuously: inside it the environment can keep its assumptions whatever
+/// the agent does.
+pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
+    let env_ok = allowed;
     let np = g.num_positions();
     let goals = g.goals.len().max(1);
     let h = (!g.stay.is_empty()).then(|| {
@@ -80,7 +90,9 @@ pub fn solve(g: &Arena<'_>) -> Solution {
         clock: 0,
         h,
     };
-    let universe: Vec<bool> = (0..np).map(|p| !g.is_bad(p)).collect();
+    let universe: Vec<bool> = (0..np)
+        .map(|p| !g.is_bad(p) && env_ok.as_ref().is_none_or(|w| w[p]))
+        .collect();
     let win = solver.top(&universe);
     let wins = !g.initial.is_empty() && g.initial.iter().all(|&p| win[p]);
     Solution {
@@ -147,7 +159,7 @@ impl Solver<'_, '_> {
             let mut grew = false;
             for i in 0..g.fair.len() {
                 let a_ce = &g.fair[i].1;
-                let cand: Vec<bool> = (0..y.len())
+                let mut cand: Vec<bool> = (0..y.len())
                     .map(|p| {
                         if !universe[p] || y[p] {
                             return false;
@@ -159,14 +171,27 @@ impl Solver<'_, '_> {
                 if !cand.iter().any(|&c| c) {
                     continue;
                 }
-                let x = self.safety(&y, &cand);
+                // Wait only where the environment can still lead the play on to `y`:
+                // a wait it could never end would win only because `GF a_i` breaks.
+                let (x, wait) = loop {
+                    let x = self.safety(&y, &cand);
+                    let wait = self.cooperative(&y, &x);
+                    let mut dropped = false;
+                    for p in 0..x.len() {
+                        if x[p] && !y[p] && wait[p] == NO_ACTION {
+                            cand[p] = false;
+                            dropped = true;
+                        }
+                    }
+                    if !dropped {
+                        break (x, wait);
+                    }
+                };
                 self.clock += 1;
                 for p in 0..x.len() {
                     if x[p] && !y[p] {
-                        if let Some(a) = self.cpre_action(p, &x) {
-                            self.record(goal, p, a);
-                            grew = true;
-                        }
+                        self.record(goal, p, wait[p]);
+                        grew = true;
                     }
                 }
                 for p in 0..x.len() {
@@ -284,6 +309,37 @@ impl Solver<'_, '_> {
                 }
             }
         }
+    }
+
+    /// For each position of `x` outside `y`: an action that keeps the play in `x` and
+    /// after which the environment can answer toward `y` (following such actions), or
+    /// [`NO_ACTION`]. Relies on `self.cnt` as [`Solver::safety`] left it for `x`.
+    fn cooperative(&mut self, y: &[bool], x: &[bool]) -> Vec<u8> {
+        let g = self.g;
+        let mut wait = vec![NO_ACTION; x.len()];
+        let mut done = vec![false; x.len()];
+        let mut queue: VecDeque<usize> = (0..x.len()).filter(|&p| y[p]).collect();
+        for &p in &queue {
+            done[p] = true;
+        }
+        while let Some(q) = queue.pop_front() {
+            let mut nodes = Vec::new();
+            g.position_preds(q, |n| {
+                if self.cnt[n] == 0 {
+                    nodes.push(n);
+                }
+            });
+            for n in nodes {
+                g.node_preds(n, |p, a| {
+                    if x[p] && !done[p] {
+                        done[p] = true;
+                        wait[p] = a;
+                        queue.push_back(p);
+                    }
+                });
+            }
+        }
+        wait
     }
 
     /// `nu X. fixed | (cand & CPre(X))`.

@@ -14,9 +14,6 @@ use crate::world::{Direction, DirectionSet, GridSpec, World};
 /// The start character when `start` is not given.
 const DEFAULT_START: char = 'S';
 
-/// The label that makes a cell an obstacle (the start may not be one).
-const OBSTACLE: &str = "obstacle";
-
 /// How the spec gives the start cell.
 enum Start {
     /// A map character; `span` is where the spec says so (`None` when defaulted).
@@ -57,12 +54,9 @@ pub(super) fn build(source: &Source, world: &RawWorld) -> Result<World> {
             None => err,
         }
     })?;
-    let (cell, span) = match start {
+    let cell = match start {
         Start::Char(c, given) => match map.start {
-            Some((cell, offset)) => {
-                let at = strings::file_offset(&source.text, map_text.span(), offset);
-                (cell, at..at + c.len_utf8())
-            }
+            Some((cell, _)) => cell,
             None => {
                 let message = format!("no cell of the map holds the start character {c:?}");
                 let err = match given {
@@ -86,23 +80,9 @@ pub(super) fn build(source: &Source, world: &RawWorld) -> Result<World> {
                     ),
                 ));
             }
-            ((r, c), span)
+            (r, c)
         }
     };
-    if let Some(bit) = props.get(OBSTACLE) {
-        if map.labels[cell.0 * map.cols + cell.1] & bit != 0 {
-            return Err(source
-                .error(
-                    ErrorKind::World,
-                    span,
-                    format!(
-                        "the start cell ({}, {}) is labelled `{OBSTACLE}`",
-                        cell.0, cell.1
-                    ),
-                )
-                .with_help("start the agent on a free cell"));
-        }
-    }
     GridSpec {
         rows: map.rows,
         cols: map.cols,

@@ -117,11 +117,6 @@ impl AgentProps {
         self.bits(source, list, "`propositions`").map(|_| ())
     }
 
-    /// The bit of `name` if it is declared.
-    pub fn get(&self, name: &str) -> Option<u64> {
-        self.index.get(name).map(|&i| 1 << i)
-    }
-
     /// The names, bit order.
     pub fn into_names(self) -> Vec<String> {
         self.names

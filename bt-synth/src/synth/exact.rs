@@ -1,11 +1,16 @@
 //! Synthesis on the exact game: solve, extract the tree, and the questions derive mode
 //! and explanations ask of the game (does it win under these assumptions?).
 
+use std::time::Instant;
+
 use crate::error::Result;
+use crate::game::keep::env_wins;
+use crate::game::solve::solve_within;
 use crate::game::{arena::Arena, extract::extract, solve::solve};
 use crate::ltl::{AssumptionPart, Conjunct, TaskPart};
 use crate::spec::Spec;
 use crate::tree::Tree;
+use crate::verify::Verdict;
 
 /// The game's size, for [`super::Stats`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -18,19 +23,60 @@ pub struct GameSize {
 
 /// What one solve found.
 pub struct Solved {
-    /// The tree, when the agent wins.
+    /// The tree, when the agent wins without the assumptions becoming vacuous; it
+    /// has passed the verifier.
     pub tree: Option<Tree>,
     /// The game's size.
     pub size: GameSize,
+    /// Time the verifier took, in microseconds.
+    pub verify_micros: u128,
 }
 
-/// Solve `spec`'s game under `assumptions` and, when the agent wins, extract the tree.
+/// Solve `spec`'s game under `assumptions` and, when the agent wins, extract the tree
+/// and verify it. A strategy that wins only because no run keeps the assumptions is
+/// replaced by one that keeps to where the environment can keep them whatever the
+/// agent does. A tree that fails verification otherwise is an internal error.
 pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved> {
     let arena = Arena::new(spec, assumptions)?;
-    let sol = solve(&arena);
     let size = size(&arena);
-    let tree = sol.wins.then(|| extract(spec, &arena, &sol, assumptions));
-    Ok(Solved { tree, size })
+    let mut verify_micros = 0;
+    let mut sol = solve(&arena);
+    let mut strong = false;
+    let none = |verify_micros| Solved {
+        tree: None,
+        size,
+        verify_micros,
+    };
+    loop {
+        if !sol.wins {
+            return Ok(none(verify_micros));
+        }
+        let tree = extract(spec, &arena, &sol, assumptions);
+        let started = Instant::now();
+        let verdict = crate::verify::verify(spec, &tree, assumptions)?;
+        verify_micros += started.elapsed().as_micros();
+        match verdict {
+            Verdict::Verified { .. } => {
+                return Ok(Solved {
+                    tree: Some(tree),
+                    size,
+                    verify_micros,
+                })
+            }
+            Verdict::Vacuous { .. } if !strong => {
+                strong = true;
+                let allowed = env_wins(&arena);
+                sol = solve_within(&arena, Some(&allowed));
+            }
+            Verdict::Vacuous { .. } => return Ok(none(verify_micros)),
+            other => {
+                let e = crate::verify::unverified_error(&other, "the tree extracted from the game");
+                let mut err = super::internal(spec, &e.message);
+                err.notes.extend(e.notes);
+                return Err(err);
+            }
+        }
+    }
 }
 
 /// Whether the agent wins `spec` with only the task conjuncts `keep` (by index) under

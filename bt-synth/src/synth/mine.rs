@@ -34,6 +34,12 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         .as_ref()
         .map(|h| h.alternatives.clone())
         .unwrap_or_default();
+    if std::env::var_os("BT_DEBUG_MINE").is_some() {
+        eprintln!(
+            "pool: {:?}",
+            pool.iter().map(|d| &d.formula).collect::<Vec<_>>()
+        );
+    }
     if !wins_under(spec, declared, &pool)? {
         for d in literal_fairness(spec, declared)? {
             if !pool.iter().any(|p| p.kind == d.kind) {
@@ -72,7 +78,9 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         .cloned()
         .chain(derived.iter().map(|d| d.kind.clone()))
         .collect();
-    if !keepable(&Arena::new(spec, &all)?) {
+    // Derived assumptions must not be what makes the set impossible to keep; declared
+    // ones the environment cannot keep against every agent are the user's to answer for.
+    if !keepable(&Arena::new(spec, &all)?) && keepable(&Arena::new(spec, declared)?) {
         return Ok(None);
     }
     let alternatives = if derived.is_empty() {

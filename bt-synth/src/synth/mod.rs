@@ -105,6 +105,7 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
     let declared: Vec<AssumptionPart> = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
     let solved = exact::solve_spec(spec, &declared)?;
     let mut size = solved.size;
+    let mut verify_micros = solved.verify_micros;
     let (tree, derived, alternatives) = match (solved.tree, spec.mode) {
         (Some(tree), _) => (tree, Vec::new(), Vec::new()),
         (None, Mode::Strict) => return Err(core::no_solution(spec, &declared, true)?),
@@ -119,6 +120,7 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
                 .collect();
             let again = exact::solve_spec(spec, &all)?;
             size = again.size;
+            verify_micros += again.verify_micros;
             let Some(tree) = again.tree else {
                 return Err(internal(
                     spec,
@@ -128,7 +130,7 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
             (tree, m.derived, m.alternatives)
         }
     };
-    let mut synthesis = Synthesis {
+    Ok(Synthesis {
         stats: Stats {
             states: spec.world.num_states(),
             world_edges: spec.world.num_edges(),
@@ -137,27 +139,17 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
             nodes: tree.nodes.len(),
             control_nodes: tree.control_nodes(),
             micros: started.elapsed().as_micros(),
-            verify_micros: 0,
+            verify_micros,
         },
         tree,
         derived,
         alternatives,
-    };
-    let checked = Instant::now();
-    let verdict = crate::verify::verify_synthesis(spec, &synthesis)?;
-    synthesis.stats.verify_micros = checked.elapsed().as_micros();
-    if !verdict.is_verified() {
-        let e = crate::verify::unverified_error(&verdict, "the synthesized tree");
-        let mut err = internal(spec, &e.message);
-        err.notes.extend(e.notes);
-        return Err(err);
-    }
-    Ok(synthesis)
+    })
 }
 
 /// An internal error: synthesis produced something it must not return. It carries the
 /// spec so that the fault can be reproduced.
-fn internal(spec: &Spec, what: &str) -> Error {
+pub(crate) fn internal(spec: &Spec, what: &str) -> Error {
     Error::new(
         ErrorKind::Unverified,
         format!(
