@@ -49,7 +49,12 @@ fn host_replay_matches_the_expected_output() {
         );
         state = world.tau(state, tick.action).unwrap_or(state);
     }
-    let expected = std::fs::read_to_string(dir.join("cortex-m-agent/expected-output.txt")).unwrap();
+    let file = dir.join("cortex-m-agent/expected-output.txt");
+    // `BT_BLESS=1` rewrites the expected output after a deliberate change of the tree.
+    if std::env::var_os("BT_BLESS").is_some_and(|v| v == "1") {
+        std::fs::write(&file, &out).unwrap();
+    }
+    let expected = std::fs::read_to_string(&file).unwrap();
     assert_eq!(out, expected);
     // The run is not trivial: it reaches A and B and sees the alarm.
     assert!(out.contains("alarm=1"));

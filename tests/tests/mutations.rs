@@ -1,5 +1,5 @@
 //! The verifier catches wrong trees: each test takes a synthesized tree that verifies,
-//! breaks it in one way that makes it truly wrong (swapped fallback children, a dropped
+//! breaks it in one way that makes it truly wrong (a move that always waits, a dropped
 //! guard, a reactive BT4, a move into an obstacle, a missing flag set, a guard made
 //! `true`), and asserts the verifier reports a counterexample naming the conjunct that
 //! breaks. A checker that says "verified" to everything fails every test here.
@@ -90,13 +90,21 @@ fn action_to(spec: &Spec, s: u32, prop: &str, labelled: bool) -> u8 {
 
 // Paper example 1.
 
+/// Every entry of the move table `name` made a wait: the move never gets anywhere.
+fn always_wait(t: &mut Tree, name: &str) {
+    let m = move_named(t, name);
+    for e in &mut t.moves[m].entries {
+        if e.action != bt_synth::tree::Entry::NONE {
+            e.action = bt_synth::world::STAY;
+        }
+    }
+}
+
 #[test]
-fn swapped_slots_of_a_move_make_the_agent_wait_forever() {
-    // `Move to C` puts the guarded wait at the door last; first, it always waits.
+fn a_move_that_always_waits_never_reaches_c() {
     let (spec, syn) = synthesized(&example("paper-example-1.toml"));
     let mut t = syn.tree.clone();
-    let id = labelled(&t, "Move to C");
-    children_mut(&mut t, id).reverse();
+    always_wait(&mut t, "Move to C");
     assert_violates(&spec, &syn, &t, "GF C");
 }
 
@@ -154,7 +162,7 @@ fn a_move_redirected_into_a_wall_breaks_the_safety_part() {
     let (spec, syn) = synthesized(&example("paper-example-1.toml"));
     let mut t = syn.tree.clone();
     let s0 = spec.world.initial();
-    let m = move_named(&t, "Move to A");
+    let m = move_named(&t, "Move to A (no flag)");
     let ranks = t.moves[m].ranks as usize;
     let wall = action_to(&spec, s0, "obstacle", true);
     let entry = &mut t.moves[m].entries[s0 as usize * ranks];
@@ -168,8 +176,8 @@ fn a_missing_flag_set_returns_to_a_forever() {
     // →(A, set A*) without the set: once the agent leaves A, BT2 sends it back.
     let (spec, syn) = synthesized(&example("paper-example-1.toml"));
     let mut t = syn.tree.clone();
-    let bt2 = labelled(&t, "BT2: F A");
-    let met = t.children(bt2)[0];
+    let monitor = labelled(&t, "monitor F A");
+    let met = t.children(monitor)[0];
     let set = children_mut(&mut t, met);
     assert_eq!(set.len(), 2);
     set.pop();
@@ -182,8 +190,8 @@ fn a_missing_flag_set_returns_to_a_forever() {
 fn example_2_without_the_p1_flag_never_settles_in_p2() {
     let (spec, syn) = synthesized(&example("paper-example-2.toml"));
     let mut t = syn.tree.clone();
-    let bt2 = labelled(&t, "BT2: F p1");
-    let met = t.children(bt2)[0];
+    let monitor = labelled(&t, "monitor F p1");
+    let met = t.children(monitor)[0];
     children_mut(&mut t, met).pop();
     assert_violates(&spec, &syn, &t, "FG p2");
 }
@@ -214,11 +222,10 @@ fn example_3_with_guards_made_true_steps_into_the_trap() {
 }
 
 #[test]
-fn example_3_with_the_wait_first_never_passes_the_trap() {
+fn example_3_always_waiting_never_passes_the_trap() {
     let (spec, syn) = synthesized(&example("paper-example-3.toml"));
     let mut t = syn.tree.clone();
-    let id = labelled(&t, "Move to p3");
-    children_mut(&mut t, id).reverse();
+    always_wait(&mut t, "Move to p3");
     assert_violates(&spec, &syn, &t, "F p3");
 }
 
@@ -256,7 +263,7 @@ fn an_invariance_broken_by_a_shortcut() {
     let (spec, syn) = synthesized(&test_spec("invariance.toml"));
     let mut t = syn.tree.clone();
     let s0 = spec.world.initial();
-    let m = move_named(&t, "Move to B");
+    let m = move_named(&t, "Move to B (no flag)");
     let ranks = t.moves[m].ranks as usize;
     let shortcut = action_to(&spec, s0, "H", false);
     t.moves[m].entries[s0 as usize * ranks].action = shortcut;

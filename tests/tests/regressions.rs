@@ -47,8 +47,45 @@ fn a_response_the_steady_region_cannot_serve_is_served_on_the_way_in() {
     let syn = synthesize(&spec).expect("solvable: s0 -> s1 -> s3, then stay");
     let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
     assert!(verdict.is_verified(), "{verdict:?}");
-    assert!(syn
-        .tree
-        .to_text(&spec.symbols)
-        .contains("serving G((r3 | r2) -> F (r2 | !r1)) before the steady region"));
+    assert_eq!(syn.derived_formula(), "true");
+}
+
+/// The smallest wrong answers of the old planner (issue 8), and what the game answers.
+#[test]
+fn an_invariance_whose_trigger_is_never_met_does_not_block_a_reach() {
+    let spec = load("invariance-never-triggered.toml");
+    for mode in [bt_synth::Mode::Strict, bt_synth::Mode::Derive] {
+        let mut spec = spec.clone();
+        spec.mode = mode;
+        let syn = synthesize(&spec).expect("solvable: step east and stay");
+        assert_eq!(syn.derived_formula(), "true");
+    }
+}
+
+#[test]
+fn waiting_for_a_one_tick_event_then_stepping_in_and_out() {
+    let mut spec = load("wait-step-in-step-out.toml");
+    spec.mode = bt_synth::Mode::Strict;
+    let syn = synthesize(&spec).expect("solvable under the declared assumptions");
+    assert_eq!(syn.derived_formula(), "true");
+}
+
+#[test]
+fn a_race_guard_is_evaluated_on_the_valuation_it_was_computed_for() {
+    let spec = load("race-guard-on-the-target-valuation.toml");
+    let syn = synthesize(&spec).expect("solvable with derived assumptions");
+    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
+    assert!(verdict.is_verified(), "{verdict:?}");
+    let mut strict = spec.clone();
+    strict.mode = bt_synth::Mode::Strict;
+    let err = synthesize(&strict).expect_err("the declared assumption is not enough");
+    assert_eq!(err.kind, ErrorKind::Unsatisfiable);
+    let help = err.help.expect("says what derive mode would add");
+    assert!(help.contains("derive mode would assume"), "{help}");
+}
+
+#[test]
+fn a_start_on_an_obstacle_is_fine_when_the_task_allows_it() {
+    let syn = synthesize(&load("start-on-obstacle.toml")).expect("nothing forbids it");
+    assert_eq!(syn.derived_formula(), "true");
 }

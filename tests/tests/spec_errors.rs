@@ -231,13 +231,19 @@ fn a_missing_start_cell_points_at_start_or_at_the_map() {
 }
 
 #[test]
-fn the_start_may_not_be_an_obstacle() {
-    let e = parse_err(&grid("#####\n#S.A#\n#####", "\"S\" = [\"obstacle\"]\n"));
-    assert_at(&e, ErrorKind::World, 6, 2);
-    assert!(e.message.contains("obstacle"), "{e}");
-    let e =
-        parse_err(&grid("#..A#", "").replace("kind = \"grid\"", "kind = \"grid\"\nstart = [0, 0]"));
-    assert_at(&e, ErrorKind::World, 4, 9);
+fn a_start_on_an_obstacle_breaks_g_not_obstacle_only_when_the_task_says_so() {
+    // `obstacle` is an ordinary label: the spec loads, and `G !obstacle` fails at the start.
+    let text = grid("#####\n#S.A#\n#####", "\"S\" = [\"obstacle\"]\n");
+    let spec = Spec::parse(Source::new("spec.toml", text.clone())).expect("loads");
+    let e = bt_synth::synth::synthesize(&spec).expect_err("G !obstacle fails at the start");
+    assert_eq!(e.kind, ErrorKind::Unsatisfiable, "{e}");
+    let explanation = e.explanation.expect("explained");
+    assert_eq!(explanation.conjunct, "G !obstacle");
+    assert_eq!(explanation.state, "(1,1)");
+    assert!(e.message.contains("the start state (1,1)"), "{}", e.message);
+    let without = text.replace("G !obstacle & F A", "F A");
+    let spec = Spec::parse(Source::new("spec.toml", without)).expect("loads");
+    bt_synth::synth::synthesize(&spec).expect("nothing forbids starting on an obstacle");
 }
 
 #[test]

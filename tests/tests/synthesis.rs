@@ -57,7 +57,7 @@ fn values_are_what_the_agent_can_guarantee_not_hopeful() {
 }
 
 #[test]
-fn a_declared_assumption_makes_the_short_way_guaranteed() {
+fn a_declared_assumption_is_not_leaned_on_when_a_guaranteed_way_exists() {
     let spec = inline(
         "two-ways.toml",
         &TWO_WAYS.replace(
@@ -68,11 +68,9 @@ fn a_declared_assumption_makes_the_short_way_guaranteed() {
     let syn = solve(&spec);
     assert_eq!(syn.derived_formula(), "true");
     let reach = move_to_goal(&syn);
-    assert_eq!(
-        reach.value[spec.world.initial() as usize],
-        4,
-        "waits before B, then takes the short way"
-    );
+    // The long way is guaranteed in 8 moves; the short one would wait on `GF !alarm`
+    // for as long as the environment likes, so the strategy keeps the long way.
+    assert_eq!(reach.value[spec.world.initial() as usize], 8);
 }
 
 #[test]

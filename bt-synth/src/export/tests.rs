@@ -73,6 +73,19 @@ fn next_conjuncts_read_the_previous_ticks_trigger() {
     );
 }
 
+/// The node number of the memory node `BT4: steady cycle`, as the export names it.
+fn syn_bt4(text: &str) -> String {
+    let at = text
+        .find("(BT4: steady cycle) */")
+        .expect("BT4's memory slot is declared");
+    let line = text[..at].rsplit('\n').next().unwrap_or_default();
+    let n = line
+        .find("memory node ")
+        .map(|i| &line[i + 12..])
+        .unwrap_or_default();
+    n.trim().to_string()
+}
+
 #[test]
 fn the_state_vector_holds_memory_slots_and_flags_and_no_tables() {
     let (_, text) = example("paper-example-1.toml");
@@ -82,15 +95,16 @@ fn the_state_vector_holds_memory_slots_and_flags_and_no_tables() {
         state.contains("short s = 183;  /* the world state, (7,1) */"),
         "{state}"
     );
+    let bt4 = syn_bt4(&text);
     assert!(
-        state.contains(
-            "byte slot_n52;  /* the running child of memory node 52 (BT4: steady cycle) */"
-        ),
+        state.contains(&format!(
+            "byte slot_n{bt4};  /* the running child of memory node {bt4} (BT4: steady cycle) */"
+        )),
         "{state}"
     );
     assert!(state.contains("bit flag_0;  /* A*"), "{state}");
     assert!(!state.contains('['), "tables in the state vector:\n{state}");
-    assert!(text.contains("slot_n52 = (st == RUNNING -> k_n52 : 0);"));
+    assert!(text.contains(&format!("slot_n{bt4} = (st == RUNNING -> k_n{bt4} : 0);")));
     for line in text
         .lines()
         .filter(|l| l.contains('[') && l.ends_with(';') && !l.starts_with(' '))

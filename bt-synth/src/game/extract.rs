@@ -327,8 +327,9 @@ impl Builder<'_, '_> {
         }
         // Most bits first, so the first child whose flags are all set is the current one.
         patterns.sort_by_key(|m| (std::cmp::Reverse(m.count_ones()), *m));
-        if patterns.len() == 1 && patterns[0] == 0 {
-            return self.move_node(k, 0, name);
+        // One reachable pattern needs no selection: the table is only used there.
+        if patterns.len() == 1 {
+            return self.move_node(k, patterns[0], name);
         }
         let mut children = Vec::new();
         for &m in &patterns {

@@ -112,6 +112,7 @@ impl Solver<'_, '_> {
         let mut zc = universe.to_vec();
         loop {
             let mut t = vec![false; zc.len()];
+            self.clock = 0;
             for p in 0..zc.len() {
                 if !zc[p] {
                     continue;
@@ -187,7 +188,14 @@ impl Solver<'_, '_> {
                         break (x, wait);
                     }
                 };
-                self.clock += 1;
+                // A wait ranks above everything it waits to reach.
+                let table = goal.unwrap_or(0);
+                self.clock = (0..y.len())
+                    .filter(|&p| y[p] && self.strat.rank[table][p] != u32::MAX)
+                    .map(|p| self.strat.rank[table][p])
+                    .max()
+                    .unwrap_or(0)
+                    + 1;
                 for p in 0..x.len() {
                     if x[p] && !y[p] {
                         self.record(goal, p, wait[p]);
@@ -264,19 +272,20 @@ impl Solver<'_, '_> {
         }
     }
 
-    /// An action at `p` after which every answer is in `x`.
+    /// An action at `p` after which every answer is in `x`: of those, the one that
+    /// leaves the environment the most answers, so that the strategy leans on the
+    /// assumptions no more than it must (it does not park where they forbid most).
     fn cpre_action(&self, p: usize, x: &[bool]) -> Option<u8> {
-        let mut found = None;
+        let mut best: Option<(u32, u8)> = None;
         self.g.actions(p, |a, n| {
-            if found.is_none() {
-                let mut all = true;
-                self.g.answers(n, |q| all &= x[q]);
-                if all {
-                    found = Some(a);
-                }
+            let mut all = true;
+            self.g.answers(n, |q| all &= x[q]);
+            let freedom = self.g.num_answers(n);
+            if all && best.is_none_or(|(f, _)| freedom > f) {
+                best = Some((freedom, a));
             }
         });
-        found
+        best.map(|(_, a)| a)
     }
 
     /// Grow `y` by the positions of `within` that can force a visit to `y`.
@@ -287,7 +296,11 @@ impl Solver<'_, '_> {
         }
         let mut queue: VecDeque<usize> = (0..y.len()).filter(|&p| y[p]).collect();
         while let Some(q) = queue.pop_front() {
-            self.clock += 1;
+            // The number of moves the agent can guarantee: one more than the answer
+            // that completed the node (answers join in order of rank).
+            let table = goal.unwrap_or(0);
+            let below = self.strat.rank[table][q];
+            self.clock = if below == u32::MAX { 0 } else { below } + 1;
             let mut won = Vec::new();
             g.position_preds(q, |n| {
                 self.cnt[n] -= 1;
