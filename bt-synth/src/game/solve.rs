@@ -103,7 +103,57 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
 }
 
 impl Solver<'_, '_> {
+    /// `F p` bits only ever get set: solve the layers of equal `F` bits from the one
+    /// with all of them set down, each lower layer a reachability game toward the
+    /// winning positions above it. Much smaller games than the whole product; used
+    /// where no `FG` condition spans the layers.
+    fn layered(&mut self, universe: &[bool]) -> Option<Vec<bool>> {
+        let g = self.g;
+        let done: Vec<usize> = (0..g.bits.len())
+            .filter(|&b| matches!(g.bits[b], super::arena::BitKind::Done(_)))
+            .collect();
+        if done.is_empty() || g.persist.is_some() || self.h.is_some() {
+            return None;
+        }
+        let done_mask: u32 = done.iter().fold(0, |m, &b| m | 1 << b);
+        let mut codes: Vec<u32> = (0..1u32 << done.len()).collect();
+        codes.sort_by_key(|c| std::cmp::Reverse(c.count_ones()));
+        let np = universe.len();
+        let mut win = vec![false; np];
+        let others: Vec<usize> = (0..g.goals.len())
+            .filter(|&k| {
+                !done
+                    .iter()
+                    .any(|&b| g.bits[b] == super::arena::BitKind::Done(g.goals[k].conjunct))
+            })
+            .collect();
+        let others = if others.is_empty() { vec![0] } else { others };
+        for code in codes {
+            let layer = done
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| code >> i & 1 == 1)
+                .fold(0u32, |m, (_, &b)| m | 1 << b);
+            let inside: Vec<bool> = (0..np)
+                .map(|p| universe[p] && g.decode(p).0 & done_mask == layer)
+                .collect();
+            let z = if layer == done_mask {
+                let none = vec![false; np];
+                self.gr1_goals(&none, &inside, None, &others)
+            } else {
+                self.reach(&win, &inside, None)
+            };
+            for p in 0..np {
+                win[p] |= z[p] && inside[p];
+            }
+        }
+        Some(win)
+    }
+
     fn top(&mut self, universe: &[bool]) -> Vec<bool> {
+        if let Some(win) = self.layered(universe) {
+            return win;
+        }
         let g = self.g;
         let Some((ce, broke)) = g.persist.clone() else {
             let none = vec![false; universe.len()];
@@ -215,12 +265,23 @@ impl Solver<'_, '_> {
     /// `nu Z. AND_k ...`: reach `r`, or stay in `h` (all of `universe` when `None`)
     /// visiting every goal in turn.
     fn gr1(&mut self, r: &[bool], universe: &[bool], h: Option<&[bool]>) -> Vec<bool> {
+        let all: Vec<usize> = (0..self.g.goals.len().max(1)).collect();
+        self.gr1_goals(r, universe, h, &all)
+    }
+
+    /// [`Solver::gr1`] over the goals `goals` (indices; a missing goal is `true`).
+    fn gr1_goals(
+        &mut self,
+        r: &[bool],
+        universe: &[bool],
+        h: Option<&[bool]>,
+        goals: &[usize],
+    ) -> Vec<bool> {
         let g = self.g;
-        let goals = g.goals.len().max(1);
         let mut z = universe.to_vec();
         loop {
             let mut changed = false;
-            for k in 0..goals {
+            for &k in goals {
                 let mut y = r.to_vec();
                 for p in 0..z.len() {
                     if !z[p] || r[p] || h.is_some_and(|h| !h[p]) {
