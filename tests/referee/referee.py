@@ -1,0 +1,1015 @@
+#!/usr/bin/env python3
+r"""Independent referee for bt-synth verdicts (issue 8, point 8).
+
+Reads a bt-synth spec (TOML) itself, builds the world's transition system itself,
+and decides realizability with omega's exact GR(1) solver (omega 0.4.0, dd 0.6.0 with
+CUDD). Nothing here uses the project's Rust spec loader, world model, generator or
+verifier: the point is independence.
+
+Usage:
+    referee.py realizable SPEC.toml [--assume F]...   # prints realizable / unrealizable
+    referee.py derived SPEC.toml --assume F [--assume F]...   # checks a derived set
+    referee.py gen --seed N --out DIR [--count K]     # writes random small specs
+    referee.py selftest                               # the hand-made ground truth
+
+Exit codes: 0 realizable (derived: all checks pass), 1 unrealizable (derived: a check
+fails), 2 bad input or outside the GR(1)-expressible fragment.
+
+Encoding decisions
+==================
+
+Timing (shared/DESIGN.md). At tick t the agent is in s_t and sees e_t; it picks a_t;
+s_{t+1} = tau(s_t, a_t); then the environment picks e_{t+1} knowing s_{t+1}. The trace
+letter is w_t = labels(s_t) | e_t. This is omega's Moore game: `aut.moore = True`
+(the system picks its next value y' without seeing the environment's next x', and the
+environment's action may read y'). `aut.plus_one = False`: the environment's action
+is made total (below), so the "plus one" safety convention never matters.
+
+Variables. The system (agent) owns one integer `s` (the world state, numbered in
+row-major order for grids, in list order for explicit worlds). The environment owns
+one boolean per declared environment proposition, one boolean per task monitor, a
+boolean `bad` and a boolean `lost`. A game state (x, y) is one tick: it fixes w_t.
+
+Moves. The system's action is `s' in succ(s)`: the targets of the available actions
+(grid: stay/north/south/east/west, where a move off the map or into a cell whose
+legend forbids entering it that way stays put; explicit: the listed transitions plus
+the implicit `stay`). Only the target matters, as the trace depends on states only.
+Safety of the task is NOT put in the system's action: every task part is judged on the
+trace by the environment-side monitors, which is exact and also covers races.
+
+Monitors (deterministic environment-side bits, updated from the next letter w_{t+1}
+= labels(s') | e'; the initial values are fixed by w_0):
+  * `F p`:          done_0 = p(w_0);        done' = done | p(w')       goal: GF done
+  * `GF p`:         (no bit)                                           goal: GF p
+  * `G(q -> F p)`:  pend_0 = q & !p (w_0);  pend' = (pend | q(w')) & !p(w')
+                                                                       goal: GF !pend
+  * `G(q -> GF p)`: seen_0 = q(w_0);        seen' = seen | q(w')       goal: GF(!seen | p)
+  * `G(q -> G p)`:  trig_0 = q(w_0);        trig' = trig | q(w');  bad if trig' & !p(w')
+  * `G p`, `G(q -> p)` (a race when q or p read the environment): bad if !(q -> p)(w')
+  * `G(q -> X p)`:  bad if q(w) & !p(w')  (reads the current and the next letter)
+  `bad` is absorbing (bad' = bad | ...; bad_0 from w_0) and the goal GF !bad is
+  therefore G !bad: every safety part of the task. FG forms are outside (exit 2).
+
+Assumptions. `G b` constrains every letter: b(w_0) in the environment's initial
+condition and b(w') in its action. `G(b -> X c)`: b(w) -> c(w') in its action (b over
+state and environment at t, c over next state and next environment). `GF b`: an
+environment liveness, given to omega as the persistence `<>[] !(b | lost)`; with none,
+`win['<>[]'] = [FALSE]` (omega's default Streett automaton). FG forms: exit 2.
+
+Environment dead ends are a loss for the agent (project decision). With
+`plus_one = False` a system move into a state where no next valuation satisfies the
+assumptions would win vacuously (omega's step is "env_action => ..."). So the
+environment's action is made total: per (s, e, s') we precompute
+dead(s, e, s') = no e' satisfies `G b` and the `G(b -> X c)` assumptions, and let the
+environment move to `lost` exactly there. `lost` is absorbing, every system goal is
+conjoined with `!lost` and every environment liveness disjoined with `lost`, so a play
+that reaches `lost` is lost for the agent whatever else happens.
+
+Initial condition. The start s0 is fixed, so the system's initial condition is
+`s = s0` and the environment's initial condition is written over environment
+variables only, with s0 substituted: G b(s0, e) and each monitor's initial value.
+(Letting it read `s` would let the system pick an `s` falsifying it.) With
+`qinit = '\A \E'` omega's check is then exactly "for every initial valuation allowed
+by the assumptions at s0, the system wins". If no initial valuation is allowed, the
+spec has no solution (vacuous start): reported as unrealizable, with that reason.
+
+Liveness assumptions that the agent could make impossible (parking where `b` of a
+`GF b` can never hold) are NOT treated as a loss: this is the standard GR(1) reading
+of (assumptions -> guarantees). Only environment dead ends are. See `--help` of soak.
+
+Derived-assumption checks (`derived` mode) for a set D of derived conjuncts:
+  (a) realizable under declared + D;
+  (b) each d in D needed: realizable under declared + D - {d} is false;
+  (c) keepable: the environment has a strategy that keeps declared + D for ever against
+      every agent behaviour. Computed exactly with omega on the swapped game: omega's
+      "sys" is the environment (the booleans e), omega's "env" is the agent (`s`, any
+      available move), Mealy (`moore = False`: the environment chooses e' after seeing
+      s', as in our timing), `G b` and `G(b -> X c)` in the environment's action and
+      initial condition (a dead end is then a loss for the environment), `GF b` as its
+      recurrence goals, the agent's init `s = s0`, `qinit = '\A \E'` (the agent's s0
+      first, then the environment picks e0). Winning from the start means every
+      situation reachable under that strategy, whatever the agent does, is one from
+      which the environment can go on keeping the assumptions.
+
+Formulas: our ASCII syntax (`G F X U ! & | -> <-> true false`, parentheses, also `[]`
+`<>` `&&` `||` `~` and the Unicode operators), precedence tightest first: unary, `U`
+(right), `&`, `|`, `->` (right), `<->`. A name made only of G, F, X before an operand
+is a chain of operators (`GF p`); otherwise a proposition.
+"""
+
+import contextlib
+import io
+import os
+import random
+import sys
+import tomllib
+
+
+class Unsupported(Exception):
+    """Bad input, or outside the GR(1)-expressible fragment: exit 2."""
+
+
+# ---------------------------------------------------------------- formulas
+
+
+def tokenize(text):
+    toks = []
+    i = 0
+    two = {"&&": "&", "||": "|", "->": "->", "=>": "->", "[]": "G", "<>": "F"}
+    uni = {"□": "G", "◇": "F", "○": "X", "¬": "!", "∧": "&", "∨": "|", "⇒": "->",
+           "→": "->", "⇔": "<->", "↔": "<->", "~": "!"}
+    while i < len(text):
+        c = text[i]
+        if c.isspace():
+            i += 1
+        elif text.startswith("<->", i):
+            toks.append(("op", "<->"))
+            i += 3
+        elif text[i:i + 2] in two:
+            t = two[text[i:i + 2]]
+            toks.append(("op", t) if t not in "GF" else ("un", t))
+            i += 2
+        elif c in uni:
+            t = uni[c]
+            toks.append(("un", t) if t in ("G", "F", "X", "!") else ("op", t))
+            i += 1
+        elif c in "!":
+            toks.append(("un", "!"))
+            i += 1
+        elif c in "&|()":
+            toks.append(("op", c))
+            i += 1
+        elif c.isalpha() or c == "_":
+            j = i
+            while j < len(text) and (text[j].isalnum() or text[j] == "_"):
+                j += 1
+            toks.append(("id", text[i:j]))
+            i = j
+        else:
+            raise Unsupported(f"unexpected character {c!r} in formula {text!r}")
+    return toks
+
+
+class Parser:
+    def __init__(self, text):
+        self.text = text
+        self.toks = tokenize(text)
+        self.i = 0
+
+    def peek(self, k=0):
+        j = self.i + k
+        return self.toks[j] if j < len(self.toks) else None
+
+    def take(self):
+        t = self.peek()
+        self.i += 1
+        return t
+
+    def expect(self, tok):
+        t = self.take()
+        if t != tok:
+            raise Unsupported(f"expected {tok[1]!r} in {self.text!r}")
+
+    def parse(self):
+        f = self.iff()
+        if self.peek() is not None:
+            raise Unsupported(f"trailing input in {self.text!r}")
+        return f
+
+    def iff(self):
+        f = self.imp()
+        while self.peek() == ("op", "<->"):
+            self.take()
+            f = ("iff", f, self.imp())
+        return f
+
+    def imp(self):
+        f = self.disj()
+        if self.peek() == ("op", "->"):
+            self.take()
+            return ("imp", f, self.imp())
+        return f
+
+    def disj(self):
+        fs = [self.conj()]
+        while self.peek() == ("op", "|"):
+            self.take()
+            fs.append(self.conj())
+        return fs[0] if len(fs) == 1 else ("or", fs)
+
+    def conj(self):
+        fs = [self.until()]
+        while self.peek() == ("op", "&"):
+            self.take()
+            fs.append(self.until())
+        return fs[0] if len(fs) == 1 else ("and", fs)
+
+    def until(self):
+        f = self.unary()
+        if self.peek() == ("id", "U"):
+            self.take()
+            return ("U", f, self.until())
+        return f
+
+    def starts_operand(self, t):
+        return t is not None and (t[0] in ("id", "un") or t == ("op", "("))
+
+    def unary(self):
+        t = self.take()
+        if t is None:
+            raise Unsupported(f"formula {self.text!r} ends early")
+        if t[0] == "un":
+            return (t[1], self.unary()) if t[1] != "!" else ("not", self.unary())
+        if t == ("op", "("):
+            f = self.iff()
+            self.expect(("op", ")"))
+            return f
+        if t[0] == "id":
+            name = t[1]
+            if name == "true":
+                return ("const", True)
+            if name == "false":
+                return ("const", False)
+            # A chain of G/F/X before an operand is operators, else a proposition.
+            if set(name) <= set("GFX") and self.starts_operand(self.peek()) and not (
+                self.peek() == ("id", "U")
+            ):
+                f = self.unary()
+                for op in reversed(name):
+                    f = (op, f)
+                return f
+            return ("prop", name)
+        raise Unsupported(f"unexpected {t[1]!r} in {self.text!r}")
+
+
+def parse(text):
+    return Parser(text).parse()
+
+
+def is_bool(f):
+    k = f[0]
+    if k in ("const", "prop"):
+        return True
+    if k == "not":
+        return is_bool(f[1])
+    if k in ("and", "or"):
+        return all(is_bool(g) for g in f[1])
+    if k in ("imp", "iff"):
+        return is_bool(f[1]) and is_bool(f[2])
+    return False
+
+
+def props_of(f, out=None):
+    out = set() if out is None else out
+    if f[0] == "prop":
+        out.add(f[1])
+    elif f[0] in ("and", "or"):
+        for g in f[1]:
+            props_of(g, out)
+    elif f[0] != "const":
+        for g in f[1:]:
+            props_of(g, out)
+    return out
+
+
+def show(f):
+    """Print a formula back in our syntax (fully parenthesised below the top)."""
+    k = f[0]
+    if k == "const":
+        return "true" if f[1] else "false"
+    if k == "prop":
+        return f[1]
+    if k == "not":
+        return "!" + show_atom(f[1])
+    if k in ("G", "F", "X"):
+        return k + show_atom(f[1]) if f[1][0] in ("G", "F", "X") else k + " " + show_atom(f[1])
+    if k == "and":
+        return " & ".join(show_atom(g) for g in f[1])
+    if k == "or":
+        return " | ".join(show_atom(g) for g in f[1])
+    if k == "imp":
+        return f"{show_atom(f[1])} -> {show_atom(f[2])}"
+    if k == "iff":
+        return f"{show_atom(f[1])} <-> {show_atom(f[2])}"
+    if k == "U":
+        return f"{show_atom(f[1])} U {show_atom(f[2])}"
+    raise ValueError(f)
+
+
+def show_atom(f):
+    if f[0] in ("const", "prop", "not", "G", "F", "X"):
+        return show(f)
+    return "(" + show(f) + ")"
+
+
+def conjuncts(f):
+    if f[0] == "and":
+        out = []
+        for g in f[1]:
+            out.extend(conjuncts(g))
+        return out
+    if f == ("const", True):
+        return []
+    return [f]
+
+
+def classify_task(f):
+    """One task conjunct as (kind, q, p) of the GR(1)-expressible fragment."""
+    T = ("const", True)
+    if f[0] == "F" and is_bool(f[1]):
+        return ("F", T, f[1])
+    if f[0] == "G":
+        g = f[1]
+        if is_bool(g):
+            return ("safe", T, g)  # G p and G(q -> p): a letter-wise invariant
+        if g[0] == "F" and is_bool(g[1]):
+            return ("GF", T, g[1])
+        if g[0] == "imp" and is_bool(g[1]):
+            q, r = g[1], g[2]
+            if r[0] == "F" and is_bool(r[1]):
+                return ("resp", q, r[1])
+            if r[0] == "G" and r[1][0] == "F" and is_bool(r[1][1]):
+                return ("cgf", q, r[1][1])
+            if r[0] == "X" and is_bool(r[1]):
+                return ("next", q, r[1])
+            if r[0] == "G" and is_bool(r[1]):
+                return ("trig", q, r[1])
+    raise Unsupported(f"task conjunct `{show(f)}` is outside the GR(1)-expressible fragment")
+
+
+def classify_assumption(f):
+    if f[0] == "G":
+        g = f[1]
+        if is_bool(g):
+            return ("G", g, None)
+        if g[0] == "F" and is_bool(g[1]):
+            return ("GF", g[1], None)
+        if g[0] == "imp" and is_bool(g[1]) and g[2][0] == "X" and is_bool(g[2][1]):
+            return ("trans", g[1], g[2][1])
+    raise Unsupported(f"assumption `{show(f)}` is outside the GR(1)-expressible fragment")
+
+
+# ---------------------------------------------------------------- the spec file
+
+MOVES = {"north": (-1, 0), "south": (1, 0), "east": (0, 1), "west": (0, -1)}
+
+
+class World:
+    """A finite transition system: states, labels, successors, start."""
+
+    def __init__(self, names, labels, succ, s0, props):
+        self.names = names  # state names, for messages
+        self.labels = labels  # list of sets of agent propositions
+        self.succ = succ  # list of sets of successor states (stay included)
+        self.s0 = s0
+        self.props = props  # every agent proposition a formula may name
+
+
+def as_list(v):
+    if v is None:
+        return []
+    return [v] if isinstance(v, str) else list(v)
+
+
+def read_grid(w):
+    legend = {}
+    props = []
+    for ch, entry in (w.get("legend") or {}).items():
+        if len(ch) != 1:
+            raise Unsupported(f"legend key {ch!r} is not one character")
+        if isinstance(entry, dict):
+            labels = list(entry.get("labels", []))
+            enter = entry.get("enter")
+            enter = set(MOVES) if enter is None else set(enter)
+        else:
+            labels, enter = list(entry), set(MOVES)
+        for lab in labels:
+            if lab not in props:
+                props.append(lab)
+        legend[ch] = (frozenset(labels), enter)
+    lines = w["map"].split("\n")
+    while lines and lines[-1] == "":
+        lines.pop()
+    if not lines:
+        raise Unsupported("empty map")
+    cols = len(lines[0])
+    if any(len(line) != cols for line in lines):
+        raise Unsupported("ragged map")
+    rows = len(lines)
+    start = w.get("start", "S")
+    cells = []
+    start_cell = None
+    for r, line in enumerate(lines):
+        for c, ch in enumerate(line):
+            if isinstance(start, str) and ch == start:
+                if start_cell is not None:
+                    raise Unsupported("two start cells")
+                start_cell = (r, c)
+                cells.append(legend.get(ch, (frozenset(), set(MOVES))))
+            elif ch in legend:
+                cells.append(legend[ch])
+            else:
+                raise Unsupported(f"map character {ch!r} not in the legend")
+    if isinstance(start, list):
+        start_cell = (int(start[0]), int(start[1]))
+        if not (0 <= start_cell[0] < rows and 0 <= start_cell[1] < cols):
+            raise Unsupported("start outside the map")
+    if start_cell is None:
+        raise Unsupported("no start cell")
+    n = rows * cols
+    succ = []
+    for r in range(rows):
+        for c in range(cols):
+            out = {r * cols + c}
+            for move, (dr, dc) in MOVES.items():
+                r2, c2 = r + dr, c + dc
+                if 0 <= r2 < rows and 0 <= c2 < cols and move in cells[r2 * cols + c2][1]:
+                    out.add(r2 * cols + c2)
+            succ.append(out)
+    names = [f"({r},{c})" for r in range(rows) for c in range(cols)]
+    labels = [set(cells[i][0]) for i in range(n)]
+    return World(names, labels, succ, start_cell[0] * cols + start_cell[1], props)
+
+
+def read_explicit(w):
+    names = list(w["states"])
+    index = {s: i for i, s in enumerate(names)}
+    if len(index) != len(names) or not names:
+        raise Unsupported("bad state list")
+    actions = set(w.get("actions", []))
+    succ = [{i} for i in range(len(names))]
+    for t in w.get("transitions", []):
+        if t["action"] not in actions and t["action"] != "stay":
+            raise Unsupported(f"unknown action {t['action']!r}")
+        succ[index[t["from"]]].add(index[t["to"]])
+    props = list(w.get("propositions", []))
+    labels = [set() for _ in names]
+    for s, labs in (w.get("labels") or {}).items():
+        if s not in index:
+            raise Unsupported(f"labels for unknown state {s!r}")
+        for lab in labs:
+            labels[index[s]].add(lab)
+            if lab not in props:
+                props.append(lab)
+    if "initial" not in w or w["initial"] not in index:
+        raise Unsupported("no initial state")
+    return World(names, labels, succ, index[w["initial"]], props)
+
+
+class Spec:
+    def __init__(self, world, env, task, assumptions):
+        self.world = world
+        self.env = env  # environment proposition names
+        self.task = task  # list of classified task parts
+        self.assumptions = assumptions  # list of classified assumption parts
+
+
+def load_text(text, extra_assumptions=()):
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise Unsupported(f"TOML: {e}")
+    w = raw.get("world") or {}
+    kind = w.get("kind")
+    if kind == "grid":
+        world = read_grid(w)
+    elif kind == "explicit":
+        world = read_explicit(w)
+    else:
+        raise Unsupported(f"unknown world kind {kind!r}")
+    env = list(raw.get("environment", []))
+    known = set(env) | set(world.props)
+    task = []
+    for f in conjuncts(parse(raw["task"])):
+        task.append(classify_task(f))
+    assumptions = []
+    for text_a in as_list(raw.get("assumptions")) + list(extra_assumptions):
+        for f in conjuncts(parse(text_a)):
+            assumptions.append(classify_assumption(f))
+    for part in task + assumptions:
+        for g in part[1:]:
+            if g is not None:
+                unknown = props_of(g) - known
+                if unknown:
+                    raise Unsupported(f"unknown proposition(s) {sorted(unknown)}")
+    return Spec(world, env, task, assumptions)
+
+
+def load(path, extra_assumptions=()):
+    with open(path, encoding="utf-8") as fh:
+        return load_text(fh.read(), extra_assumptions)
+
+
+# ---------------------------------------------------------------- the omega game
+
+
+def _omega():
+    from omega.games import gr1
+    from omega.symbolic import temporal as trl
+
+    return gr1, trl
+
+
+class Encoder:
+    """Boolean formulas over labels and environment propositions as BDDs."""
+
+    def __init__(self, aut, world, env_var):
+        self.aut = aut
+        self.world = world
+        self.env_var = env_var  # env proposition -> omega variable name
+        self.cache = {}
+
+    def state_is(self, k, primed):
+        return self.aut.add_expr(f"s{chr(39) if primed else ''} = {k}")
+
+    def label(self, name, where):
+        key = (name, where)
+        if key not in self.cache:
+            states = [k for k, labs in enumerate(self.world.labels) if name in labs]
+            if isinstance(where, int):  # a constant state
+                u = self.aut.true if where in states else self.aut.false
+            else:
+                u = self.aut.false
+                for k in states:
+                    u |= self.state_is(k, where == "next")
+            self.cache[key] = u
+        return self.cache[key]
+
+    def bdd(self, f, where):
+        """`where`: "cur" (s, e), "next" (s', e'), or a state index (that state, e)."""
+        a = self.aut
+        k = f[0]
+        if k == "const":
+            return a.true if f[1] else a.false
+        if k == "prop":
+            if f[1] in self.env_var:
+                v = self.env_var[f[1]]
+                return a.add_expr(v + "'" if where == "next" else v)
+            return self.label(f[1], where)
+        if k == "not":
+            return ~self.bdd(f[1], where)
+        if k == "and":
+            u = a.true
+            for g in f[1]:
+                u &= self.bdd(g, where)
+            return u
+        if k == "or":
+            u = a.false
+            for g in f[1]:
+                u |= self.bdd(g, where)
+            return u
+        if k == "imp":
+            return ~self.bdd(f[1], where) | self.bdd(f[2], where)
+        if k == "iff":
+            return a.apply("<=>", self.bdd(f[1], where), self.bdd(f[2], where))
+        raise ValueError(f)
+
+
+def _iff(aut, u, v):
+    return aut.apply("<=>", u, v)
+
+
+def _new_aut(trl, world, env_names, extra_env_bits, env_is_sys_player=False):
+    aut = trl.Automaton()
+    n = len(world.succ)
+    env_var = {name: f"e{i}" for i, name in enumerate(env_names)}
+    bits = {v: "bool" for v in env_var.values()}
+    bits.update({b: "bool" for b in extra_env_bits})
+    decl = dict(bits)
+    decl["s"] = (0, max(n - 1, 1))
+    aut.declare_variables(**decl)
+    envs = list(env_var.values()) + list(extra_env_bits)
+    if env_is_sys_player:
+        aut.varlist = {"env": ["s"], "sys": envs}
+    else:
+        aut.varlist = {"env": envs, "sys": ["s"]}
+    aut.prime_varlists()
+    return aut, Encoder(aut, world, env_var)
+
+
+def _moves(aut, world):
+    u = aut.false
+    for k, out in enumerate(world.succ):
+        v = aut.false
+        for j in out:
+            v |= aut.add_expr(f"s' = {j}")
+        u |= aut.add_expr(f"s = {k}") & v
+    return u
+
+
+def _env_safety(aut, enc, spec, where_now, where_next):
+    """The `G b` and `G(b -> X c)` assumptions on one environment move."""
+    u = aut.true
+    for kind, b, c in spec.assumptions:
+        if kind == "G":
+            u &= enc.bdd(b, where_next)
+        elif kind == "trans":
+            u &= ~enc.bdd(b, where_now) | enc.bdd(c, where_next)
+    return u
+
+
+def _initial_env(aut, enc, spec):
+    u = aut.true
+    for kind, b, _ in spec.assumptions:
+        if kind == "G":
+            u &= enc.bdd(b, spec.world.s0)
+    return u
+
+
+def realizable(spec):
+    """(bool, reason) for the agent's game under the spec's assumptions."""
+    gr1, trl = _omega()
+    mon = []  # (bit, kind, q, p)
+    for i, (kind, q, p) in enumerate(spec.task):
+        if kind in ("F", "resp", "cgf", "trig"):
+            mon.append((f"m{i}", kind, q, p))
+    aut, enc = _new_aut(trl, spec.world, spec.env, [m[0] for m in mon] + ["bad", "lost"])
+    s0 = spec.world.s0
+    A = aut.add_expr
+    bad, lost = A("bad"), A("lost")
+    badp, lostp = A("bad'"), A("lost'")
+
+    # Initial condition: over environment variables only, s0 substituted.
+    init_env = _initial_env(aut, enc, spec)
+    if aut.exist(list(enc.env_var.values()), init_env) == aut.false:
+        return False, "vacuous start: no initial valuation satisfies the G b assumptions"
+    viol0 = aut.false
+    for bit, kind, q, p in mon:
+        v = A(bit)
+        qs, ps = enc.bdd(q, s0), enc.bdd(p, s0)
+        if kind == "F":
+            init_env &= _iff(aut, v, ps)
+        elif kind == "resp":
+            init_env &= _iff(aut, v, qs & ~ps)
+        elif kind == "cgf":
+            init_env &= _iff(aut, v, qs)
+        elif kind == "trig":
+            init_env &= _iff(aut, v, qs)
+            viol0 |= qs & ~ps
+    for kind, q, p in spec.task:
+        if kind == "safe":
+            viol0 |= ~enc.bdd(p, s0)
+    init_env &= _iff(aut, bad, viol0) & ~lost
+
+    # The environment's move: assumptions, then deterministic monitor updates.
+    core = _env_safety(aut, enc, spec, "cur", "next")
+    primed_env = [v + "'" for v in enc.env_var.values()]
+    dead = ~aut.exist(primed_env, core) if primed_env else ~core
+    upd = aut.true
+    viol = aut.false
+    for bit, kind, q, p in mon:
+        v, vp = A(bit), A(bit + "'")
+        qn, pn = enc.bdd(q, "next"), enc.bdd(p, "next")
+        if kind == "F":
+            upd &= _iff(aut, vp, v | pn)
+        elif kind == "resp":
+            upd &= _iff(aut, vp, (v | qn) & ~pn)
+        elif kind == "cgf":
+            upd &= _iff(aut, vp, v | qn)
+        elif kind == "trig":
+            upd &= _iff(aut, vp, v | qn)
+            viol |= (v | qn) & ~pn
+    for kind, q, p in spec.task:
+        if kind == "safe":
+            viol |= ~enc.bdd(p, "next")
+        elif kind == "next":
+            viol |= enc.bdd(q, "cur") & ~enc.bdd(p, "next")
+    upd &= _iff(aut, badp, bad | viol)
+    env_action = (~lost & ~lostp & core & upd) | (~lost & dead & lostp) | (lost & lostp)
+
+    goals = [~bad & ~lost]
+    for bit, kind, q, p in mon:
+        if kind == "F":
+            goals.append(A(bit) & ~lost)
+        elif kind == "resp":
+            goals.append(~A(bit) & ~lost)
+        elif kind == "cgf":
+            goals.append((~A(bit) | enc.bdd(p, "cur")) & ~lost)
+    for kind, q, p in spec.task:
+        if kind == "GF":
+            goals.append(enc.bdd(p, "cur") & ~lost)
+    env_live = [~(enc.bdd(b, "cur") | lost) for kind, b, _ in spec.assumptions if kind == "GF"]
+
+    aut.init["env"] = init_env
+    aut.init["sys"] = A(f"s = {s0}")
+    aut.action["env"] = env_action
+    aut.action["sys"] = _moves(aut, spec.world)
+    aut.win["[]<>"] = goals
+    aut.win["<>[]"] = env_live or [aut.false]
+    aut.moore = True
+    aut.plus_one = False
+    aut.qinit = r"\A \E"
+    z, _, _ = gr1.solve_streett_game(aut)
+    with contextlib.redirect_stdout(io.StringIO()):
+        ok = gr1.is_realizable(z, aut)
+    return ok, "" if ok else "the environment wins from some allowed initial valuation"
+
+
+def keepable(spec):
+    """Whether the environment can keep all the spec's assumptions against any agent."""
+    gr1, trl = _omega()
+    aut, enc = _new_aut(trl, spec.world, spec.env, [], env_is_sys_player=True)
+    init = _initial_env(aut, enc, spec)
+    aut.init["env"] = aut.add_expr(f"s = {spec.world.s0}")
+    aut.init["sys"] = init
+    aut.action["env"] = _moves(aut, spec.world)
+    aut.action["sys"] = _env_safety(aut, enc, spec, "cur", "next")
+    goals = [enc.bdd(b, "cur") for kind, b, _ in spec.assumptions if kind == "GF"]
+    aut.win["[]<>"] = goals or [aut.true]
+    aut.win["<>[]"] = [aut.false]
+    aut.moore = False
+    aut.plus_one = False
+    aut.qinit = r"\A \E"
+    if init == aut.false:
+        return False
+    z, _, _ = gr1.solve_streett_game(aut)
+    with contextlib.redirect_stdout(io.StringIO()):
+        return gr1.is_realizable(z, aut)
+
+
+def check_derived(text, derived):
+    """(a) realizable with declared + derived, (b) each needed, (c) keepable."""
+    full = load_text(text, derived)
+    a, _ = realizable(full)
+    needed = []
+    for i in range(len(derived)):
+        rest = derived[:i] + derived[i + 1:]
+        needed.append(not realizable(load_text(text, rest))[0])
+    return {"realizable": a, "needed": needed, "keepable": keepable(full)}
+
+
+# ---------------------------------------------------------------- random specs
+
+LABELS = ["ra", "rb", "rc"]
+ONE_WAY = {">": "east", "<": "west", "^": "north", "v": "south"}
+
+
+def _bool(rng, props, depth=1):
+    """A small Boolean formula over `props`."""
+    if not props:
+        return "true"
+    r = rng.random()
+    atom = rng.choice(props)
+    if depth <= 0 or r < 0.45:
+        return atom
+    if r < 0.65:
+        return "!" + atom
+    other = _bool(rng, props, depth - 1)
+    op = rng.choice(["&", "|", "->"])
+    return f"({atom} {op} {other})"
+
+
+def gen_spec(seed):
+    rng = random.Random(seed)
+    env = [f"e{i}" for i in range(rng.choice([0, 1, 1, 2, 2, 3]))]
+    lines = [f"# referee gen seed {seed}"]
+    if rng.random() < 0.6:
+        rows, cols = rng.randint(1, 3), rng.randint(2, 4)
+        if rows * cols < 3:
+            cols = 3
+        used = rng.sample(LABELS, rng.randint(1, 3))
+        cells = []
+        for _ in range(rows * cols):
+            r = rng.random()
+            if r < 0.45:
+                cells.append(".")
+            elif r < 0.6:
+                cells.append("#")
+            elif r < 0.7:
+                cells.append(rng.choice(list(ONE_WAY)))
+            else:
+                cells.append(rng.choice(used)[1])  # 'a' for ra, ...
+        free = [i for i, c in enumerate(cells) if c != "#"]
+        if not free:
+            cells[0] = "."
+            free = [0]
+        start = rng.choice(free)
+        grid = ["".join(cells[r * cols:(r + 1) * cols]) for r in range(rows)]
+        props = ["obstacle"] + used
+        world = ["[world]", 'kind = "grid"', f"start = [{start // cols}, {start % cols}]",
+                 'map = """', *grid, '"""', "", "[world.legend]",
+                 '"#" = ["obstacle"]', '"." = []']
+        for lab in used:
+            world.append(f'"{lab[1]}" = ["{lab}"]')
+        for ch, move in ONE_WAY.items():
+            world.append(f'"{ch}" = {{ labels = [], enter = ["{move}"] }}')
+    else:
+        n = rng.randint(2, 5)
+        states = [f"s{i}" for i in range(n)]
+        used = ["r1", "r2", "r3"][: rng.randint(1, 3)]
+        props = ["obstacle"] + used
+        trans = []
+        for i in range(n):
+            for act in ("go", "back"):
+                if rng.random() < 0.6:
+                    trans.append(f'{{ from = "s{i}", action = "{act}", to = "s{rng.randrange(n)}" }}')
+        world = ["[world]", 'kind = "explicit"', f"states = {states!r}".replace("'", '"'),
+                 'actions = ["go", "back"]', 'initial = "s0"',
+                 f"propositions = {props!r}".replace("'", '"'),
+                 "transitions = [" + ", ".join(trans) + "]", "", "[world.labels]"]
+        for i in range(1, n):
+            labs = [p for p in props if rng.random() < (0.12 if p == "obstacle" else 0.3)]
+            if labs:
+                world.append(f"s{i} = {labs!r}".replace("'", '"'))
+    labs = [p for p in props if p != "obstacle"]
+    task = []
+    if rng.random() < 0.5:
+        task.append("G !obstacle")
+    for _ in range(rng.randint(1, 3)):
+        p = _bool(rng, labs)
+        q = _bool(rng, labs + env + env)
+        form = rng.choice(["G", "F", "GF", "resp", "cgf", "next", "race", "trig"])
+        task.append({
+            "G": f"G {p}" if p[0] != "(" else f"G{p}",
+            "F": f"F {p}" if p[0] != "(" else f"F{p}",
+            "GF": f"GF {p}" if p[0] != "(" else f"GF{p}",
+            "resp": f"G({q} -> F {p})",
+            "cgf": f"G({q} -> GF {p})",
+            "next": f"G({q} -> X {p})",
+            "race": f"G({q} -> {p})",
+            "trig": f"G({q} -> G {p})",
+        }[form])
+    assumptions = []
+    if env:
+        for _ in range(rng.choice([0, 0, 1, 1, 2])):
+            b = _bool(rng, env + env + labs)
+            c = _bool(rng, env)
+            form = rng.choice(["G", "GF", "GF", "trans", "trans"])
+            assumptions.append({"G": f"G({b})", "GF": f"GF({b})", "trans": f"G({b} -> X({c}))"}[form])
+    head = [f'task = "{" & ".join(task)}"']
+    if env:
+        head.append(f"environment = {env!r}".replace("'", '"'))
+    if assumptions:
+        head.append(f"assumptions = {assumptions!r}".replace("'", '"'))
+    return "\n".join(lines + head + [""] + world) + "\n"
+
+
+# ---------------------------------------------------------------- hand-made ground truth
+
+CORRIDOR = """
+[world]
+kind = "grid"
+start = [0, 1]
+map = \"\"\"
+b.a
+\"\"\"
+[world.legend]
+"." = []
+"a" = ["ra"]
+"b" = ["rb"]
+"""
+
+GRID2 = """
+[world]
+kind = "grid"
+start = [0, 0]
+map = \"\"\"
+.a
+..
+\"\"\"
+[world.legend]
+"." = []
+"a" = ["ra"]
+"""
+
+ONEWAY = """
+[world]
+kind = "grid"
+start = [0, 0]
+map = \"\"\"
+.>a
+\"\"\"
+[world.legend]
+"." = []
+"a" = ["ra"]
+">" = { labels = [], enter = ["west"] }
+"""
+
+# (name, spec text, extra assumptions, expected realizable, why)
+SELFTEST = [
+    ("issue: F ra & G(rb -> G !ra), corridor rb . ra", 'task = "F ra & G(rb -> G !ra)"\n' + CORRIDOR,
+     [], True, "step east and stay: rb never holds"),
+    ("reach the far room", 'task = "F ra"\n' + CORRIDOR, [], True, "one step east"),
+    ("G(rb -> G !ra) with F rb & F ra", 'task = "F ra & F rb & G(rb -> G !ra)"\n' + CORRIDOR,
+     [], True, "ra first, then rb"),
+    ("rb first then ra forbidden", 'task = "GF ra & F rb & G(rb -> G !ra)"\n' + CORRIDOR,
+     [], False, "after rb, ra may never hold again"),
+    ("both ends forever", 'task = "GF ra & GF rb"\n' + CORRIDOR, [], True, "shuttle"),
+    ("race without assumption", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
+     [], False, "e0 may rise whenever the agent is in ra"),
+    ("issue: race with GF e0 & G(e0 -> X !e0)",
+     'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\nassumptions = "GF e0 & G(e0 -> X !e0)"\n'
+     + CORRIDOR, [], True, "wait next to ra for e0, step in (e0 is off next), step out"),
+    ("race with GF e0 only", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\nassumptions = "GF e0"\n'
+     + CORRIDOR, [], False, "e0 may rise every time the agent enters ra"),
+    ("X is in the agent's hands", 'task = "G(e0 -> X !ra) & GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
+     [], False, "e0 always on keeps the agent out of ra"),
+    ("X is in the agent's hands, GF !e0", 'task = "G(e0 -> X !ra) & GF ra"\nenvironment = ["e0"]\n'
+     'assumptions = "GF !e0"\n' + CORRIDOR, [], True, "enter ra right after a tick with !e0"),
+    ("race at the start", 'task = "G(e0 -> ra)"\nenvironment = ["e0"]\n' + CORRIDOR, [], False,
+     "e0 at tick 0 while the agent is not in ra"),
+    ("G b rules the race out", 'task = "G(e0 -> ra)"\nenvironment = ["e0"]\nassumptions = "G !e0"\n'
+     + CORRIDOR, [], True, "e0 never holds"),
+    ("vacuous start", 'task = "F ra"\nenvironment = ["e0"]\nassumptions = "G(e0 & !e0)"\n' + CORRIDOR,
+     [], False, "no initial valuation: no solution"),
+    ("dead end is a loss", 'task = "F ra"\nenvironment = ["e0"]\nassumptions = "G(ra -> e0) & G(ra -> !e0)"\n'
+     + CORRIDOR, [], False, "entering ra leaves the environment no move: a loss, not a vacuous win"),
+    ("no dead end, no loss", 'task = "F ra"\nenvironment = ["e0"]\nassumptions = "G(ra -> e0)"\n' + CORRIDOR,
+     [], True, "the environment can always answer e0"),
+    ("dead end avoided", 'task = "F ra"\nenvironment = ["e0"]\nassumptions = "G(e0 -> X !ra)"\n' + CORRIDOR,
+     [], False, "e0 on for ever forbids ra: entering it is a dead end"),
+    ("dead end avoided with GF !e0", 'task = "F ra"\nenvironment = ["e0"]\n'
+     'assumptions = "G(e0 -> X !ra) & GF !e0"\n' + CORRIDOR, [], True,
+     "enter ra after a tick with !e0: the environment can then move"),
+    ("response", 'task = "G(e0 -> F ra) & G(e1 -> F rb)"\nenvironment = ["e0", "e1"]\n' + CORRIDOR,
+     [], True, "shuttle between the ends"),
+    ("conditional recurrence never triggered", 'task = "G(rb -> GF ra) & G !rb"\n' + CORRIDOR,
+     [], True, "never enter rb"),
+    ("one-way cell", 'task = "F ra"\n' + ONEWAY, [], False, "the middle cell can only be entered westwards"),
+    ("issue 2x2: race guard on the target cell", 'task = "G(e1 -> !ra) & G(e0 -> F ra)"\n'
+     'environment = ["e0", "e1"]\nassumptions = "G(ra -> !e0)"\n' + GRID2, [], False,
+     "e0 and e1 both on while outside ra: ra must be reached, and e1 may rise there"),
+    ("derived race assumption makes it realizable", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n'
+     + CORRIDOR, ["G(!e0 -> X(ra -> !e0))", "GF !e0"], True, "enter ra only on !e0; it stays off"),
+]
+
+# (name, spec, derived, expected {"realizable", "needed", "keepable"})
+SELFTEST_DERIVED = [
+    ("race derived set", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
+     ["G(!e0 -> X(ra -> !e0))", "GF !e0"],
+     {"realizable": True, "needed": [True, True], "keepable": True}),
+    ("a needless conjunct", 'task = "GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
+     ["GF !e0"], {"realizable": True, "needed": [False], "keepable": True}),
+    ("an unkeepable set", 'task = "GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
+     ["G(ra -> e0)", "G(ra -> !e0)"], {"realizable": False, "needed": [False, False], "keepable": False}),
+    ("a demand on the agent is not keepable", 'task = "G(e0 -> F ra)"\nenvironment = ["e0"]\n' + CORRIDOR,
+     ["GF e0", "G(rb -> !e0)"], {"realizable": True, "needed": [False, False], "keepable": False}),
+]
+
+
+def selftest():
+    bad = 0
+    for name, text, extra, want, why in SELFTEST:
+        got, reason = realizable(load_text(text, extra))
+        ok = got == want
+        bad += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} {name}: {'realizable' if got else 'unrealizable'} ({why})")
+    for name, text, derived, want in SELFTEST_DERIVED:
+        got = check_derived(text, derived)
+        ok = got == want
+        bad += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} derived: {name}: {got}")
+    print(f"{len(SELFTEST) + len(SELFTEST_DERIVED) - bad} passed, {bad} failed")
+    return 1 if bad else 0
+
+
+# ---------------------------------------------------------------- command line
+
+
+def main(argv):
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("realizable")
+    r.add_argument("spec")
+    r.add_argument("--assume", action="append", default=[])
+    d = sub.add_parser("derived")
+    d.add_argument("spec")
+    d.add_argument("--assume", action="append", default=[])
+    g = sub.add_parser("gen")
+    g.add_argument("--seed", type=int, required=True)
+    g.add_argument("--count", type=int, default=1)
+    g.add_argument("--out", required=True)
+    sub.add_parser("selftest")
+    a = ap.parse_args(argv)
+    try:
+        if a.cmd == "realizable":
+            ok, reason = realizable(load(a.spec, a.assume))
+            print("realizable" if ok else "unrealizable" + (f" ({reason})" if reason else ""))
+            return 0 if ok else 1
+        if a.cmd == "derived":
+            with open(a.spec, encoding="utf-8") as fh:
+                res = check_derived(fh.read(), a.assume)
+            import json
+
+            print(json.dumps(res))
+            return 0 if res["realizable"] and all(res["needed"]) and res["keepable"] else 1
+        if a.cmd == "gen":
+            os.makedirs(a.out, exist_ok=True)
+            for seed in range(a.seed, a.seed + a.count):
+                path = os.path.join(a.out, f"seed-{seed}.toml")
+                with open(path, "w", encoding="utf-8") as fh:
+                    fh.write(gen_spec(seed))
+                print(path)
+            return 0
+        if a.cmd == "selftest":
+            return selftest()
+    except Unsupported as e:
+        print(f"unsupported: {e}", file=sys.stderr)
+        return 2
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
