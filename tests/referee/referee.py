@@ -616,14 +616,30 @@ def _initial_env(aut, enc, spec):
     return u
 
 
-def realizable(spec):
-    """(bool, reason) for the agent's game under the spec's assumptions."""
+def _task_game(spec, invite):
+    """The agent's game: (aut, enc, goals, env_live) or None for a vacuous start.
+
+    With `invite`, the agent also picks an invitation (booleans `i<k>`, one per
+    environment proposition) for the environment's next valuation, always a legal one,
+    and the environment bit `fol` records whether the last valuation followed it.
+    """
     gr1, trl = _omega()
     mon = []  # (bit, kind, q, p)
     for i, (kind, q, p) in enumerate(spec.task):
         if kind in ("F", "resp", "cgf", "trig"):
             mon.append((f"m{i}", kind, q, p))
-    aut, enc = _new_aut(trl, spec.world, spec.env, [m[0] for m in mon] + ["bad", "lost"])
+    live = [b for kind, b, _ in spec.assumptions if kind == "GF"]
+    extra = [m[0] for m in mon] + ["bad", "lost"] + (["fol"] if invite else [])
+    aut, enc = _new_aut(trl, spec.world, spec.env, extra)
+    invs = [f"i{k}" for k in range(len(spec.env))] if invite else []
+    if invs:
+        aut.declare_variables(**{v: "bool" for v in invs})
+        aut.varlist["sys"] = aut.varlist["sys"] + invs
+    counters = {}
+    if invite and len(live) > 1:
+        aut.declare_variables(cb=(0, len(live) - 1))
+        aut.varlist["env"] = aut.varlist["env"] + ["cb"]
+    aut.prime_varlists()
     s0 = spec.world.s0
     A = aut.add_expr
     bad, lost = A("bad"), A("lost")
@@ -632,7 +648,7 @@ def realizable(spec):
     # Initial condition: over environment variables only, s0 substituted.
     init_env = _initial_env(aut, enc, spec)
     if aut.exist(list(enc.env_var.values()), init_env) == aut.false:
-        return False, "vacuous start: no initial valuation satisfies the G b assumptions"
+        return None
     viol0 = aut.false
     for bit, kind, q, p in mon:
         v = A(bit)
@@ -675,6 +691,27 @@ def realizable(spec):
         elif kind == "next":
             viol |= enc.bdd(q, "cur") & ~enc.bdd(p, "next")
     upd &= _iff(aut, badp, bad | viol)
+    sys_action = _moves(aut, spec.world)
+    wrap = aut.true
+    if invite:
+        follow = aut.true
+        for e, i in zip(enc.env_var.values(), invs):
+            follow &= _iff(aut, A(e + "'"), A(i + "'"))
+        upd &= _iff(aut, A("fol'"), follow)
+        init_env &= A("fol")
+        legal = aut.let({e + "'": i + "'" for e, i in zip(enc.env_var.values(), invs)}, core)
+        sys_action &= dead | legal
+        # Degeneralized GF assumptions: `wrap` when the counter completes a round.
+        bs = [enc.bdd(b, "cur") for b in live]
+        if len(bs) == 1:
+            wrap = bs[0]
+        elif bs:
+            n = len(bs)
+            init_env &= A("cb = 0")
+            wrap = A(f"cb = {n - 1}") & bs[-1]
+            for j, bj in enumerate(bs):
+                here = A(f"cb = {j}")
+                upd &= ~here | (bj & A(f"cb' = {(j + 1) % n}")) | (~bj & A(f"cb' = {j}"))
     env_action = (~lost & ~lostp & core & upd) | (~lost & dead & lostp) | (lost & lostp)
 
     goals = [~bad & ~lost]
@@ -688,20 +725,111 @@ def realizable(spec):
     for kind, q, p in spec.task:
         if kind == "GF":
             goals.append(enc.bdd(p, "cur") & ~lost)
-    env_live = [~(enc.bdd(b, "cur") | lost) for kind, b, _ in spec.assumptions if kind == "GF"]
+    env_live = [enc.bdd(b, "cur") | lost for b in live]
 
     aut.init["env"] = init_env
     aut.init["sys"] = A(f"s = {s0}")
     aut.action["env"] = env_action
-    aut.action["sys"] = _moves(aut, spec.world)
-    aut.win["[]<>"] = goals
-    aut.win["<>[]"] = env_live or [aut.false]
+    aut.action["sys"] = sys_action
     aut.moore = True
     aut.plus_one = False
     aut.qinit = r"\A \E"
-    z, _, _ = gr1.solve_streett_game(aut)
+    aut.build()
+    return aut, goals, env_live, wrap & ~lost
+
+
+def _initially_winning(gr1, aut, z):
     with contextlib.redirect_stdout(io.StringIO()):
-        ok = gr1.is_realizable(z, aut)
+        return gr1.is_realizable(z, aut)
+
+
+def realizable_gr1(spec):
+    """Plain GR(1) (omega's Streett solver): the agent may win by making a `GF b` false."""
+    gr1, _ = _omega()
+    game = _task_game(spec, invite=False)
+    if game is None:
+        return False, "vacuous start: no initial valuation satisfies the G b assumptions"
+    aut, goals, env_live, _ = game
+    aut.win["[]<>"] = goals
+    aut.win["<>[]"] = [~b for b in env_live] or [aut.false]
+    z, _, _ = gr1.solve_streett_game(aut)
+    ok = _initially_winning(gr1, aut, z)
+    return ok, "" if ok else "the environment wins from some allowed initial valuation"
+
+
+def _counter_goal(aut, goals, name):
+    """Degeneralize GF g_0 & ... & GF g_n-1 into GF done with a counter `name`."""
+    n = len(goals)
+    if n == 1:
+        return goals[0], aut.true, aut.true
+    aut.declare_variables(**{name: (0, n - 1)})
+    aut.varlist["env"] = aut.varlist["env"] + [name]
+    aut.prime_varlists()
+    A = aut.add_expr
+    upd = aut.true
+    for j, g in enumerate(goals):
+        here = A(f"{name} = {j}")
+        upd &= ~here | (g & A(f"{name}' = {(j + 1) % n}")) | (~g & A(f"{name}' = {j}"))
+    return A(f"{name} = {n - 1}") & goals[-1], upd, A(f"{name} = 0")
+
+
+def _parity4(aut, prios):
+    """Win set of max-parity with priorities 4 > 3 > 2 > 1 (even wins): nested fixpoints."""
+    from omega.symbolic import fixpoint as fx
+
+    ea, sa = aut.action["env"], aut.action["sys"]
+
+    def cpre(z):
+        return fx.step(ea, sa, z, aut)
+
+    p4, p3, p2, p1 = prios
+    z4 = aut.true
+    while True:
+        c4 = p4 & cpre(z4)
+        z3 = aut.false
+        while True:
+            c3 = c4 | (p3 & cpre(z3))
+            z2 = aut.true
+            while True:
+                c2 = c3 | (p2 & cpre(z2))
+                z1 = aut.false
+                while True:
+                    n1 = c2 | (p1 & cpre(z1))
+                    if n1 == z1:
+                        break
+                    z1 = n1
+                if z1 == z2:
+                    break
+                z2 = z1
+            if z2 == z3:
+                break
+            z3 = z2
+        if z3 == z4:
+            return z4
+        z4 = z3
+
+
+def realizable(spec):
+    """(bool, reason): the agent wins and never takes away the environment's chance to
+    keep its assumptions (obliging semantics; see the module docstring)."""
+    gr1, _ = _omega()
+    invite = any(kind == "GF" for kind, _, _ in spec.assumptions)
+    game = _task_game(spec, invite=invite)
+    if game is None:
+        return False, "vacuous start: no initial valuation satisfies the G b assumptions"
+    aut, goals, _, wrap = game
+    # Strong objective (A -> T) and weak objective (FG fol -> A), as the parity
+    # condition GF B | (FG !W & GF !fol), B the round over [W] + goals.
+    big, upd, init = _counter_goal(aut, [wrap] + goals, "cg")
+    aut.action["env"] = aut.action["env"] & (upd | aut.add_expr("lost & lost'"))
+    aut.init["env"] = aut.init["env"] & init
+    nfol = ~aut.add_expr("fol") if invite else aut.false
+    p4 = big
+    p3 = wrap & ~big
+    p2 = nfol & ~wrap & ~big
+    p1 = ~p4 & ~p3 & ~p2
+    z = _parity4(aut, (p4, p3, p2, p1))
+    ok = _initially_winning(gr1, aut, z)
     return ok, "" if ok else "the environment wins from some allowed initial valuation"
 
 
@@ -752,9 +880,10 @@ def _bool(rng, props, depth=1):
     atom = rng.choice(props)
     if depth <= 0 or r < 0.45:
         return atom
-    if r < 0.65:
+    rest = [p for p in props if p != atom]
+    if r < 0.65 or not rest:
         return "!" + atom
-    other = _bool(rng, props, depth - 1)
+    other = _bool(rng, rest, depth - 1)
     op = rng.choice(["&", "|", "->"])
     return f"({atom} {op} {other})"
 
@@ -817,7 +946,7 @@ def gen_spec(seed):
         task.append("G !obstacle")
     for _ in range(rng.randint(1, 3)):
         p = _bool(rng, labs)
-        q = _bool(rng, labs + env + env)
+        q = _bool(rng, labs + env)
         form = rng.choice(["G", "F", "GF", "resp", "cgf", "next", "race", "trig"])
         task.append({
             "G": f"G {p}" if p[0] != "(" else f"G{p}",
@@ -832,7 +961,7 @@ def gen_spec(seed):
     assumptions = []
     if env:
         for _ in range(rng.choice([0, 0, 1, 1, 2])):
-            b = _bool(rng, env + env + labs)
+            b = _bool(rng, env + labs)
             c = _bool(rng, env)
             form = rng.choice(["G", "GF", "GF", "trans", "trans"])
             assumptions.append({"G": f"G({b})", "GF": f"GF({b})", "trans": f"G({b} -> X({c}))"}[form])
@@ -929,6 +1058,14 @@ SELFTEST = [
     ("issue 2x2: race guard on the target cell", 'task = "G(e1 -> !ra) & G(e0 -> F ra)"\n'
      'environment = ["e0", "e1"]\nassumptions = "G(ra -> !e0)"\n' + GRID2, [], False,
      "e0 and e1 both on while outside ra: ra must be reached, and e1 may rise there"),
+    ("start violates G !rb, GF !rb: no win by parking", 'task = "G !rb"\nenvironment = ["e0"]\n'
+     'assumptions = "GF !rb"\n' + CORRIDOR.replace("[0, 1]", "[0, 0]"), [], False,
+     "tick 0 breaks the task; staying in rb would only make the assumption false"),
+    ("avoiding where the environment keeps its promise", 'task = "G(e0 -> F ra) & G !ra"\n'
+     'environment = ["e0"]\nassumptions = "GF(e0 & rb)"\n' + CORRIDOR, [], False,
+     "never visiting rb breaks GF(e0 & rb) by the agent's doing; visiting it lets e0 demand ra"),
+    ("keeping the environment's chance", 'task = "G(e0 -> F rb)"\nenvironment = ["e0"]\n'
+     'assumptions = "GF(e0 & rb)"\n' + CORRIDOR, [], True, "shuttle to rb: every e0 is answered there"),
     ("derived race assumption makes it realizable", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n'
      + CORRIDOR, ["G(!e0 -> X(ra -> !e0))", "GF !e0"], True, "enter ra only on !e0; it stays off"),
 ]
@@ -947,11 +1084,36 @@ SELFTEST_DERIVED = [
 ]
 
 
+def has_live(spec):
+    return any(kind == "GF" for kind, _, _ in spec.assumptions)
+
+
+def crosscheck(start, count):
+    """Random specs: obliging and plain GR(1) agree without GF assumptions, and the
+    obliging verdict is never more generous. A consistency check of the parity solver."""
+    bad = n = 0
+    for seed in range(start, start + count):
+        try:
+            spec = load_text(gen_spec(seed))
+        except Unsupported:
+            continue
+        n += 1
+        ob, _ = realizable(spec)
+        gr, _ = realizable_gr1(spec)
+        if (ob != gr) if not has_live(spec) else (ob and not gr):
+            bad += 1
+            print(f"FAIL seed {seed}: obliging {ob}, plain GR(1) {gr}")
+    print(f"crosscheck: {n - bad} passed, {bad} failed")
+    return 1 if bad else 0
+
+
 def selftest():
     bad = 0
     for name, text, extra, want, why in SELFTEST:
-        got, reason = realizable(load_text(text, extra))
-        ok = got == want
+        spec = load_text(text, extra)
+        got, reason = realizable(spec)
+        plain, _ = realizable_gr1(spec)
+        ok = got == want and (plain == got or (plain and has_live(spec)))
         bad += not ok
         print(f"{'ok  ' if ok else 'FAIL'} {name}: {'realizable' if got else 'unrealizable'} ({why})")
     for name, text, derived, want in SELFTEST_DERIVED:
@@ -982,6 +1144,9 @@ def main(argv):
     g.add_argument("--count", type=int, default=1)
     g.add_argument("--out", required=True)
     sub.add_parser("selftest")
+    c = sub.add_parser("crosscheck")
+    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--count", type=int, default=200)
     a = ap.parse_args(argv)
     try:
         if a.cmd == "realizable":
@@ -1005,6 +1170,8 @@ def main(argv):
             return 0
         if a.cmd == "selftest":
             return selftest()
+        if a.cmd == "crosscheck":
+            return crosscheck(a.seed, a.count)
     except Unsupported as e:
         print(f"unsupported: {e}", file=sys.stderr)
         return 2

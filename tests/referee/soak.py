@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+"""Soak: random specs, bt-synth's verdicts against the omega referee (issue 8, point 8).
+
+    soak.py --seeds N [--start S] [--bin target/debug/bt-synth] [--jobs 2] [--out DIR]
+            [--fatal CAT,CAT|all] [--json FILE]
+
+For each generated spec (referee.py's own generator) the referee decides strict
+realizability under the declared assumptions, and the binary is run twice:
+
+  strict  `bt-synth synth SPEC --mode strict --format json`: exit 0 (a tree) must meet
+          "realizable", exit 1 (no solution) "unrealizable". While strict mode is not
+          implemented (exit 2 with error kind `not_implemented`) this category is
+          reported as not run.
+  derive  `bt-synth synth SPEC --format json`:
+          derive-tree-bare     a tree with no derived assumptions: must be realizable;
+          derive-no-solution   exit 1: no assumption helps, so strict must be
+                               unrealizable too;
+          derived-realizable   a tree with derived assumptions D: realizable under
+                               declared + D;
+          derived-needed       each conjunct of D needed (dropping it: unrealizable);
+          derived-keepable     declared + D keepable by the environment whatever the
+                               agent does (referee.py's docstring says how).
+  Exit 2 on a spec the referee accepts is counted under `rejected`; a derived formula
+  the referee cannot read is counted under `derived-unreadable`. Both are disagreements.
+
+Prints per-category agree/disagree counts, every disagreement's spec path (with the
+tree's `bt-synth check` verdict, as a hint of which side is wrong), timings, and exits
+1 when a disagreement falls in a fatal category (all, unless --fatal narrows it).
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import referee  # noqa: E402
+
+CATEGORIES = [
+    "strict",
+    "derive-tree-bare",
+    "derive-no-solution",
+    "derived-realizable",
+    "derived-needed",
+    "derived-keepable",
+    "rejected",
+    "derived-unreadable",
+]
+
+
+def run(binary, args):
+    p = subprocess.run([binary, *args], capture_output=True, text=True, timeout=300)
+    try:
+        out = json.loads(p.stdout) if p.stdout.strip() else None
+    except json.JSONDecodeError:
+        out = None
+    return p.returncode, out, p.stderr
+
+
+def check_hint(binary, path):
+    """`bt-synth check`'s verdict on the derive-mode tree, for the report."""
+    code, _, err = run(binary, ["check", path])
+    return f"check exit {code}: {err.strip().splitlines()[0] if err.strip() else ''}"
+
+
+def one(job):
+    seed, out_dir, binary = job
+    path = os.path.join(out_dir, f"seed-{seed}.toml")
+    text = referee.gen_spec(seed)
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write(text)
+    res = {"seed": seed, "path": path, "results": [], "notes": []}
+    t0 = time.perf_counter()
+    try:
+        ok, _ = referee.realizable(referee.load_text(text))
+    except referee.Unsupported as e:
+        res["unsupported"] = str(e)
+        return res
+    res["referee_secs"] = time.perf_counter() - t0
+    res["realizable"] = ok
+
+    def verdict(cat, agree, detail=""):
+        res["results"].append((cat, agree, detail))
+
+    code, out, err = run(binary, ["synth", path, "--mode", "strict", "--format", "json"])
+    not_impl = code == 2 and out and out.get("error", {}).get("kind") == "not_implemented"
+    res["strict_ran"] = not not_impl
+    if not not_impl:
+        if code in (0, 1):
+            verdict("strict", (code == 0) == ok, f"strict exit {code}, referee {ok}")
+        else:
+            verdict("rejected", False, f"strict exit {code}: {err.strip()[:200]}")
+
+    code, out, err = run(binary, ["synth", path, "--format", "json"])
+    if code == 1:
+        verdict("derive-no-solution", not ok, "derive: no solution, referee: realizable")
+    elif code == 0:
+        derived = [d["formula"] for d in out.get("derived_assumptions", [])]
+        res["derived"] = derived
+        if not derived:
+            agree = ok
+            verdict("derive-tree-bare", agree, "" if agree else check_hint(binary, path))
+        else:
+            t1 = time.perf_counter()
+            try:
+                d = referee.check_derived(text, derived)
+            except referee.Unsupported as e:
+                verdict("derived-unreadable", False, str(e))
+                return res
+            res["derived_secs"] = time.perf_counter() - t1
+            hint = "" if d["realizable"] else check_hint(binary, path)
+            verdict("derived-realizable", d["realizable"], f"D = {derived} {hint}")
+            for f, needed in zip(derived, d["needed"]):
+                verdict("derived-needed", needed, f"not needed: {f}")
+            verdict("derived-keepable", d["keepable"], f"not keepable: {derived}")
+    else:
+        verdict("rejected", False, f"derive exit {code}: {err.strip()[:200]}")
+    return res
+
+
+def main(argv):
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--seeds", type=int, default=300)
+    ap.add_argument("--start", type=int, default=0)
+    ap.add_argument("--bin", default=os.path.join(root, "target", "debug", "bt-synth"))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", default=os.path.join(root, "target", "referee-soak"))
+    ap.add_argument("--fatal", default="all", help="comma-separated categories, or all")
+    ap.add_argument("--json", help="write the summary here")
+    a = ap.parse_args(argv)
+    fatal = set(CATEGORIES) if a.fatal == "all" else set(a.fatal.split(","))
+    unknown = fatal - set(CATEGORIES)
+    if unknown:
+        ap.error(f"unknown categories {sorted(unknown)}")
+    os.makedirs(a.out, exist_ok=True)
+    started = time.perf_counter()
+    jobs = [(s, a.out, a.bin) for s in range(a.start, a.start + a.seeds)]
+    with ProcessPoolExecutor(max_workers=a.jobs) as pool:
+        results = list(pool.map(one, jobs, chunksize=4))
+    wall = time.perf_counter() - started
+
+    counts = {c: [0, 0] for c in CATEGORIES}
+    disagreements = []
+    for r in results:
+        for cat, agree, detail in r["results"]:
+            counts[cat][0 if agree else 1] += 1
+            if not agree:
+                disagreements.append((cat, r["path"], detail))
+    unsupported = [r for r in results if "unsupported" in r]
+    judged = [r for r in results if "realizable" in r]
+    strict_ran = sum(1 for r in judged if r.get("strict_ran"))
+    ref_secs = sorted(r["referee_secs"] for r in judged)
+    der_secs = [r["derived_secs"] for r in judged if "derived_secs" in r]
+
+    print(f"specs: {len(results)} (seeds {a.start}..{a.start + a.seeds - 1}), "
+          f"judged {len(judged)}, outside the referee's fragment {len(unsupported)}")
+    print(f"referee: {sum(r['realizable'] for r in judged)} realizable, "
+          f"{sum(not r['realizable'] for r in judged)} unrealizable")
+    print(f"strict mode: {'ran on ' + str(strict_ran) if strict_ran else 'not implemented: not compared'}")
+    for cat in CATEGORIES:
+        ag, dis = counts[cat]
+        print(f"  {cat:20} agree {ag:6}  disagree {dis:4}{'  (fatal)' if cat in fatal and dis else ''}")
+    if ref_secs:
+        print(f"referee time per spec: median {ref_secs[len(ref_secs) // 2] * 1e3:.1f} ms, "
+              f"max {ref_secs[-1] * 1e3:.1f} ms; derived checks {sum(der_secs):.1f} s in all "
+              f"({len(der_secs)} sets); wall {wall:.1f} s with {a.jobs} jobs")
+    for cat, path, detail in disagreements:
+        print(f"DISAGREE {cat}: {path}: {detail}")
+    n_fatal = sum(1 for cat, _, _ in disagreements if cat in fatal)
+    passed = sum(counts[c][0] for c in CATEGORIES)
+    failed = sum(counts[c][1] for c in CATEGORIES)
+    if a.json:
+        with open(a.json, "w", encoding="utf-8") as fh:
+            json.dump({"counts": counts, "strict_ran": strict_ran, "wall_secs": wall,
+                       "disagreements": disagreements, "judged": len(judged)}, fh, indent=1)
+    print(f"soak: {passed} agree, {failed} disagree, {n_fatal} fatal")
+    return 1 if n_fatal else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
