@@ -616,12 +616,43 @@ def _initial_env(aut, enc, spec):
     return u
 
 
-def _task_game(spec, invite):
-    """The agent's game: (aut, enc, goals, env_live) or None for a vacuous start.
+def _fair(aut, enc, spec, relation):
+    """States (s, e) with an infinite path, both players cooperating, that keeps the
+    safety assumptions (`relation`) and visits every `GF b` infinitely often
+    (Emerson-Lei: nu Z. /\_j EX E[true U (Z & b_j)])."""
+    from omega.symbolic import prime as prm
 
-    With `invite`, the agent also picks an invitation (booleans `i<k>`, one per
-    environment proposition) for the environment's next valuation, always a legal one,
-    and the environment bit `fol` records whether the last valuation followed it.
+    nxt = ["s'"] + [v + "'" for v in enc.env_var.values()]
+
+    def ex(z):
+        return aut.exist(nxt, relation & prm.prime(z, aut))
+
+    bs = [enc.bdd(b, "cur") for kind, b, _ in spec.assumptions if kind == "GF"] or [aut.true]
+    z = aut.true
+    while True:
+        new = z
+        for b in bs:
+            y = aut.false
+            while True:
+                y2 = (z & b) | ex(y)
+                if y2 == y:
+                    break
+                y = y2
+            new &= ex(y)
+        if new == z:
+            return z
+        z = new
+
+
+def _task_game(spec, plain):
+    """The agent's game, or a string saying why the start is vacuous.
+
+    `plain`: standard LTL, an environment dead end is the agent's win.
+    Otherwise (the project's reading): positions from which the environment cannot keep
+    its assumptions even with a cooperating agent (`doomed`) are the agent's win, the
+    agent picks an invitation (booleans `i<k>`) for the environment's next valuation
+    that keeps a non-doomed position non-doomed, and the environment bit `fol` says
+    whether the last valuation followed it.
     """
     gr1, trl = _omega()
     mon = []  # (bit, kind, q, p)
@@ -629,26 +660,38 @@ def _task_game(spec, invite):
         if kind in ("F", "resp", "cgf", "trig"):
             mon.append((f"m{i}", kind, q, p))
     live = [b for kind, b, _ in spec.assumptions if kind == "GF"]
-    extra = [m[0] for m in mon] + ["bad", "lost"] + (["fol"] if invite else [])
+    extra = [m[0] for m in mon] + ["bad", "lost", "won"] + ([] if plain else ["fol"])
     aut, enc = _new_aut(trl, spec.world, spec.env, extra)
-    invs = [f"i{k}" for k in range(len(spec.env))] if invite else []
+    invs = [] if plain else [f"i{k}" for k in range(len(spec.env))]
     if invs:
         aut.declare_variables(**{v: "bool" for v in invs})
         aut.varlist["sys"] = aut.varlist["sys"] + invs
-    counters = {}
-    if invite and len(live) > 1:
+    if not plain and len(live) > 1:
         aut.declare_variables(cb=(0, len(live) - 1))
         aut.varlist["env"] = aut.varlist["env"] + ["cb"]
     aut.prime_varlists()
     s0 = spec.world.s0
     A = aut.add_expr
-    bad, lost = A("bad"), A("lost")
-    badp, lostp = A("bad'"), A("lost'")
+    bad, lost, won = A("bad"), A("lost"), A("won")
+    badp, lostp, wonp = A("bad'"), A("lost'"), A("won'")
+    env_vars = list(enc.env_var.values())
+    primed_env = [v + "'" for v in env_vars]
+
+    core = _env_safety(aut, enc, spec, "cur", "next")
+    moves = _moves(aut, spec.world)
+    dead = ~aut.exist(primed_env, core) if primed_env else ~core
+    if plain:
+        doomed = aut.false
+    else:
+        doomed = ~_fair(aut, enc, spec, moves & core)
 
     # Initial condition: over environment variables only, s0 substituted.
     init_env = _initial_env(aut, enc, spec)
-    if aut.exist(list(enc.env_var.values()), init_env) == aut.false:
-        return None
+    if aut.exist(env_vars, init_env) == aut.false:
+        return "vacuous start: no initial valuation satisfies the G b assumptions"
+    at_s0 = aut.let({"s": s0}, doomed)
+    if aut.exist(env_vars, init_env & ~at_s0) == aut.false:
+        return "vacuous start: the environment cannot keep its assumptions from any initial valuation"
     viol0 = aut.false
     for bit, kind, q, p in mon:
         v = A(bit)
@@ -665,12 +708,9 @@ def _task_game(spec, invite):
     for kind, q, p in spec.task:
         if kind == "safe":
             viol0 |= ~enc.bdd(p, s0)
-    init_env &= _iff(aut, bad, viol0) & ~lost
+    init_env &= _iff(aut, bad, viol0) & ~lost & ~won
 
     # The environment's move: assumptions, then deterministic monitor updates.
-    core = _env_safety(aut, enc, spec, "cur", "next")
-    primed_env = [v + "'" for v in enc.env_var.values()]
-    dead = ~aut.exist(primed_env, core) if primed_env else ~core
     upd = aut.true
     viol = aut.false
     for bit, kind, q, p in mon:
@@ -691,16 +731,19 @@ def _task_game(spec, invite):
         elif kind == "next":
             viol |= enc.bdd(q, "cur") & ~enc.bdd(p, "next")
     upd &= _iff(aut, badp, bad | viol)
-    sys_action = _moves(aut, spec.world)
+    sys_action = moves
     wrap = aut.true
-    if invite:
+    if not plain:
+        from omega.symbolic import prime as prm
+
         follow = aut.true
-        for e, i in zip(enc.env_var.values(), invs):
+        for e, i in zip(env_vars, invs):
             follow &= _iff(aut, A(e + "'"), A(i + "'"))
         upd &= _iff(aut, A("fol'"), follow)
         init_env &= A("fol")
-        legal = aut.let({e + "'": i + "'" for e, i in zip(enc.env_var.values(), invs)}, core)
-        sys_action &= dead | legal
+        rename = {e + "'": i + "'" for e, i in zip(env_vars, invs)}
+        legal = aut.let(rename, core & ~prm.prime(doomed, aut)) if rename else core & ~prm.prime(doomed, aut)
+        sys_action &= lost | won | doomed | legal
         # Degeneralized GF assumptions: `wrap` when the counter completes a round.
         bs = [enc.bdd(b, "cur") for b in live]
         if len(bs) == 1:
@@ -712,20 +755,30 @@ def _task_game(spec, invite):
             for j, bj in enumerate(bs):
                 here = A(f"cb = {j}")
                 upd &= ~here | (bj & A(f"cb' = {(j + 1) % n}")) | (~bj & A(f"cb' = {j}"))
-    env_action = (~lost & ~lostp & core & upd) | (~lost & dead & lostp) | (lost & lostp)
+    free = ~lost & ~won
+    if plain:
+        env_action = ((free & ~lostp & ~wonp & core & upd) | (free & dead & wonp & ~lostp)
+                      | (lost & lostp & ~wonp) | (won & wonp & ~lostp))
+    else:
+        env_action = ((free & ~doomed & ~lostp & ~wonp & core & upd)
+                      | (free & ~doomed & dead & lostp & ~wonp)
+                      | (free & doomed & wonp & ~lostp)
+                      | (lost & lostp & ~wonp) | (won & wonp & ~lostp))
 
-    goals = [~bad & ~lost]
+    goals = [~bad]
     for bit, kind, q, p in mon:
         if kind == "F":
-            goals.append(A(bit) & ~lost)
+            goals.append(A(bit))
         elif kind == "resp":
-            goals.append(~A(bit) & ~lost)
+            goals.append(~A(bit))
         elif kind == "cgf":
-            goals.append((~A(bit) | enc.bdd(p, "cur")) & ~lost)
+            goals.append(~A(bit) | enc.bdd(p, "cur"))
     for kind, q, p in spec.task:
         if kind == "GF":
-            goals.append(enc.bdd(p, "cur") & ~lost)
-    env_live = [enc.bdd(b, "cur") | lost for b in live]
+            goals.append(enc.bdd(p, "cur"))
+    # The sinks: `lost` meets no goal and every assumption, `won` every goal.
+    goals = [(g & ~lost) | won for g in goals]
+    env_live = [(enc.bdd(b, "cur") & ~won) | lost for b in live]
 
     aut.init["env"] = init_env
     aut.init["sys"] = A(f"s = {s0}")
@@ -735,7 +788,8 @@ def _task_game(spec, invite):
     aut.plus_one = False
     aut.qinit = r"\A \E"
     aut.build()
-    return aut, goals, env_live, wrap & ~lost
+    win_now = free & doomed | won
+    return aut, goals, env_live, (wrap & free) | won, win_now
 
 
 def _initially_winning(gr1, aut, z):
@@ -744,12 +798,13 @@ def _initially_winning(gr1, aut, z):
 
 
 def realizable_gr1(spec):
-    """Plain GR(1) (omega's Streett solver): the agent may win by making a `GF b` false."""
+    """Standard GR(1) with omega's Streett solver: the agent wins whenever the
+    environment breaks an assumption, a dead end or a `GF b` it made impossible."""
     gr1, _ = _omega()
-    game = _task_game(spec, invite=False)
-    if game is None:
-        return False, "vacuous start: no initial valuation satisfies the G b assumptions"
-    aut, goals, env_live, _ = game
+    game = _task_game(spec, plain=True)
+    if isinstance(game, str):
+        return False, game
+    aut, goals, env_live, _, _ = game
     aut.win["[]<>"] = goals
     aut.win["<>[]"] = [~b for b in env_live] or [aut.false]
     z, _, _ = gr1.solve_streett_game(aut)
@@ -810,23 +865,22 @@ def _parity4(aut, prios):
 
 
 def realizable(spec):
-    """(bool, reason): the agent wins and never takes away the environment's chance to
-    keep its assumptions (obliging semantics; see the module docstring)."""
+    """(bool, reason) in the project's reading (see the module docstring)."""
     gr1, _ = _omega()
-    invite = any(kind == "GF" for kind, _, _ in spec.assumptions)
-    game = _task_game(spec, invite=invite)
-    if game is None:
-        return False, "vacuous start: no initial valuation satisfies the G b assumptions"
-    aut, goals, _, wrap = game
-    # Strong objective (A -> T) and weak objective (FG fol -> A), as the parity
-    # condition GF B | (FG !W & GF !fol), B the round over [W] + goals.
+    game = _task_game(spec, plain=False)
+    if isinstance(game, str):
+        return False, game
+    aut, goals, _, wrap, win_now = game
+    # Strong objective (A -> T), weak objective (FG fol -> A) off the doomed positions:
+    # the parity condition GF(B | doomed) | (FG !W & GF !fol), B the round over
+    # [W] + goals, W the round over the GF assumptions.
     big, upd, init = _counter_goal(aut, [wrap] + goals, "cg")
-    aut.action["env"] = aut.action["env"] & (upd | aut.add_expr("lost & lost'"))
+    aut.action["env"] = aut.action["env"] & upd
     aut.init["env"] = aut.init["env"] & init
-    nfol = ~aut.add_expr("fol") if invite else aut.false
-    p4 = big
-    p3 = wrap & ~big
-    p2 = nfol & ~wrap & ~big
+    lost = aut.add_expr("lost")
+    p4 = (big | win_now) & ~lost
+    p3 = wrap & ~p4 & ~lost
+    p2 = ~aut.add_expr("fol") & ~p4 & ~p3 & ~lost
     p1 = ~p4 & ~p3 & ~p2
     z = _parity4(aut, (p4, p3, p2, p1))
     ok = _initially_winning(gr1, aut, z)
@@ -1066,6 +1120,17 @@ SELFTEST = [
      "never visiting rb breaks GF(e0 & rb) by the agent's doing; visiting it lets e0 demand ra"),
     ("keeping the environment's chance", 'task = "G(e0 -> F rb)"\nenvironment = ["e0"]\n'
      'assumptions = "GF(e0 & rb)"\n' + CORRIDOR, [], True, "shuttle to rb: every e0 is answered there"),
+    ("the environment dooms itself: no loss for the agent", 'task = "G(e0 -> ra) & GF rb"\n'
+     'environment = ["e0"]\nassumptions = "G(e0 -> X e0) & G(e0 -> X !e0)"\n' + CORRIDOR, [], True,
+     "raising e0 leaves the environment itself no next move, whatever the agent does"),
+    ("the same without the dead end", 'task = "G(e0 -> ra) & GF rb"\nenvironment = ["e0"]\n'
+     'assumptions = "G(e0 -> X e0)"\n' + CORRIDOR, [], False, "e0 for ever keeps the agent in ra"),
+    ("the environment breaks its own GF: no loss", 'task = "G(e0 -> ra) & GF rb"\n'
+     'environment = ["e0"]\nassumptions = "GF !e0 & G(e0 -> X e0)"\n' + CORRIDOR, [], True,
+     "raising e0 makes GF !e0 false, whatever the agent does"),
+    ("the environment dooms itself only with the agent's help", 'task = "G(e0 -> ra) & GF rb"\n'
+     'environment = ["e0"]\nassumptions = "GF(!e0 | ra) & G(e0 -> X e0)"\n' + CORRIDOR, [], False,
+     "after e0 the agent must sit in ra for GF(!e0 | ra), and GF rb fails"),
     ("derived race assumption makes it realizable", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n'
      + CORRIDOR, ["G(!e0 -> X(ra -> !e0))", "GF !e0"], True, "enter ra only on !e0; it stays off"),
 ]
@@ -1084,8 +1149,10 @@ SELFTEST_DERIVED = [
 ]
 
 
-def has_live(spec):
-    return any(kind == "GF" for kind, _, _ in spec.assumptions)
+def consistent(spec, ours, plain):
+    """Our reading only takes wins away from standard GR(1), and only through
+    assumptions: without any, both must agree."""
+    return (ours == plain) if not spec.assumptions else (plain or not ours)
 
 
 def crosscheck(start, count):
@@ -1100,7 +1167,7 @@ def crosscheck(start, count):
         n += 1
         ob, _ = realizable(spec)
         gr, _ = realizable_gr1(spec)
-        if (ob != gr) if not has_live(spec) else (ob and not gr):
+        if not consistent(spec, ob, gr):
             bad += 1
             print(f"FAIL seed {seed}: obliging {ob}, plain GR(1) {gr}")
     print(f"crosscheck: {n - bad} passed, {bad} failed")
@@ -1113,7 +1180,7 @@ def selftest():
         spec = load_text(text, extra)
         got, reason = realizable(spec)
         plain, _ = realizable_gr1(spec)
-        ok = got == want and (plain == got or (plain and has_live(spec)))
+        ok = got == want and consistent(spec, got, plain)
         bad += not ok
         print(f"{'ok  ' if ok else 'FAIL'} {name}: {'realizable' if got else 'unrealizable'} ({why})")
     for name, text, derived, want in SELFTEST_DERIVED:
