@@ -910,14 +910,27 @@ def keepable(spec):
 
 
 def check_derived(text, derived):
-    """(a) realizable with declared + derived, (b) each needed, (c) keepable."""
+    """(a) realizable with declared + derived, (b) each needed, (c) keepable.
+
+    (c) is judged on declared + derived when the declared assumptions are keepable on
+    their own; when they are not (a declared `GF b` the agent alone can break, say),
+    that is no fault of the derived set, and (c) is judged on the declared `G b` and
+    `G(b -> X c)` plus the derived set.
+    """
     full = load_text(text, derived)
     a, _ = realizable(full)
     needed = []
     for i in range(len(derived)):
         rest = derived[:i] + derived[i + 1:]
         needed.append(not realizable(load_text(text, rest))[0])
-    return {"realizable": a, "needed": needed, "keepable": keepable(full)}
+    declared = load_text(text)
+    if keepable(declared):
+        keep = keepable(full)
+    else:
+        n = len(declared.assumptions)
+        safety = [p for p in declared.assumptions if p[0] != "GF"]
+        keep = keepable(Spec(full.world, full.env, full.task, safety + full.assumptions[n:]))
+    return {"realizable": a, "needed": needed, "keepable": keep}
 
 
 # ---------------------------------------------------------------- random specs
@@ -1144,6 +1157,9 @@ SELFTEST_DERIVED = [
      ["GF !e0"], {"realizable": True, "needed": [False], "keepable": True}),
     ("an unkeepable set", 'task = "GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
      ["G(ra -> e0)", "G(ra -> !e0)"], {"realizable": False, "needed": [False, False], "keepable": False}),
+    ("a declared demand on the agent is not the derived set's fault", 'task = "G(!e0 -> !ra)"\n'
+     'environment = ["e0"]\nassumptions = "GF ra"\n' + CORRIDOR, ["G(ra -> e0)"],
+     {"realizable": True, "needed": [True], "keepable": True}),
     ("a demand on the agent is not keepable", 'task = "G(e0 -> F ra)"\nenvironment = ["e0"]\n' + CORRIDOR,
      ["GF e0", "G(rb -> !e0)"], {"realizable": True, "needed": [False, False], "keepable": False}),
 ]
