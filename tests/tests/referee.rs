@@ -1,0 +1,140 @@
+//! The omega referee (issue 8, point 8): `tests/referee/soak.py` generates random small
+//! specs with its own generator, decides each with an exact GR(1) solver (omega, in
+//! `tests/referee/referee.py`, which reads the spec and builds the world itself), and
+//! compares with what the `bt-synth` command answers. Independence is the point: our
+//! own soak shares its generator and checker with the code under test.
+//!
+//! Needs a Python with `omega==0.4.0` and `dd==0.6.0`: `BT_REFEREE_PYTHON`, or the venv
+//! `target/referee-venv` that `.ci/run` creates. Skipped with a notice without one,
+//! unless `CI` is set: then a missing referee fails the test.
+//!
+//! While `--mode strict` is not implemented, strict verdicts cannot be compared; the
+//! derive-mode categories the current synthesis already promises to meet are then the
+//! fatal ones (a tree: realizable under its assumptions), and the rest are reported.
+//! Once strict mode exists, every category is fatal.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Seeds of the CI soak (issue 8 asks for at least 300).
+const SEEDS: &str = "300";
+/// Worker processes (the CI machine has 2 cores).
+const JOBS: &str = "2";
+/// Fatal while strict mode is missing: the categories today's derive mode promises.
+const FATAL_WITHOUT_STRICT: &str =
+    "derive-tree-bare,derived-realizable,rejected,derived-unreadable";
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("workspace root")
+        .to_path_buf()
+}
+
+/// A Python that imports omega and CUDD, if there is one.
+fn referee_python() -> Option<PathBuf> {
+    let candidate = match std::env::var_os("BT_REFEREE_PYTHON") {
+        Some(p) => PathBuf::from(p),
+        None => root().join("target/referee-venv/bin/python"),
+    };
+    let ok = Command::new(&candidate)
+        .args(["-c", "import omega, dd.cudd"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    ok.then_some(candidate)
+}
+
+/// Whether the binary implements `--mode strict` (today it exits 2, `not_implemented`).
+fn strict_available(bin: &str) -> bool {
+    let spec = root().join("tests/specs/explicit.toml");
+    let out = Command::new(bin)
+        .args(["synth", spec.to_str().unwrap(), "--mode", "strict"])
+        .args(["--format", "json"])
+        .output()
+        .expect("run bt-synth");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    !(out.status.code() == Some(2) && stdout.contains("not_implemented"))
+}
+
+fn run(python: &Path, args: &[&str]) -> (bool, String) {
+    let out = Command::new(python)
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("run the referee");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.success(), text)
+}
+
+#[test]
+fn referee_agrees_with_synthesis_on_random_specs() {
+    let Some(python) = referee_python() else {
+        if std::env::var_os("CI").is_some() {
+            panic!(
+                "the omega referee is unavailable and CI is set: create it with \
+                 `python3 -m venv target/referee-venv && target/referee-venv/bin/pip install \
+                 omega==0.4.0 dd==0.6.0`, or set BT_REFEREE_PYTHON"
+            );
+        }
+        // Past the harness's capture, so the skip shows in `cargo test`'s output.
+        let _ = writeln!(
+            std::io::stderr(),
+            "notice: no Python with omega (target/referee-venv or BT_REFEREE_PYTHON); \
+             skipping the referee soak (tests/tests/referee.rs)"
+        );
+        return;
+    };
+    // The referee's own hand-made ground truth first: a referee that fails it
+    // judges nothing.
+    let (ok, text) = run(&python, &["tests/referee/referee.py", "selftest"]);
+    assert!(ok, "the referee fails its own ground truth:\n{text}");
+
+    let bin = env!("CARGO_BIN_EXE_bt-synth-cli");
+    let strict = strict_available(bin);
+    let out_dir = root().join("target/referee-soak");
+    let fatal = if strict { "all" } else { FATAL_WITHOUT_STRICT };
+    let args = [
+        "tests/referee/soak.py",
+        "--seeds",
+        SEEDS,
+        "--jobs",
+        JOBS,
+        "--bin",
+        bin,
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--fatal",
+        fatal,
+    ];
+    let (ok, text) = run(&python, &args);
+    let _ = writeln!(
+        std::io::stderr(),
+        "referee soak ({}):\n{text}",
+        if strict {
+            "strict and derive mode compared, every category fatal"
+        } else {
+            "strict mode not implemented: derive mode compared, fatal: derive-tree-bare, \
+             derived-realizable, rejected, derived-unreadable"
+        }
+    );
+    assert!(ok, "the referee disagrees with bt-synth:\n{text}");
+    // The soak must have judged specs and compared verdicts, or it proved nothing.
+    let agreed: usize = text
+        .lines()
+        .find_map(|l| l.strip_prefix("soak: "))
+        .and_then(|l| l.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .expect("the soak's closing line");
+    assert!(agreed >= 300, "only {agreed} comparisons:\n{text}");
+    if strict {
+        assert!(
+            text.contains("strict mode: ran on"),
+            "strict verdicts were not compared:\n{text}"
+        );
+    }
+}
