@@ -26,9 +26,18 @@ environment's action may read y'). `aut.plus_one = False`: the environment's act
 is made total (below), so the "plus one" safety convention never matters.
 
 Variables. The system (agent) owns one integer `s` (the world state, numbered in
-row-major order for grids, in list order for explicit worlds). The environment owns
-one boolean per declared environment proposition, one boolean per task monitor, a
-boolean `bad` and a boolean `lost`. A game state (x, y) is one tick: it fixes w_t.
+row-major order for grids, in list order for explicit worlds) and the invitation
+booleans `i<k>` (below). The environment owns one boolean per declared environment
+proposition, one boolean per task monitor, `bad`, the sinks `lost` and `won`, `fol`,
+and the counters `cb`, `cg` (below). A game state (x, y) is one tick: it fixes w_t.
+
+Initial condition. The start s0 is fixed, so the system's initial condition is
+`s = s0` and the environment's initial condition is written over environment
+variables only, with s0 substituted: G b(s0, e) and each monitor's initial value.
+(Letting it read `s` would let the system pick an `s` falsifying it.) With
+`qinit = '\A \E'` omega's check is then exactly "for every initial valuation allowed
+by the assumptions at s0, the system wins" (the invitations' initial values are the
+system's to pick).
 
 Moves. The system's action is `s' in succ(s)`: the targets of the available actions
 (grid: stay/north/south/east/west, where a move off the map or into a cell whose
@@ -52,30 +61,52 @@ Monitors (deterministic environment-side bits, updated from the next letter w_{t
 
 Assumptions. `G b` constrains every letter: b(w_0) in the environment's initial
 condition and b(w') in its action. `G(b -> X c)`: b(w) -> c(w') in its action (b over
-state and environment at t, c over next state and next environment). `GF b`: an
-environment liveness, given to omega as the persistence `<>[] !(b | lost)`; with none,
-`win['<>[]'] = [FALSE]` (omega's default Streett automaton). FG forms: exit 2.
+state and environment at t, c over next state and next environment). `GF b`: the
+environment's liveness. FG forms: exit 2.
 
-Environment dead ends are a loss for the agent (project decision). With
-`plus_one = False` a system move into a state where no next valuation satisfies the
-assumptions would win vacuously (omega's step is "env_action => ..."). So the
-environment's action is made total: per (s, e, s') we precompute
-dead(s, e, s') = no e' satisfies `G b` and the `G(b -> X c)` assumptions, and let the
-environment move to `lost` exactly there. `lost` is absorbing, every system goal is
-conjoined with `!lost` and every environment liveness disjoined with `lost`, so a play
-that reaches `lost` is lost for the agent whatever else happens.
-
-Initial condition. The start s0 is fixed, so the system's initial condition is
-`s = s0` and the environment's initial condition is written over environment
-variables only, with s0 substituted: G b(s0, e) and each monitor's initial value.
-(Letting it read `s` would let the system pick an `s` falsifying it.) With
-`qinit = '\A \E'` omega's check is then exactly "for every initial valuation allowed
-by the assumptions at s0, the system wins". If no initial valuation is allowed, the
-spec has no solution (vacuous start): reported as unrealizable, with that reason.
-
-Liveness assumptions that the agent could make impossible (parking where `b` of a
-`GF b` can never hold) are NOT treated as a loss: this is the standard GR(1) reading
-of (assumptions -> guarantees). Only environment dead ends are. See `--help` of soak.
+What winning means (the project's reading; plain GR(1) is more generous). The agent
+may not win by taking away the environment's ability to keep its assumptions, but it
+does win where the environment took that ability away itself:
+  * doomed(s, e): no infinite path from (s, e), both players cooperating, keeps the
+    `G b` / `G(b -> X c)` assumptions and visits every `GF b` infinitely often
+    (Emerson-Lei fixpoint over the world's moves and the legal environment moves,
+    independent of the task). doomed is closed under legal moves.
+  * A doomed position is the agent's win: whatever happens next, the assumptions
+    fail, and the agent did not cause it (see below). This covers "the environment
+    raised e0 though `G(e0 -> X e0) & G(e0 -> X !e0)`" and "the environment raised e0
+    though `GF !e0 & G(e0 -> X e0)`", at tick 0 or later.
+  * From a position that is not doomed the agent must keep the environment able to
+    keep its assumptions, for ever: the obliging-game condition (Chatterjee, Horn,
+    Loeding, CONCUR 2010) "from every history, some cooperative continuation keeps
+    the assumptions", on top of the strong condition "every play that keeps the
+    assumptions meets the task". Reduction: with every move the agent also names an
+    invitation, a valuation for the environment's next move (system booleans
+    `i<k>`), which must be legal and lead to a non-doomed position; the environment
+    bit `fol` records whether the environment's last move followed it. The agent must
+    meet (GF A -> task) and (FG fol -> GF A), A the GF assumptions. That is exact:
+    the invitations can walk along a cooperative continuation from every history
+    (and must be legal and non-doomed, so following them is a real continuation).
+  * An environment dead end (no legal e' after the agent's move, from a non-doomed
+    position) sends the play to the absorbing sink `lost`; the invitation rule makes
+    it unreachable, the sink only keeps omega's action total. Without it, with
+    `plus_one = False`, a move into a dead end would win vacuously (omega's step is
+    "env_action => ...").
+  * A start at which no initial valuation is allowed, or every allowed one is
+    doomed, is vacuous: reported as unrealizable with that reason.
+Solving. The objective is a parity condition with 4 priorities, solved by the nested
+fixpoint nu Z4. mu Z3. nu Z2. mu Z1 over omega's controllable predecessor
+`omega.symbolic.fixpoint.step` (Moore, plus_one = False), then omega's
+`gr1.is_realizable` with `qinit = '\A \E'`:
+  4: B (a round over [W] + the task goals, degeneralized by an environment counter
+     `cg`) or doomed or `won`;  3: W (a round over the GF assumptions, counter `cb`);
+  2: !fol;  1: the rest, and `lost`.
+So: GF B (assumptions kept infinitely often and the task met) wins; else FG !W (an
+assumption broken) wins only with GF !fol (the environment left the invitations
+infinitely often, i.e. the agent did not cause it).
+Cross-check: `realizable_gr1` solves the plain GR(1) game with omega's own
+`gr1.solve_streett_game` (an environment dead end is then the agent's win, a GF
+assumption made impossible too). Our verdict may only be stricter, and only when
+there are assumptions: `selftest` and `crosscheck` check that.
 
 Derived-assumption checks (`derived` mode) for a set D of derived conjuncts:
   (a) realizable under declared + D;

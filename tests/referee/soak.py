@@ -20,6 +20,10 @@ realizability under the declared assumptions, and the binary is run twice:
           derived-needed       each conjunct of D needed (dropping it: unrealizable);
           derived-keepable     declared + D keepable by the environment whatever the
                                agent does (referee.py's docstring says how).
+  check   `bt-synth check SPEC` on every derive-mode tree: a tree the project's verifier
+          passes (exit 0) is a witness, so the referee must call declared + D
+          realizable (`check-verified`). This checks the referee against the
+          project's verifier; a verifier verdict of vacuous (exit 3) proves nothing.
   Exit 2 on a spec the referee accepts is counted under `rejected`; a derived formula
   the referee cannot read is counted under `derived-unreadable`. Both are disagreements.
 
@@ -46,6 +50,7 @@ CATEGORIES = [
     "derived-realizable",
     "derived-needed",
     "derived-keepable",
+    "check-verified",
     "rejected",
     "derived-unreadable",
 ]
@@ -100,9 +105,12 @@ def one(job):
     elif code == 0:
         derived = [d["formula"] for d in out.get("derived_assumptions", [])]
         res["derived"] = derived
+        verified = run(binary, ["check", path])[0] == 0
         if not derived:
             agree = ok
             verdict("derive-tree-bare", agree, "" if agree else check_hint(binary, path))
+            if verified:
+                verdict("check-verified", ok, "check verifies the tree, referee: unrealizable")
         else:
             t1 = time.perf_counter()
             try:
@@ -113,6 +121,8 @@ def one(job):
             res["derived_secs"] = time.perf_counter() - t1
             hint = "" if d["realizable"] else check_hint(binary, path)
             verdict("derived-realizable", d["realizable"], f"D = {derived} {hint}")
+            if verified:
+                verdict("check-verified", d["realizable"], f"check verifies the tree under D = {derived}")
             for f, needed in zip(derived, d["needed"]):
                 verdict("derived-needed", needed, f"not needed: {f}")
             verdict("derived-keepable", d["keepable"], f"not keepable: {derived}")

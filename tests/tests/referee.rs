@@ -23,7 +23,7 @@ const SEEDS: &str = "300";
 const JOBS: &str = "2";
 /// Fatal while strict mode is missing: the categories today's derive mode promises.
 const FATAL_WITHOUT_STRICT: &str =
-    "derive-tree-bare,derived-realizable,rejected,derived-unreadable";
+    "derive-tree-bare,derived-realizable,check-verified,rejected,derived-unreadable";
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -119,7 +119,7 @@ fn referee_agrees_with_synthesis_on_random_specs() {
             "strict and derive mode compared, every category fatal"
         } else {
             "strict mode not implemented: derive mode compared, fatal: derive-tree-bare, \
-             derived-realizable, rejected, derived-unreadable"
+             derived-realizable, check-verified, rejected, derived-unreadable"
         }
     );
     assert!(ok, "the referee disagrees with bt-synth:\n{text}");
