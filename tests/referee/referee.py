@@ -1202,9 +1202,84 @@ def consistent(spec, ours, plain):
     return (ours == plain) if not spec.assumptions else (plain or not ours)
 
 
+def _eval(f, labels, env):
+    """A Boolean formula on one letter, explicitly (no BDDs)."""
+    k = f[0]
+    if k == "const":
+        return f[1]
+    if k == "prop":
+        return f[1] in labels or f[1] in env
+    if k == "not":
+        return not _eval(f[1], labels, env)
+    if k == "and":
+        return all(_eval(g, labels, env) for g in f[1])
+    if k == "or":
+        return any(_eval(g, labels, env) for g in f[1])
+    if k == "imp":
+        return not _eval(f[1], labels, env) or _eval(f[2], labels, env)
+    if k == "iff":
+        return _eval(f[1], labels, env) == _eval(f[2], labels, env)
+    raise ValueError(f)
+
+
+def doomed_explicit(spec):
+    """The doomed positions by graph search: no path to a cycle (an SCC with an edge)
+    that meets every GF assumption. Independent of the BDD fixpoint in `_fair`."""
+    import itertools
+
+    import networkx as nx
+
+    w = spec.world
+    vals = [frozenset(n for n, bit in zip(spec.env, bits) if bit)
+            for bits in itertools.product([False, True], repeat=len(spec.env))]
+    g = nx.DiGraph()
+    for s_ in range(len(w.succ)):
+        for e in vals:
+            g.add_node((s_, e))
+            for t in w.succ[s_]:
+                for e2 in vals:
+                    ok = True
+                    for kind, b, c in spec.assumptions:
+                        if kind == "G" and not _eval(b, w.labels[t], e2):
+                            ok = False
+                        if kind == "trans" and _eval(b, w.labels[s_], e) and not _eval(c, w.labels[t], e2):
+                            ok = False
+                    if ok:
+                        g.add_edge((s_, e), (t, e2))
+    live = [b for kind, b, _ in spec.assumptions if kind == "GF"]
+    fair = set()
+    for scc in nx.strongly_connected_components(g):
+        v = next(iter(scc))
+        if len(scc) == 1 and not g.has_edge(v, v):
+            continue
+        if all(any(_eval(b, w.labels[x[0]], x[1]) for x in scc) for b in live):
+            fair |= scc
+    reach = set(fair)
+    for v in fair:
+        reach |= nx.ancestors(g, v)
+    return {v for v in g.nodes if v not in reach}, vals
+
+
+def doomed_symbolic(spec, vals):
+    """The doomed positions as `_fair` computes them, enumerated."""
+    _, trl = _omega()
+    aut, enc = _new_aut(trl, spec.world, spec.env, [])
+    core = _env_safety(aut, enc, spec, "cur", "next")
+    fair = _fair(aut, enc, spec, _moves(aut, spec.world) & core)
+    out = set()
+    for s_ in range(len(spec.world.succ)):
+        for e in vals:
+            at = {"s": s_}
+            at.update({enc.env_var[n]: n in e for n in spec.env})
+            if aut.let(at, fair) == aut.false:
+                out.add((s_, e))
+    return out
+
+
 def crosscheck(start, count):
-    """Random specs: obliging and plain GR(1) agree without GF assumptions, and the
-    obliging verdict is never more generous. A consistency check of the parity solver."""
+    """Random specs: (1) our verdict and plain GR(1) (omega's own Streett solver) agree
+    without assumptions, and ours is never more generous; (2) the doomed positions of
+    the BDD fixpoint are those of an explicit graph search."""
     bad = n = 0
     for seed in range(start, start + count):
         try:
@@ -1217,6 +1292,10 @@ def crosscheck(start, count):
         if not consistent(spec, ob, gr):
             bad += 1
             print(f"FAIL seed {seed}: obliging {ob}, plain GR(1) {gr}")
+        explicit, vals = doomed_explicit(spec)
+        if doomed_symbolic(spec, vals) != explicit:
+            bad += 1
+            print(f"FAIL seed {seed}: doomed positions differ")
     print(f"crosscheck: {n - bad} passed, {bad} failed")
     return 1 if bad else 0
 

@@ -93,6 +93,13 @@ fn referee_agrees_with_synthesis_on_random_specs() {
     // judges nothing.
     let (ok, text) = run(&python, &["tests/referee/referee.py", "selftest"]);
     assert!(ok, "the referee fails its own ground truth:\n{text}");
+    // And its internal cross-checks: omega's own GR(1) solver where the readings
+    // coincide, an explicit graph search for the positions the environment is doomed in.
+    let (ok, text) = run(
+        &python,
+        &["tests/referee/referee.py", "crosscheck", "--count", "100"],
+    );
+    assert!(ok, "the referee fails its cross-checks:\n{text}");
 
     let bin = env!("CARGO_BIN_EXE_bt-synth-cli");
     let strict = strict_available(bin);
