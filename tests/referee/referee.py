@@ -418,6 +418,9 @@ def read_grid(w):
             if lab not in props:
                 props.append(lab)
         legend[ch] = (frozenset(labels), enter)
+    for lab in w.get("propositions", []):  # labels no cell carries
+        if lab not in props:
+            props.append(lab)
     lines = w["map"].split("\n")
     while lines and lines[-1] == "":
         lines.pop()
