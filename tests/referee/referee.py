@@ -118,9 +118,21 @@ Derived-assumption checks (`derived` mode) for a set D of derived conjuncts:
       s', as in our timing), `G b` and `G(b -> X c)` in the environment's action and
       initial condition (a dead end is then a loss for the environment), `GF b` as its
       recurrence goals, the agent's init `s = s0`, `qinit = '\A \E'` (the agent's s0
-      first, then the environment picks e0). Winning from the start means every
-      situation reachable under that strategy, whatever the agent does, is one from
-      which the environment can go on keeping the assumptions.
+      first, then the environment picks e0: some good e0 suffices, as it is the
+      environment's to pick). Winning from the start means every situation reachable
+      under that strategy, whatever the agent does, is one from which the environment
+      can go on keeping the assumptions. When the declared assumptions alone are not
+      keepable in that sense (a declared `GF ra` the agent can break by staying
+      away), that is no fault of D: (c) is then judged on the declared `G b` and
+      `G(b -> X c)` plus D.
+
+Random specs (`gen`): grids of 1-3 rows and 2-4 columns of free cells, walls
+(`obstacle`), one-way cells (`> < ^ v`: entered only by that move) and rooms labelled
+`ra`, `rb`, `rc`, or explicit worlds of 2-5 states with random `go`/`back` moves and
+labels `obstacle`, `r1`..`r3`; 0-3 environment propositions; 1-3 task conjuncts of
+the GR(1)-expressible fragment (optionally `G !obstacle`), with small Boolean `p`
+over labels and `q` over labels and environment; 0-2 declared `G b`, `GF b` or
+`G(b -> X c)` when there are environment propositions. Deterministic in the seed.
 
 Formulas: our ASCII syntax (`G F X U ! & | -> <-> true false`, parentheses, also `[]`
 `<>` `&&` `||` `~` and the Unicode operators), precedence tightest first: unary, `U`
