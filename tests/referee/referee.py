@@ -7,7 +7,7 @@ CUDD). Nothing here uses the project's Rust spec loader, world model, generator 
 verifier: the point is independence.
 
 Usage:
-    referee.py realizable SPEC.toml [--assume F]...   # prints realizable / unrealizable
+    referee.py realizable SPEC.toml [--assume F]... [--plain]   # realizable / unrealizable
     referee.py derived SPEC.toml --assume F [--assume F]...   # checks a derived set
     referee.py gen --seed N --out DIR [--count K]     # writes random small specs
     referee.py selftest                               # the hand-made ground truth
@@ -1343,7 +1343,9 @@ def main(argv):
     sub = ap.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("realizable")
     r.add_argument("spec")
-    r.add_argument("--assume", action="append", default=[])
+    r.add_argument("--assume", action="append", default=[], help="a further assumption")
+    r.add_argument("--plain", action="store_true",
+                   help="standard GR(1): breaking an assumption, even by the agent's doing, wins")
     d = sub.add_parser("derived")
     d.add_argument("spec")
     d.add_argument("--assume", action="append", default=[])
@@ -1358,8 +1360,11 @@ def main(argv):
     a = ap.parse_args(argv)
     try:
         if a.cmd == "realizable":
-            ok, reason = realizable(load(a.spec, a.assume))
-            print("realizable" if ok else "unrealizable" + (f" ({reason})" if reason else ""))
+            solve = realizable_gr1 if a.plain else realizable
+            ok, reason = solve(load(a.spec, a.assume))
+            print("realizable" if ok else "unrealizable")
+            if reason:
+                print(f"why: {reason}", file=sys.stderr)
             return 0 if ok else 1
         if a.cmd == "derived":
             with open(a.spec, encoding="utf-8") as fh:
