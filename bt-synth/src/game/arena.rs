@@ -56,10 +56,21 @@ impl Cond {
 /// A Büchi goal of the agent, with the task conjunct it comes from.
 #[derive(Clone, Debug)]
 pub struct Goal {
-    /// The task conjunct.
+    /// The task conjunct, or for an obligation toward a declared `GF b`,
+    /// [`Goal::OBLIGE`] plus the assumption's index.
     pub conjunct: usize,
     /// Where it is met.
     pub cond: Cond,
+}
+
+impl Goal {
+    /// Where obligations toward assumptions start in [`Goal::conjunct`].
+    pub const OBLIGE: usize = 1 << 30;
+
+    /// The assumption this goal obliges, if it is such a goal.
+    pub fn obliges(&self) -> Option<usize> {
+        self.conjunct.checked_sub(Self::OBLIGE)
+    }
 }
 
 /// The game of one spec under a list of assumptions.
@@ -411,6 +422,42 @@ impl<'a> Arena<'a> {
         }
         for b in broke_bit.iter().flatten() {
             broke_mask |= 1 << b;
+        }
+        // The agent must let the environment keep each `GF b`: visit, again and again,
+        // states where the environment may answer with `b`. Where that depends on the
+        // transition assumptions' triggers the obligation is left to the verifier.
+        for (j, ce) in &fair {
+            let offers: Vec<Option<bool>> = (0..nc)
+                .map(|c| {
+                    let mut seen: Option<bool> = None;
+                    for tr in 0..ntrig {
+                        let ok = allowed[c * ntrig + tr];
+                        if ok == 0 {
+                            continue;
+                        }
+                        let here = ok & ce[c] != 0;
+                        if seen.is_some_and(|x| x != here) {
+                            return None;
+                        }
+                        seen = Some(here);
+                    }
+                    Some(seen.unwrap_or(true))
+                })
+                .collect();
+            if offers.iter().any(|o| o.is_none()) || offers.iter().all(|o| *o == Some(true)) {
+                continue;
+            }
+            goals.push(Goal {
+                conjunct: Goal::OBLIGE + j,
+                cond: Cond {
+                    ce: offers
+                        .iter()
+                        .map(|o| if *o == Some(true) { full } else { 0 })
+                        .collect(),
+                    any: 0,
+                    none: 0,
+                },
+            });
         }
         let persist = match (persist_ce, broke_mask) {
             (None, 0) => None,

@@ -19,7 +19,7 @@ use super::arena::{Arena, BitKind};
 use super::solve::{Solution, NO_ACTION};
 use crate::ltl::{AssumptionPart, BoolExpr, TaskPart};
 use crate::spec::Spec;
-use crate::tree::{Action, Condition, Entry, Flag, MoveTable, Node, NodeId, Tree};
+use crate::tree::{Action, Condition, Entry, Flag, MoveTable, Node, NodeId, Region, Tree};
 
 const INF: u32 = u32::MAX;
 
@@ -63,7 +63,7 @@ pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[Assump
     let mut first_other = None;
     for (k, goal) in g.goals.iter().enumerate() {
         let i = goal.conjunct;
-        let TaskPart::Reach { p } = &spec.task[i].kind else {
+        let Some(TaskPart::Reach { p }) = spec.task.get(i).map(|t| &t.kind) else {
             first_other.get_or_insert(k);
             continue;
         };
@@ -91,6 +91,27 @@ pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[Assump
     let mut bt4 = Vec::new();
     for (k, goal) in g.goals.iter().enumerate() {
         let i = goal.conjunct;
+        if let Some(j) = goal.obliges() {
+            // An obligation toward a declared `GF b`: be where the environment may give `b`.
+            let shown = match assumptions.get(j) {
+                Some(AssumptionPart::Recurrent { b }) => show(spec, b),
+                _ => String::new(),
+            };
+            let states: Vec<bool> = (0..g.ns)
+                .map(|s| goal.cond.ce[g.class(s as u32)] != 0)
+                .collect();
+            let region = b.region(
+                format!("may give {shown}"),
+                format!("the states where the environment may answer with `{shown}`"),
+                &states,
+            );
+            let inside = b.cond(Condition::InRegion(region));
+            let name = format!("Move to where the environment may give {shown}");
+            let sel = b.select(k, &name, all_done);
+            let label = format!("BT4: let the environment keep GF {shown}");
+            bt4.push(b.fallback(vec![inside, sel], &label));
+            continue;
+        }
         let text = spec.task[i].text.clone();
         let child = match &spec.task[i].kind {
             TaskPart::Reach { .. } => continue,
@@ -193,6 +214,15 @@ impl Builder<'_, '_> {
             memory: false,
             label: label.to_string(),
         })
+    }
+
+    fn region(&mut self, name: String, doc: String, set: &[bool]) -> u16 {
+        let mut bits = vec![0u64; set.len().div_ceil(64)];
+        for (s, _) in set.iter().enumerate().filter(|(_, &b)| b) {
+            bits[s / 64] |= 1 << (s % 64);
+        }
+        self.tree.regions.push(Region { name, doc, bits });
+        (self.tree.regions.len() - 1) as u16
     }
 
     fn flag(&mut self, name: String, doc: String) -> u16 {

@@ -70,6 +70,15 @@ pub fn keepable(g: &Arena<'_>) -> bool {
         if !win[p] {
             return false;
         }
+        // Any move, even one the task forbids, must leave the environment an answer.
+        let (_, s, e) = g.decode(p);
+        let tr = g.trig_of[g.class(s) * g.nv + e] as usize;
+        if g.world
+            .moves(s)
+            .any(|(_, t)| g.allowed[g.class(t) * g.ntrig + tr] == 0)
+        {
+            return false;
+        }
         g.actions(p, |_, n| {
             g.answers(n, |q| {
                 if !reach[q] {

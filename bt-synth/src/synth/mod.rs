@@ -121,11 +121,9 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
             let again = exact::solve_spec(spec, &all)?;
             size = again.size;
             verify_micros += again.verify_micros;
+            // The game wins under them, but only vacuously: no tree to give.
             let Some(tree) = again.tree else {
-                return Err(internal(
-                    spec,
-                    "the game with the derived assumptions does not win",
-                ));
+                return Err(core::no_solution(spec, &declared, false)?);
             };
             (tree, m.derived, m.alternatives)
         }
