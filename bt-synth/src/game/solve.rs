@@ -47,8 +47,12 @@ pub struct Solution {
 
 struct Solver<'a, 'b> {
     g: &'b Arena<'a>,
-    /// Per node scratch counters.
+    /// Per node scratch counters of [`Solver::safety`].
     cnt: Vec<u32>,
+    /// Per node counters of [`Solver::attr`]: answers not yet won.
+    left: Vec<u32>,
+    /// Per node: its number of answers.
+    answers: Vec<u32>,
     /// Per position scratch counters.
     good: Vec<u8>,
     strat: Strategy,
@@ -82,6 +86,8 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
     let mut solver = Solver {
         g,
         cnt: vec![0; g.num_nodes()],
+        left: vec![0; g.num_nodes()],
+        answers: (0..g.num_nodes()).map(|n| g.num_answers(n)).collect(),
         good: vec![0; np],
         strat: Strategy {
             act: vec![vec![NO_ACTION; np]; goals],
@@ -205,8 +211,11 @@ impl Solver<'_, '_> {
     fn reach(&mut self, target: &[bool], universe: &[bool], goal: Option<usize>) -> Vec<bool> {
         let g = self.g;
         let mut y = target.to_vec();
+        // Later rounds only add what the waits won: the attractor's counters carry on.
+        let mut fresh: Option<Vec<usize>> = None;
         loop {
-            self.attr(&mut y, universe, goal);
+            self.attr(&mut y, universe, goal, fresh.take());
+            let mut new = Vec::new();
             let mut grew = false;
             for i in 0..g.fair.len() {
                 let a_ce = &g.fair[i].1;
@@ -249,6 +258,7 @@ impl Solver<'_, '_> {
                 for p in 0..x.len() {
                     if x[p] && !y[p] {
                         self.record(goal, p, wait[p]);
+                        new.push(p);
                         grew = true;
                     }
                 }
@@ -259,6 +269,7 @@ impl Solver<'_, '_> {
             if !grew {
                 return y;
             }
+            fresh = Some(new);
         }
     }
 
@@ -350,12 +361,22 @@ impl Solver<'_, '_> {
     }
 
     /// Grow `y` by the positions of `within` that can force a visit to `y`.
-    fn attr(&mut self, y: &mut [bool], within: &[bool], goal: Option<usize>) {
+    /// `fresh`: continue the previous call, whose `y` has since grown by these.
+    fn attr(
+        &mut self,
+        y: &mut [bool],
+        within: &[bool],
+        goal: Option<usize>,
+        fresh: Option<Vec<usize>>,
+    ) {
         let g = self.g;
-        for n in 0..self.cnt.len() {
-            self.cnt[n] = g.num_answers(n);
-        }
-        let mut queue: VecDeque<usize> = (0..y.len()).filter(|&p| y[p]).collect();
+        let mut queue: VecDeque<usize> = match fresh {
+            Some(new) => new.into(),
+            None => {
+                self.left.copy_from_slice(&self.answers);
+                (0..y.len()).filter(|&p| y[p]).collect()
+            }
+        };
         while let Some(q) = queue.pop_front() {
             // The number of moves the agent can guarantee: one more than the answer
             // that completed the node (answers join in order of rank).
@@ -364,8 +385,8 @@ impl Solver<'_, '_> {
             self.clock = if below == u32::MAX { 0 } else { below } + 1;
             let mut won = Vec::new();
             g.position_preds(q, |n| {
-                self.cnt[n] -= 1;
-                if self.cnt[n] == 0 {
+                self.left[n] -= 1;
+                if self.left[n] == 0 {
                     won.push(n);
                 }
             });
