@@ -65,11 +65,13 @@ fn children_mut(tree: &mut Tree, id: NodeId) -> &mut Vec<NodeId> {
     }
 }
 
-/// The index of the move table called `name`.
+/// The index of the move table called `name`, or of its table for runs with no flag set
+/// (where the strategy also depends on flags, a move has one table per flag pattern).
 fn move_named(tree: &Tree, name: &str) -> usize {
+    let unflagged = format!("{name} (no flag)");
     tree.moves
         .iter()
-        .position(|m| m.name == name)
+        .position(|m| m.name == name || m.name == unflagged)
         .unwrap_or_else(|| panic!("no move table {name:?}"))
 }
 
@@ -162,7 +164,7 @@ fn a_move_redirected_into_a_wall_breaks_the_safety_part() {
     let (spec, syn) = synthesized(&example("paper-example-1.toml"));
     let mut t = syn.tree.clone();
     let s0 = spec.world.initial();
-    let m = move_named(&t, "Move to A (no flag)");
+    let m = move_named(&t, "Move to A");
     let ranks = t.moves[m].ranks as usize;
     let wall = action_to(&spec, s0, "obstacle", true);
     let entry = &mut t.moves[m].entries[s0 as usize * ranks];
@@ -263,7 +265,7 @@ fn an_invariance_broken_by_a_shortcut() {
     let (spec, syn) = synthesized(&test_spec("invariance.toml"));
     let mut t = syn.tree.clone();
     let s0 = spec.world.initial();
-    let m = move_named(&t, "Move to B (no flag)");
+    let m = move_named(&t, "Move to B");
     let ranks = t.moves[m].ranks as usize;
     let shortcut = action_to(&spec, s0, "H", false);
     t.moves[m].entries[s0 as usize * ranks].action = shortcut;
