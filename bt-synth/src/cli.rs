@@ -287,26 +287,66 @@ pub fn draw(spec: &Spec, at: u32) -> String {
 /// `bt-synth export SPEC --format FORMAT [-o FILE]`: synthesize, then write the result
 /// in `format`, to `out` if given (the output is then empty), else to the returned text.
 pub fn export(path: &Path, format: ExportFormat, out: Option<&Path>) -> Outcome {
+    export_with(path, format, out, &ExportOptions::default())
+}
+
+/// Options of `bt-synth export` beyond the format and the output file.
+#[derive(Clone, Debug, Default)]
+pub struct ExportOptions {
+    /// `btcpp`: where to write the sidecar JSON (default: beside `-o FILE` as
+    /// `FILE`'s stem + `.sidecar.json`; not written when the XML goes to stdout).
+    pub sidecar: Option<PathBuf>,
+    /// `btcpp`: also write the leaves' parameters as ports.
+    pub ports: bool,
+}
+
+/// [`export`] with [`ExportOptions`].
+pub fn export_with(
+    path: &Path,
+    format: ExportFormat,
+    out: Option<&Path>,
+    opts: &ExportOptions,
+) -> Outcome {
     let (spec, syn) = synthesized(path, None, false)?;
+    let fail = |e: Error| Failure::from_error(e, false);
     let text = match format {
-        ExportFormat::Promela => export::promela(&spec, &syn),
-    }
-    .map_err(|e| Failure::from_error(e, false))?;
+        ExportFormat::Promela => export::promela(&spec, &syn).map_err(fail)?,
+        ExportFormat::Btcpp => {
+            let options = export::btcpp::Options {
+                main_tree: export::btcpp::tree_id(&spec),
+                ports: opts.ports,
+            };
+            let b = export::btcpp(&spec, &syn.tree, &options).map_err(fail)?;
+            let sidecar = opts
+                .sidecar
+                .clone()
+                .or_else(|| out.map(|o| o.with_extension("sidecar.json")));
+            if let Some(file) = sidecar {
+                let json = serde_json::to_string_pretty(&b.sidecar).unwrap_or_default();
+                write_file(&file, &json)?;
+            }
+            b.xml
+        }
+    };
     match out {
         Some(file) => {
-            std::fs::write(file, text).map_err(|e| {
-                Failure::from_error(
-                    Error::new(
-                        ErrorKind::Io,
-                        format!("cannot write `{}`: {e}", file.display()),
-                    ),
-                    false,
-                )
-            })?;
+            write_file(file, &text)?;
             Ok(String::new())
         }
         None => Ok(text),
     }
+}
+
+fn write_file(file: &Path, text: &str) -> Result<(), Failure> {
+    std::fs::write(file, text).map_err(|e| {
+        Failure::from_error(
+            Error::new(
+                ErrorKind::Io,
+                format!("cannot write `{}`: {e}", file.display()),
+            ),
+            false,
+        )
+    })
 }
 
 /// Options of `bt-synth check`.

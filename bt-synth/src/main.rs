@@ -79,12 +79,21 @@ enum Command {
     Export {
         /// The spec file (TOML).
         spec: PathBuf,
-        /// What to write: `promela`, the closed loop with its LTL claim, for SPIN.
+        /// What to write: `promela`, the closed loop with its LTL claim, for SPIN;
+        /// `btcpp`, BehaviorTree.CPP v4 XML (Groot2 opens it) and its sidecar JSON.
         #[arg(long, value_enum)]
         format: ExportFormat,
         /// Write to this file instead of standard output.
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// `btcpp`: write the sidecar JSON here (default: beside `-o FILE`, as
+        /// `FILE`'s stem + `.sidecar.json`).
+        #[arg(long)]
+        sidecar: Option<PathBuf>,
+        /// `btcpp`: also write each leaf's parameters as input ports (for C++ leaves
+        /// that declare them).
+        #[arg(long)]
+        ports: bool,
     },
     /// Synthesize and print the generated Rust module (what `synthesize!` expands to).
     Codegen {
@@ -105,6 +114,7 @@ enum Format {
 #[derive(Clone, Copy, ValueEnum)]
 enum ExportFormat {
     Promela,
+    Btcpp,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -167,12 +177,16 @@ fn main() -> ExitCode {
             spec,
             format,
             output,
-        } => cli::export(
+            sidecar,
+            ports,
+        } => cli::export_with(
             &spec,
             match format {
                 ExportFormat::Promela => bt_synth::export::Format::Promela,
+                ExportFormat::Btcpp => bt_synth::export::Format::Btcpp,
             },
             output.as_deref(),
+            &cli::ExportOptions { sidecar, ports },
         ),
         Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };

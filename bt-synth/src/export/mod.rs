@@ -2,10 +2,13 @@
 //!
 //! [`promela()`] writes the world, the tree and a free environment as a Promela model
 //! with the task under the assumptions as an LTL claim, so SPIN can check the tree
-//! independently of this crate's own verifier.
+//! independently of this crate's own verifier. [`btcpp()`] writes BehaviorTree.CPP v4
+//! XML with a sidecar JSON of the tables its leaves read.
 
+pub mod btcpp;
 pub mod promela;
 
+pub use btcpp::btcpp;
 pub use promela::{promela, promela_tree};
 
 /// The formats `bt-synth export` writes.
@@ -13,6 +16,8 @@ pub use promela::{promela, promela_tree};
 pub enum Format {
     /// A Promela model with an `ltl` claim, for SPIN.
     Promela,
+    /// BehaviorTree.CPP v4 XML (and its sidecar JSON).
+    Btcpp,
 }
 
 #[cfg(test)]

@@ -1,0 +1,566 @@
+//! BehaviorTree.CPP v4 XML of a tree, with a sidecar JSON holding what the XML cannot:
+//! the world, the per-state move tables, guards and regions that the custom leaves read.
+//!
+//! # Node mapping
+//!
+//! BT.CPP keeps a memory node's place in the node object, and a reactive ancestor
+//! *halts* it (resetting it to its first child) whenever it stops ticking it; ours keeps
+//! the place in a memory slot that nothing but the node itself changes
+//! (`bt_runtime::tick_children`). So BT.CPP's `Sequence` / `Fallback` would restart a
+//! `→*` that a reactive parent skipped for a tick, where ours resumes. To match tick for
+//! tick, every control node becomes BT.CPP's reactive node of the same kind and a memory
+//! node keeps its slot on the blackboard (`mem_N`, N its node index): child `i` is
+//! skipped while the slot is past it (`_skipIf`), and its `_onSuccess` / `_onFailure`
+//! write the slot as [`bt_runtime::Control::step`] and [`bt_runtime::resume_index`]
+//! say. Halting cannot touch the blackboard.
+//!
+//! Flags live on the blackboard too (`flag_N`, set and tested by BT.CPP's own `Script`
+//! and `ScriptCondition`); a `RunOnce` script initialises every key on the first tick.
+//!
+//! # Leaves a user implements
+//!
+//! | ID | kind | what it does |
+//! | --- | --- | --- |
+//! | `Holds` | condition | the formula (sidecar `leaves.Holds[name].formula`) holds over the current state's labels and the current environment |
+//! | `InRegion` | condition | the current state is in the region (`leaves.InRegion[name].region`, states in `regions[i].states`) |
+//! | `MoveGuard` | condition | move table `move` has an entry at slot `rank` in the current state, and that entry's guard (`guards[entry.guard]`) holds over the environment |
+//! | `MoveStep` | stateful action | performs that entry's world action and returns `RUNNING` (from `onStart` and `onRunning` alike); `FAILURE` if the slot is empty |
+//!
+//! Each leaf is told apart by its `name`, the key of its parameters in the sidecar's
+//! `leaves.ID`, so the XML loads with leaves registered without ports (as the Python
+//! bindings do). With [`Options::ports`] the same parameters are also written as input
+//! ports, declared in `<TreeNodesModel>`, for C++ leaves that read them with
+//! `getInput`.
+
+use std::collections::BTreeMap;
+use std::fmt::Write;
+
+use bt_runtime::{resume_index, Control, Status};
+use serde_json::{json, Value};
+
+use crate::error::{Error, ErrorKind, Result};
+use crate::ltl::{BoolExpr, Prop, Symbols};
+use crate::tree::{Action, Condition, Machine, Node, NodeId, Tree};
+use crate::Spec;
+
+/// The version of the sidecar's layout.
+pub const SIDECAR_SCHEMA: u32 = 1;
+
+/// How to write the XML.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// The `<BehaviorTree ID>` and `main_tree_to_execute`.
+    pub main_tree: String,
+    /// Also write each leaf's parameters as input ports (for C++ leaves that declare
+    /// them; leaves registered without ports reject the XML then).
+    pub ports: bool,
+}
+
+/// The XML and its sidecar.
+#[derive(Clone, Debug)]
+pub struct Btcpp {
+    /// `<root BTCPP_format="4">` with the tree and the `<TreeNodesModel>`.
+    pub xml: String,
+    /// The world, tables and leaf parameters the leaves read.
+    pub sidecar: Value,
+}
+
+/// The tree's ID: the spec file's stem, in the characters an XML ID and Groot2 accept.
+pub fn tree_id(spec: &Spec) -> String {
+    let name = &spec.source.name;
+    let stem = name.rsplit('/').next().unwrap_or(name);
+    let stem = stem.strip_suffix(".toml").unwrap_or(stem);
+    let id: String = stem
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if id.is_empty() {
+        "MainTree".to_string()
+    } else {
+        id
+    }
+}
+
+/// The BT.CPP node that runs our control node `control` (its memory, if any, is put on
+/// the blackboard, see the module docs).
+pub fn control_id(control: Control) -> &'static str {
+    match control {
+        Control::Sequence => "ReactiveSequence",
+        Control::Fallback => "ReactiveFallback",
+    }
+}
+
+/// What a control node with no children returns, as a BT.CPP leaf.
+fn empty_id(control: Control) -> &'static str {
+    match control.exhausted() {
+        Status::Success => "AlwaysSuccess",
+        _ => "AlwaysFailure",
+    }
+}
+
+/// The memory slot after child `i` of `len` returned `status` (`Success` or
+/// `Failure`): the next child when the node moves on, 0 when it is exhausted or stops.
+fn slot_after(control: Control, i: usize, len: usize, status: Status) -> usize {
+    match control.step(status) {
+        None if i + 1 < len => i + 1,
+        None => 0,
+        Some(stop) => usize::from(resume_index(i as u16, stop)),
+    }
+}
+
+/// The leaves' IDs, kinds and descriptions, for `<TreeNodesModel>` and the docs.
+const LEAVES: [(&str, &str, &str); 4] = [
+    (
+        "Holds",
+        "Condition",
+        "the formula holds over the current state's labels and the environment",
+    ),
+    (
+        "InRegion",
+        "Condition",
+        "the current state is in the region",
+    ),
+    (
+        "MoveGuard",
+        "Condition",
+        "the move table has an entry at this slot in the current state and its guard holds",
+    ),
+    (
+        "MoveStep",
+        "Action",
+        "perform the entry's world action: RUNNING (FAILURE if the slot is empty)",
+    ),
+];
+
+/// The BehaviorTree.CPP v4 XML of `tree` in `spec`'s world, and its sidecar.
+pub fn btcpp(spec: &Spec, tree: &Tree, options: &Options) -> Result<Btcpp> {
+    Machine::new(tree).check().map_err(|e| {
+        Error::new(
+            ErrorKind::Tree,
+            format!("cannot export a malformed tree: {e}"),
+        )
+    })?;
+    let mut w = Writer {
+        spec,
+        tree,
+        ports: options.ports,
+        xml: String::new(),
+        leaves: BTreeMap::new(),
+    };
+    let memory = memory_nodes(tree);
+    let mut init: Vec<String> = (0..tree.flags.len())
+        .map(|i| format!("flag_{i}:=false"))
+        .collect();
+    init.extend(memory.iter().map(|n| format!("mem_{n}:=0")));
+    let mut body = String::new();
+    w.node(
+        tree.root,
+        "",
+        if init.is_empty() { 2 } else { 3 },
+        &mut body,
+    )?;
+
+    let main = attr(&options.main_tree);
+    let x = &mut w.xml;
+    let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        x,
+        r#"<root BTCPP_format="4" main_tree_to_execute="{main}">"#
+    );
+    let _ = writeln!(x, r#"  <BehaviorTree ID="{main}">"#);
+    if init.is_empty() {
+        x.push_str(&body);
+    } else {
+        // The blackboard keys exist before anything reads them; RunOnce is SKIPPED
+        // afterwards, which a reactive sequence steps over.
+        let _ = writeln!(x, r#"    <ReactiveSequence name="bt-synth memory">"#);
+        let _ = writeln!(
+            x,
+            r#"      <RunOnce><Script name="initialise" code="{}"/></RunOnce>"#,
+            attr(&init.join("; "))
+        );
+        x.push_str(&body);
+        let _ = writeln!(x, "    </ReactiveSequence>");
+    }
+    let _ = writeln!(x, "  </BehaviorTree>");
+    let _ = writeln!(x, "  <TreeNodesModel>");
+    for (id, kind, doc) in LEAVES {
+        if !w.leaves.contains_key(id) {
+            continue;
+        }
+        let _ = writeln!(x, r#"    <{kind} ID="{id}">"#);
+        if options.ports {
+            for (port, port_doc) in ports_of(id) {
+                let _ = writeln!(
+                    x,
+                    r#"      <input_port name="{port}" type="std::string">{}</input_port>"#,
+                    text(port_doc)
+                );
+            }
+        }
+        let _ = writeln!(x, "      <description>{}</description>", text(doc));
+        let _ = writeln!(x, "    </{kind}>");
+    }
+    let _ = writeln!(x, "  </TreeNodesModel>");
+    let _ = writeln!(x, "</root>");
+
+    let sidecar = sidecar(spec, tree, options, &w.leaves, &memory);
+    Ok(Btcpp {
+        xml: w.xml,
+        sidecar,
+    })
+}
+
+/// The input ports of leaf `id` in the ports variant.
+fn ports_of(id: &str) -> &'static [(&'static str, &'static str)] {
+    match id {
+        "Holds" => &[("formula", "the formula, in bt-synth's syntax")],
+        "InRegion" => &[("region", "index into the sidecar's regions")],
+        _ => &[
+            ("move", "index into the sidecar's moves"),
+            ("rank", "the slot"),
+        ],
+    }
+}
+
+struct Writer<'a> {
+    spec: &'a Spec,
+    tree: &'a Tree,
+    ports: bool,
+    xml: String,
+    /// Leaf ID -> name -> parameters; a name is the key a leaf finds its parameters by.
+    leaves: BTreeMap<&'static str, BTreeMap<String, Value>>,
+}
+
+/// The memory nodes with children reachable from the root: the ones with a slot.
+fn memory_nodes(tree: &Tree) -> Vec<NodeId> {
+    let mut out = Vec::new();
+    let mut stack = vec![tree.root];
+    while let Some(id) = stack.pop() {
+        if let Node::Sequence {
+            children, memory, ..
+        }
+        | Node::Fallback {
+            children, memory, ..
+        } = &tree.nodes[usize::from(id)]
+        {
+            if *memory && !children.is_empty() {
+                out.push(id);
+            }
+            stack.extend(children.iter().rev());
+        }
+    }
+    out.sort_unstable();
+    out
+}
+
+impl Writer<'_> {
+    /// Writes node `id` with the extra attributes `extra` (set by a memory parent).
+    fn node(&mut self, id: NodeId, extra: &str, depth: usize, out: &mut String) -> Result<()> {
+        let pad = "  ".repeat(depth);
+        let node = &self.tree.nodes[usize::from(id)];
+        let symbols = &self.spec.symbols;
+        match node {
+            Node::Sequence {
+                children,
+                memory,
+                label,
+            }
+            | Node::Fallback {
+                children,
+                memory,
+                label,
+            } => {
+                let control = match node {
+                    Node::Sequence { .. } => Control::Sequence,
+                    _ => Control::Fallback,
+                };
+                let name = attr(&format!(
+                    "{label}{}",
+                    if *memory { " [memory]" } else { "" }
+                ));
+                if children.is_empty() {
+                    let _ = writeln!(out, r#"{pad}<{} name="{name}"{extra}/>"#, empty_id(control));
+                    return Ok(());
+                }
+                let _ = writeln!(
+                    out,
+                    r#"{pad}<{} name="{name}"{extra}>"#,
+                    control_id(control)
+                );
+                for (i, &c) in children.iter().enumerate() {
+                    let child_extra = if *memory {
+                        let key = format!("mem_{id}");
+                        let len = children.len();
+                        // Children before the slot are skipped; the last never is.
+                        let skip = if i + 1 < len {
+                            format!(r#" _skipIf="{key} &gt; {i}""#)
+                        } else {
+                            String::new()
+                        };
+                        format!(
+                            r#"{skip} _onSuccess="{key}:={}" _onFailure="{key}:={}""#,
+                            slot_after(control, i, len, Status::Success),
+                            slot_after(control, i, len, Status::Failure),
+                        )
+                    } else {
+                        String::new()
+                    };
+                    self.node(c, &child_extra, depth + 1, out)?;
+                }
+                let _ = writeln!(out, "{pad}</{}>", control_id(control));
+            }
+            Node::Condition(Condition::Flag(f)) => {
+                let flag = self.flag(*f)?;
+                let _ = writeln!(
+                    out,
+                    r#"{pad}<ScriptCondition name="{}" code="flag_{f}"{extra}/>"#,
+                    attr(flag)
+                );
+            }
+            Node::Action(Action::SetFlag(f) | Action::ClearFlag(f)) => {
+                let flag = self.flag(*f)?;
+                let (verb, value) = match node {
+                    Node::Action(Action::SetFlag(_)) => ("set", "true"),
+                    _ => ("clear", "false"),
+                };
+                let _ = writeln!(
+                    out,
+                    r#"{pad}<Script name="{verb} {}" code="flag_{f}:={value}"{extra}/>"#,
+                    attr(flag)
+                );
+            }
+            Node::Condition(Condition::Formula(f)) => {
+                let text = f.display(symbols);
+                let params = json!({ "formula": expr_json(f, symbols), "text": text });
+                let ports = [("formula", text.clone())];
+                self.leaf("Holds", text, params, &ports, id, extra, &pad, out);
+            }
+            Node::Condition(Condition::InRegion(r)) => {
+                let region = self.tree.regions.get(usize::from(*r)).ok_or_else(|| {
+                    Error::new(ErrorKind::Tree, format!("node {id}: no region {r}"))
+                })?;
+                let name = format!("in {}", region.name);
+                let ports = [("region", r.to_string())];
+                self.leaf(
+                    "InRegion",
+                    name,
+                    json!({ "region": r }),
+                    &ports,
+                    id,
+                    extra,
+                    &pad,
+                    out,
+                );
+            }
+            Node::Condition(Condition::Guard { mov, rank })
+            | Node::Action(Action::Step { mov, rank }) => {
+                let table = self.tree.moves.get(usize::from(*mov)).ok_or_else(|| {
+                    Error::new(ErrorKind::Tree, format!("node {id}: no move table {mov}"))
+                })?;
+                let kind = match node {
+                    Node::Condition(_) => "MoveGuard",
+                    _ => "MoveStep",
+                };
+                let name = format!("{} #{rank}", table.name);
+                let params = json!({ "move": mov, "rank": rank });
+                let ports = [("move", mov.to_string()), ("rank", rank.to_string())];
+                self.leaf(kind, name, params, &ports, id, extra, &pad, out);
+            }
+        }
+        Ok(())
+    }
+
+    fn flag(&self, f: u16) -> Result<&str> {
+        self.tree
+            .flags
+            .get(usize::from(f))
+            .map(|f| f.name.as_str())
+            .ok_or_else(|| Error::new(ErrorKind::Tree, format!("no flag {f}")))
+    }
+
+    /// Writes a custom leaf, naming it `name` (made unique among leaves of the same ID
+    /// with other parameters) and recording its parameters under that name.
+    #[allow(clippy::too_many_arguments)]
+    fn leaf(
+        &mut self,
+        kind: &'static str,
+        name: String,
+        params: Value,
+        ports: &[(&str, String)],
+        id: NodeId,
+        extra: &str,
+        pad: &str,
+        out: &mut String,
+    ) {
+        let names = self.leaves.entry(kind).or_default();
+        let name = match names.get(&name) {
+            Some(p) if *p != params => format!("{name} (node {id})"),
+            _ => name,
+        };
+        names.insert(name.clone(), params);
+        let mut port_attrs = String::new();
+        if self.ports {
+            for (port, value) in ports {
+                let _ = write!(port_attrs, r#" {port}="{}""#, attr(value));
+            }
+        }
+        let _ = writeln!(
+            out,
+            r#"{pad}<{kind} name="{}"{port_attrs}{extra}/>"#,
+            attr(&name)
+        );
+    }
+}
+
+/// A Boolean formula as JSON: `true`, `false`, `{"label": name}` (a world label),
+/// `{"env": name}`, `{"not": e}`, `{"and" | "or" | "implies" | "iff": [a, b]}`.
+pub fn expr_json(e: &BoolExpr, symbols: &Symbols) -> Value {
+    let pair = |op: &str, a: &BoolExpr, b: &BoolExpr| json!({ op: [expr_json(a, symbols), expr_json(b, symbols)] });
+    match e {
+        BoolExpr::Const(v) => json!(v),
+        BoolExpr::Prop(p @ Prop::Agent(_)) => json!({ "label": symbols.name(*p) }),
+        BoolExpr::Prop(p @ Prop::Env(_)) => json!({ "env": symbols.name(*p) }),
+        BoolExpr::Not(a) => json!({ "not": expr_json(a, symbols) }),
+        BoolExpr::And(a, b) => pair("and", a, b),
+        BoolExpr::Or(a, b) => pair("or", a, b),
+        BoolExpr::Implies(a, b) => pair("implies", a, b),
+        BoolExpr::Iff(a, b) => pair("iff", a, b),
+    }
+}
+
+fn sidecar(
+    spec: &Spec,
+    tree: &Tree,
+    options: &Options,
+    leaves: &BTreeMap<&'static str, BTreeMap<String, Value>>,
+    memory: &[NodeId],
+) -> Value {
+    let world = &spec.world;
+    let symbols = &spec.symbols;
+    let states = 0..world.num_states() as u32;
+    let labels: Vec<Vec<&str>> = states
+        .clone()
+        .map(|s| {
+            let bits = world.label(s);
+            (0..symbols.agent.len())
+                .filter(|i| bits >> i & 1 == 1)
+                .map(|i| symbols.agent[i].as_str())
+                .collect()
+        })
+        .collect();
+    let next: Vec<Vec<Option<u32>>> = states
+        .clone()
+        .map(|s| {
+            (0..world.num_actions() as u8)
+                .map(|a| world.tau(s, a))
+                .collect()
+        })
+        .collect();
+    let moves: Vec<Value> = tree
+        .moves
+        .iter()
+        .map(|m| {
+            let table: Vec<Vec<Value>> = states
+                .clone()
+                .map(|s| {
+                    (0..m.ranks)
+                        .map(|r| match m.entry(s, r) {
+                            Some(e) => json!({
+                                "action": world.actions().get(usize::from(e.action)),
+                                "guard": e.guard,
+                            }),
+                            None => Value::Null,
+                        })
+                        .collect()
+                })
+                .collect();
+            json!({ "name": m.name, "ranks": m.ranks, "table": table })
+        })
+        .collect();
+    let regions: Vec<Value> = tree
+        .regions
+        .iter()
+        .map(|r| {
+            let members: Vec<u32> = states.clone().filter(|&s| r.contains(s)).collect();
+            json!({ "name": r.name, "doc": r.doc, "states": members })
+        })
+        .collect();
+    let guards: Vec<Value> = tree.guards.iter().map(|g| expr_json(g, symbols)).collect();
+    let flags: Vec<Value> = tree
+        .flags
+        .iter()
+        .enumerate()
+        .map(|(i, f)| json!({ "name": f.name, "doc": f.doc, "key": format!("flag_{i}") }))
+        .collect();
+    let memory: Vec<String> = memory.iter().map(|n| format!("mem_{n}")).collect();
+    json!({
+        "schema": SIDECAR_SCHEMA,
+        "main_tree": options.main_tree,
+        "world": {
+            "states": states.map(|s| world.state_name(s)).collect::<Vec<_>>(),
+            "actions": world.actions(),
+            "initial": world.initial(),
+            "labels": labels,
+            "next": next,
+        },
+        "environment": symbols.env,
+        "leaves": leaves,
+        "moves": moves,
+        "guards": guards,
+        "regions": regions,
+        "flags": flags,
+        "memory_keys": memory,
+    })
+}
+
+/// `s` escaped for an XML attribute value.
+fn attr(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\n' => out.push_str("&#10;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// `s` escaped for XML text.
+fn text(s: &str) -> String {
+    attr(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn memory_slots_follow_the_runtime() {
+        // A memory sequence moves on after a success and starts over after a failure.
+        assert_eq!(slot_after(Control::Sequence, 0, 3, Status::Success), 1);
+        assert_eq!(slot_after(Control::Sequence, 1, 3, Status::Failure), 0);
+        assert_eq!(slot_after(Control::Sequence, 2, 3, Status::Success), 0);
+        assert_eq!(slot_after(Control::Fallback, 0, 2, Status::Failure), 1);
+        assert_eq!(slot_after(Control::Fallback, 1, 2, Status::Failure), 0);
+        assert_eq!(slot_after(Control::Fallback, 0, 2, Status::Success), 0);
+        assert_eq!(empty_id(Control::Sequence), "AlwaysSuccess");
+        assert_eq!(empty_id(Control::Fallback), "AlwaysFailure");
+    }
+
+    #[test]
+    fn escapes() {
+        assert_eq!(attr(r#"a & "b" <c>"#), "a &amp; &quot;b&quot; &lt;c&gt;");
+    }
+}
