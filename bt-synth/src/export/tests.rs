@@ -180,3 +180,136 @@ fn the_export_command_prints_or_writes_the_model() {
     assert_eq!(std::fs::read_to_string(&file).unwrap(), printed);
     let _ = std::fs::remove_file(&file);
 }
+
+fn btcpp_example(file: &str, ports: bool) -> (Spec, btcpp::Btcpp) {
+    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs")).join(file);
+    let spec = Spec::load(&path).unwrap();
+    let syn = synthesize(&spec).unwrap();
+    let options = btcpp::Options {
+        main_tree: btcpp::tree_id(&spec),
+        ports,
+    };
+    let out = btcpp(&spec, &syn.tree, &options).unwrap();
+    (spec, out)
+}
+
+/// The XML without the ports variant's port attributes and `<input_port>` lines.
+fn strip_ports(xml: &str) -> String {
+    let mut out = String::new();
+    for line in xml
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("<input_port"))
+    {
+        let mut line = line.to_string();
+        for port in ["formula", "region", "move", "rank"] {
+            while let Some(at) = line.find(&format!(" {port}=\"")) {
+                let end = at + port.len() + 3 + line[at + port.len() + 3..].find('"').unwrap();
+                line.replace_range(at..=end, "");
+            }
+        }
+        out.push_str(&line);
+        out.push('\n');
+    }
+    out
+}
+
+#[test]
+fn btcpp_ports_variant_is_the_same_tree_with_ports() {
+    for file in [
+        "paper-example-1.toml",
+        "paper-example-2.toml",
+        "paper-example-3.toml",
+    ] {
+        let (_, plain) = btcpp_example(file, false);
+        let (_, ported) = btcpp_example(file, true);
+        assert!(!plain.xml.contains("<input_port"), "{file}");
+        assert!(ported.xml.contains(r#"<input_port name="move""#), "{file}");
+        assert!(ported.xml.contains(r#" move=""#), "{file}");
+        assert_eq!(strip_ports(&ported.xml), plain.xml, "{file}");
+    }
+}
+
+#[test]
+fn btcpp_models_every_custom_leaf_and_names_find_their_parameters() {
+    let (spec, out) = btcpp_example("paper-example-1.toml", false);
+    assert!(out
+        .xml
+        .contains(r#"<root BTCPP_format="4" main_tree_to_execute="paper-example-1">"#));
+    let leaves = out.sidecar["leaves"].as_object().unwrap();
+    for (id, names) in leaves {
+        assert!(
+            out.xml.contains(&format!(r#"ID="{id}">"#)),
+            "{id} in the model"
+        );
+        for name in names.as_object().unwrap().keys() {
+            assert!(
+                out.xml.contains(&format!(r#"<{id} name="{name}""#)),
+                "{id} {name}"
+            );
+        }
+    }
+    // Every leaf element in the tree is one the sidecar describes or BT.CPP's own.
+    let builtin = [
+        "Script",
+        "ScriptCondition",
+        "RunOnce",
+        "AlwaysSuccess",
+        "AlwaysFailure",
+    ];
+    for line in out.xml.lines().map(str::trim) {
+        let Some(rest) = line.strip_prefix('<') else {
+            continue;
+        };
+        if !line.ends_with("/>") || rest.starts_with("input_port") {
+            continue;
+        }
+        let id = rest.split([' ', '/']).next().unwrap();
+        assert!(
+            builtin.contains(&id) || leaves.contains_key(id),
+            "unknown leaf {id}"
+        );
+    }
+    assert_eq!(out.sidecar["schema"], 1);
+    assert_eq!(
+        out.sidecar["world"]["states"].as_array().unwrap().len(),
+        spec.world.num_states()
+    );
+    assert_eq!(out.sidecar["memory_keys"].as_array().unwrap().len(), 1);
+}
+
+#[test]
+fn btcpp_rejects_a_malformed_tree() {
+    let (spec, _) = btcpp_example("paper-example-1.toml", false);
+    let mut tree = synthesize(&spec).unwrap().tree;
+    tree.root = tree.nodes.len() as u16;
+    let options = btcpp::Options {
+        main_tree: "T".into(),
+        ports: false,
+    };
+    let e = btcpp(&spec, &tree, &options).unwrap_err();
+    assert!(e.message.contains("malformed tree"), "{e}");
+}
+
+#[test]
+fn the_btcpp_export_writes_its_sidecar_beside_the_xml() {
+    let spec = PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/specs/paper-example-2.toml"
+    ));
+    let dir = std::env::temp_dir().join(format!("bt-synth-btcpp-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let xml = dir.join("tree.xml");
+    let opts = crate::cli::ExportOptions::default();
+    let Ok(nothing) = crate::cli::export_with(&spec, Format::Btcpp, Some(&xml), &opts) else {
+        panic!("export failed");
+    };
+    assert_eq!(nothing, "");
+    let sidecar: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("tree.sidecar.json")).unwrap())
+            .unwrap();
+    assert_eq!(sidecar["main_tree"], "paper-example-2");
+    assert!(std::fs::read_to_string(&xml)
+        .unwrap()
+        .contains("<TreeNodesModel>"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
