@@ -11,6 +11,7 @@
 //! is set: then it fails.
 #![deny(warnings)]
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -128,7 +129,8 @@ fn btcpp_engine_ticks_like_the_interpreter() {
             );
         }
         // Past the test harness's capture, so the skip shows in `cargo test`'s output.
-        eprintln!(
+        let _ = writeln!(
+            std::io::stderr(),
             "notice: no Python with behaviortreepy (target/btcpp-venv or $BT_BTCPP_PYTHON); \
              skipping the BehaviorTree.CPP closed-loop test (tests/tests/btcpp.rs)"
         );
@@ -212,7 +214,8 @@ fn btcpp_engine_ticks_like_the_interpreter() {
             ));
         }
     }
-    eprintln!(
+    let _ = writeln!(
+        std::io::stderr(),
         "BehaviorTree.CPP closed loop: {} trees ({} synthesized, {} random IR, 2 interrupted \
          memory nodes), {ticks} ticks compared, {} differing",
         expected.len(),
