@@ -327,6 +327,9 @@ pub fn export_with(
             }
             b.xml
         }
+        ExportFormat::Dot => {
+            export::dot(&syn.tree, &spec.symbols, &export::btcpp::tree_id(&spec)).map_err(fail)?
+        }
     };
     match out {
         Some(file) => {

@@ -80,7 +80,8 @@ enum Command {
         /// The spec file (TOML).
         spec: PathBuf,
         /// What to write: `promela`, the closed loop with its LTL claim, for SPIN;
-        /// `btcpp`, BehaviorTree.CPP v4 XML (Groot2 opens it) and its sidecar JSON.
+        /// `btcpp`, BehaviorTree.CPP v4 XML (Groot2 opens it) and its sidecar JSON;
+        /// `dot`, the tree for Graphviz (py_trees' conventions).
         #[arg(long, value_enum)]
         format: ExportFormat,
         /// Write to this file instead of standard output.
@@ -115,6 +116,7 @@ enum Format {
 enum ExportFormat {
     Promela,
     Btcpp,
+    Dot,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -184,6 +186,7 @@ fn main() -> ExitCode {
             match format {
                 ExportFormat::Promela => bt_synth::export::Format::Promela,
                 ExportFormat::Btcpp => bt_synth::export::Format::Btcpp,
+                ExportFormat::Dot => bt_synth::export::Format::Dot,
             },
             output.as_deref(),
             &cli::ExportOptions { sidecar, ports },

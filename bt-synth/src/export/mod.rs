@@ -3,12 +3,15 @@
 //! [`promela()`] writes the world, the tree and a free environment as a Promela model
 //! with the task under the assumptions as an LTL claim, so SPIN can check the tree
 //! independently of this crate's own verifier. [`btcpp()`] writes BehaviorTree.CPP v4
-//! XML with a sidecar JSON of the tables its leaves read.
+//! XML with a sidecar JSON of the tables its leaves read, [`dot()`] Graphviz DOT in
+//! py_trees' conventions.
 
 pub mod btcpp;
+pub mod dot;
 pub mod promela;
 
 pub use btcpp::btcpp;
+pub use dot::dot;
 pub use promela::{promela, promela_tree};
 
 /// The formats `bt-synth export` writes.
@@ -18,6 +21,8 @@ pub enum Format {
     Promela,
     /// BehaviorTree.CPP v4 XML (and its sidecar JSON).
     Btcpp,
+    /// Graphviz DOT of the tree.
+    Dot,
 }
 
 #[cfg(test)]

@@ -313,3 +313,28 @@ fn the_btcpp_export_writes_its_sidecar_beside_the_xml() {
         .contains("<TreeNodesModel>"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn dot_draws_the_tree_in_py_trees_conventions() {
+    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs"))
+        .join("paper-example-1.toml");
+    let spec = Spec::load(&path).unwrap();
+    let tree = synthesize(&spec).unwrap().tree;
+    let text = dot(&tree, &spec.symbols, "ex1").unwrap();
+    assert!(text.starts_with("digraph \"ex1\" {"));
+    let nodes = text.lines().filter(|l| l.contains("[label=")).count();
+    let edges = text.lines().filter(|l| l.contains(" -> ")).count();
+    assert_eq!(
+        edges + 1,
+        nodes,
+        "a tree: one edge into every node but the root"
+    );
+    assert!(text.contains("label=\"Ⓜ BT4: steady cycle\", shape=box, fillcolor=orange"));
+    assert!(text.contains("label=\"Move to C\\n2 guarded actions by value\", shape=octagon"));
+    assert!(text.contains("label=\"(C)\", shape=ellipse, fillcolor=gray"));
+    // The move's slots are not drawn: no guard or step leaf appears.
+    assert!(!text.contains("guard 0 of"));
+    let mut bad = tree.clone();
+    bad.root = 999;
+    assert!(dot(&bad, &spec.symbols, "x").is_err());
+}
