@@ -11,7 +11,7 @@ use crate::export::{self, Format as ExportFormat};
 use crate::ltl::{parse_assumptions, AssumptionPart};
 use crate::simulate::{simulate as run, Strategy};
 use crate::spec::{Mode, Spec};
-use crate::synth::{synthesize, Synthesis};
+use crate::synth::{synthesize, Derived, Synthesis};
 use crate::tree::Tree;
 use crate::verify::{self, assumption_text, Step, Verdict};
 use crate::world::Layout;
@@ -362,6 +362,107 @@ pub struct CheckOptions {
     pub assume: Vec<String>,
 }
 
+/// The tree `check` verifies (`--tree`, or synthesized), the assumptions it is verified
+/// under (declared, derived or the file's, and `--assume`), the derived ones, and where
+/// the tree came from.
+type Checked = (Tree, Vec<AssumptionPart>, Vec<Derived>, String);
+
+fn checked_tree(spec: &Spec, opts: &CheckOptions, json: bool) -> Result<Checked, Failure> {
+    let fail = |e: Error| Failure::from_error(e, json);
+    let (tree, mut assumptions, derived, origin) = match &opts.tree {
+        Some(file) => {
+            let (tree, derived) = read_tree(file, spec).map_err(fail)?;
+            let mut all: Vec<AssumptionPart> =
+                spec.assumptions.iter().map(|a| a.kind.clone()).collect();
+            all.extend(derived.iter().cloned());
+            (tree, all, Vec::new(), file.display().to_string())
+        }
+        None => {
+            let syn = synthesize(spec).map_err(fail)?;
+            let all = verify::assumptions_of(spec, &syn);
+            (syn.tree, all, syn.derived, "synthesized".to_string())
+        }
+    };
+    for text in &opts.assume {
+        assumptions.extend(parse_formula(text, spec).map_err(fail)?);
+    }
+    Ok((tree, assumptions, derived, origin))
+}
+
+/// What `bt-synth render` draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RenderWhat {
+    /// The world alone.
+    World,
+    /// A simulated run over the world.
+    Run,
+    /// The counterexample `check` finds, over the world.
+    Counterexample,
+    /// The synthesized tree.
+    Tree,
+}
+
+/// Options of `bt-synth render`.
+pub struct RenderOptions {
+    /// What to draw.
+    pub what: RenderWhat,
+    /// `run`: the simulation (its `map` is ignored).
+    pub run: SimulateOptions,
+    /// `counterexample`: the tree and assumptions to check.
+    pub check: CheckOptions,
+}
+
+/// `bt-synth render SPEC`: an SVG picture, to `out` if given (the output is then
+/// empty), else returned.
+pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>) -> Outcome {
+    let spec = load(path, false)?;
+    let fail = |e: Error| Failure::from_error(e, false);
+    let svg = match opts.what {
+        RenderWhat::World => crate::render::world(&spec, None),
+        RenderWhat::Tree => {
+            let syn = synthesize(&spec).map_err(fail)?;
+            crate::render::tree(&syn.tree, &spec.symbols)
+        }
+        RenderWhat::Run => {
+            let syn = synthesize(&spec).map_err(fail)?;
+            let r = &opts.run;
+            let steps = run(
+                &spec,
+                &syn.tree,
+                &all_assumptions(&spec, &syn),
+                r.strategy,
+                r.steps,
+                r.seed,
+            );
+            crate::render::world(&spec, Some(&crate::render::Overlay::run(&steps)))
+        }
+        RenderWhat::Counterexample => {
+            let (tree, assumptions, _, origin) = checked_tree(&spec, &opts.check, false)?;
+            let verdict = verify::verify(&spec, &tree, &assumptions).map_err(fail)?;
+            let Some(c) = verdict.counterexample() else {
+                let why = if verdict.is_verified() {
+                    "is verified"
+                } else {
+                    "holds vacuously"
+                };
+                return Err(fail(Error::new(
+                    ErrorKind::Tree,
+                    format!("the tree ({origin}) {why}: there is no counterexample to draw"),
+                )));
+            };
+            crate::render::world(&spec, Some(&crate::render::Overlay::lasso(c)))
+        }
+    }
+    .map_err(fail)?;
+    match out {
+        Some(file) => {
+            write_file(file, &svg)?;
+            Ok(String::new())
+        }
+        None => Ok(svg),
+    }
+}
+
 /// `bt-synth check SPEC`: synthesize (or read `--tree`), verify under the declared,
 /// derived and `--assume` assumptions, and print the verdict and the product size.
 /// A counterexample or a vacuity is a [`Failure`] with code 3 whose `stdout` holds the
@@ -369,23 +470,7 @@ pub struct CheckOptions {
 pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
     let spec = load(path, json)?;
     let fail = |e: Error| Failure::from_error(e, json);
-    let (tree, mut assumptions, derived, origin) = match &opts.tree {
-        Some(file) => {
-            let (tree, derived) = read_tree(file, &spec).map_err(fail)?;
-            let mut all: Vec<AssumptionPart> =
-                spec.assumptions.iter().map(|a| a.kind.clone()).collect();
-            all.extend(derived.iter().cloned());
-            (tree, all, Vec::new(), file.display().to_string())
-        }
-        None => {
-            let syn = synthesize(&spec).map_err(fail)?;
-            let all = verify::assumptions_of(&spec, &syn);
-            (syn.tree, all, syn.derived, "synthesized".to_string())
-        }
-    };
-    for text in &opts.assume {
-        assumptions.extend(parse_formula(text, &spec).map_err(fail)?);
-    }
+    let (tree, assumptions, derived, origin) = checked_tree(&spec, opts, json)?;
     let verdict = verify::verify(&spec, &tree, &assumptions).map_err(fail)?;
     let texts: Vec<String> = assumptions
         .iter()

@@ -6,7 +6,8 @@
 //! builds the transition system, [`ltl`] parses and classifies formulas, [`synth`]
 //! builds the tree ([`tree`]), [`verify`] model-checks the closed loop of a tree,
 //! independently of how the tree was made, [`export`] writes the closed loop for other
-//! tools, and [`codegen`] turns a tree into a typed Rust module for the `synthesize!`
+//! tools, [`render`] draws SVG pictures of worlds, runs and trees, and [`codegen`] turns
+//! a tree into a typed Rust module for the `synthesize!`
 //! macro and for build scripts ([`build`]).
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
@@ -17,6 +18,7 @@ pub mod codegen;
 pub mod error;
 pub mod export;
 pub mod ltl;
+pub mod render;
 pub mod simulate;
 pub mod source;
 pub mod spec;

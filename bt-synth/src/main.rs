@@ -96,6 +96,33 @@ enum Command {
         #[arg(long)]
         ports: bool,
     },
+    /// Draw an SVG picture: the world, a simulated run over it (time order, environment
+    /// ticks marked), the counterexample `check` finds, or the tree.
+    Render {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// What to draw.
+        #[arg(long, value_enum, default_value_t = RenderWhat::Run)]
+        what: RenderWhat,
+        /// `run`: number of ticks.
+        #[arg(long, default_value_t = 60)]
+        steps: usize,
+        /// `run`: how the environment behaves.
+        #[arg(long, value_enum, default_value_t = Env::Random)]
+        env: Env,
+        /// `run`: seed of the environment's choices.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// `counterexample`: check this tree (JSON, as for `check --tree`).
+        #[arg(long)]
+        tree: Option<PathBuf>,
+        /// `counterexample`: a further assumption (repeatable).
+        #[arg(long)]
+        assume: Vec<String>,
+        /// Write to this file instead of standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// Synthesize and print the generated Rust module (what `synthesize!` expands to).
     Codegen {
         /// The spec file (TOML).
@@ -120,6 +147,14 @@ enum ExportFormat {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
+enum RenderWhat {
+    World,
+    Run,
+    Counterexample,
+    Tree,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
 enum Mode {
     Derive,
     Strict,
@@ -130,6 +165,14 @@ enum Env {
     Random,
     Adversarial,
     Cooperative,
+}
+
+fn strategy(env: Env) -> bt_synth::simulate::Strategy {
+    match env {
+        Env::Random => bt_synth::simulate::Strategy::Random,
+        Env::Adversarial => bt_synth::simulate::Strategy::Adversarial,
+        Env::Cooperative => bt_synth::simulate::Strategy::Cooperative,
+    }
 }
 
 fn main() -> ExitCode {
@@ -165,11 +208,7 @@ fn main() -> ExitCode {
             &spec,
             cli::SimulateOptions {
                 steps,
-                strategy: match env {
-                    Env::Random => bt_synth::simulate::Strategy::Random,
-                    Env::Adversarial => bt_synth::simulate::Strategy::Adversarial,
-                    Env::Cooperative => bt_synth::simulate::Strategy::Cooperative,
-                },
+                strategy: strategy(env),
                 seed,
                 map,
             },
@@ -190,6 +229,34 @@ fn main() -> ExitCode {
             },
             output.as_deref(),
             &cli::ExportOptions { sidecar, ports },
+        ),
+        Command::Render {
+            spec,
+            what,
+            steps,
+            env,
+            seed,
+            tree,
+            assume,
+            output,
+        } => cli::render(
+            &spec,
+            &cli::RenderOptions {
+                what: match what {
+                    RenderWhat::World => cli::RenderWhat::World,
+                    RenderWhat::Run => cli::RenderWhat::Run,
+                    RenderWhat::Counterexample => cli::RenderWhat::Counterexample,
+                    RenderWhat::Tree => cli::RenderWhat::Tree,
+                },
+                run: cli::SimulateOptions {
+                    steps,
+                    strategy: strategy(env),
+                    seed,
+                    map: false,
+                },
+                check: cli::CheckOptions { tree, assume },
+            },
+            output.as_deref(),
         ),
         Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };
