@@ -511,6 +511,36 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
             }
         }
     }
+    // Under the tick marks, so the environment's marks at that tick stay visible.
+    if let Some(v) = o.violation {
+        if v < n {
+            let (x, y) = centre(v);
+            let r = g.cell * 0.45;
+            svg.element(
+                "path",
+                &[
+                    ("class", "violation".into()),
+                    (
+                        "d",
+                        format!(
+                            "M {} {} L {} {} M {} {} L {} {}",
+                            num(x - r),
+                            num(y - r),
+                            num(x + r),
+                            num(y + r),
+                            num(x - r),
+                            num(y + r),
+                            num(x + r),
+                            num(y - r)
+                        ),
+                    ),
+                    ("stroke", "#000".into()),
+                    ("stroke-width", num(width * 1.5)),
+                ],
+                None,
+            );
+        }
+    }
     // Tick numbers: at most about 30, more often where the path turns back.
     let every = n.div_ceil(30).max(1);
     for i in 0..n {
@@ -561,35 +591,6 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
                     ],
                 );
             }
-        }
-    }
-    if let Some(v) = o.violation {
-        if v < n {
-            let (x, y) = centre(v);
-            let r = g.cell * 0.45;
-            svg.element(
-                "path",
-                &[
-                    ("class", "violation".into()),
-                    (
-                        "d",
-                        format!(
-                            "M {} {} L {} {} M {} {} L {} {}",
-                            num(x - r),
-                            num(y - r),
-                            num(x + r),
-                            num(y + r),
-                            num(x - r),
-                            num(y + r),
-                            num(x + r),
-                            num(y - r)
-                        ),
-                    ),
-                    ("stroke", "#000".into()),
-                    ("stroke-width", num(width * 1.5)),
-                ],
-                None,
-            );
         }
     }
     svg.end_group();
