@@ -515,7 +515,7 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
     if let Some(v) = o.violation {
         if v < n {
             let (x, y) = centre(v);
-            let r = g.cell * 0.45;
+            let r = g.cell * 0.22;
             svg.element(
                 "path",
                 &[
@@ -535,7 +535,7 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
                         ),
                     ),
                     ("stroke", "#000".into()),
-                    ("stroke-width", num(width * 1.5)),
+                    ("stroke-width", num(width * 0.8)),
                 ],
                 None,
             );
@@ -582,7 +582,7 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
                     svg,
                     x - g.cell * 0.3,
                     y + off,
-                    (g.cell * 0.14).max(2.5),
+                    (g.cell * 0.18).max(2.5),
                     c,
                     &[
                         ("class", "env".into()),
