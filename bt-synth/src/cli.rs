@@ -33,13 +33,7 @@ impl Failure {
             ErrorKind::Unverified => 3,
             _ => 2,
         };
-        let stdout = json.then(|| {
-            format!(
-                "{}\n",
-                serde_json::to_string_pretty(&json!({ "ok": false, "error": error }))
-                    .unwrap_or_default()
-            )
-        });
+        let stdout = json.then(|| json_text(json!({ "ok": false, "error": error })));
         Failure {
             error: Box::new(error),
             code,
@@ -48,7 +42,17 @@ impl Failure {
     }
 }
 
-type Outcome = Result<String, Failure>;
+/// What a command returns: its standard output, or a [`Failure`].
+pub type Outcome = Result<String, Failure>;
+
+/// A JSON document as printed: schema 1 (see [`export::json`]), pretty, one line feed.
+fn json_text(fields: serde_json::Value) -> String {
+    let doc = export::json::document(fields);
+    format!(
+        "{}\n",
+        serde_json::to_string_pretty(&doc).unwrap_or_default()
+    )
+}
 
 fn load(path: &Path, json: bool) -> Result<Spec, Failure> {
     Spec::load(path).map_err(|e| Failure::from_error(e, json))
@@ -82,10 +86,7 @@ pub fn parse(path: &Path, json: bool) -> Outcome {
             "task": task,
             "assumptions": assumptions,
         });
-        return Ok(format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
-        ));
+        return Ok(json_text(out));
     }
     let mut s = String::new();
     let _ = writeln!(
@@ -160,15 +161,12 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
     if json {
         let out = json!({
             "ok": true,
-            "tree": syn.tree,
+            "tree": export::json::tree_to_json(&syn.tree),
             "derived_assumptions": syn.derived,
             "alternatives": syn.alternatives,
             "stats": syn.stats,
         });
-        return Ok(format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
-        ));
+        return Ok(json_text(out));
     }
     let mut s = String::new();
     s.push_str(&syn.tree.to_text(&spec.symbols));
@@ -239,10 +237,7 @@ pub fn simulate(path: &Path, opts: SimulateOptions, json: bool) -> Outcome {
     );
     if json {
         let out = json!({ "ok": true, "derived_assumptions": syn.derived, "trace": trace });
-        return Ok(format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
-        ));
+        return Ok(json_text(out));
     }
     let mut s = String::new();
     let _ = writeln!(s, "derived assumptions: {}", syn.derived_formula());
@@ -484,10 +479,7 @@ pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
             "derived_assumptions": derived,
             "verdict": verdict,
         });
-        format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
-        )
+        json_text(out)
     } else {
         check_text(&spec, &verdict, &origin, &texts)
     };
@@ -532,6 +524,19 @@ pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>)
         .with_help("give the output of `bt-synth synth --format json`, or its `tree` field")
     };
     let value: serde_json::Value = serde_json::from_str(&text).map_err(bad)?;
+    match value.get("schema") {
+        None => {}
+        Some(v) if v.as_u64() == Some(u64::from(export::json::SCHEMA)) => {}
+        Some(v) => {
+            return Err(Error::new(
+                ErrorKind::Tree,
+                format!(
+                    "`{name}` has schema {v}; this bt-synth reads schema {}",
+                    export::json::SCHEMA
+                ),
+            ))
+        }
+    }
     let (tree_value, derived) = match value {
         serde_json::Value::Object(mut obj) if obj.contains_key("tree") => {
             let mut derived = Vec::new();
@@ -561,7 +566,7 @@ pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>)
         }
         other => (other, Vec::new()),
     };
-    let tree: Tree = serde_json::from_value(tree_value).map_err(bad)?;
+    let tree: Tree = export::json::tree_from_json(tree_value).map_err(bad)?;
     tree.validate(&spec.world, &spec.symbols)
         .map_err(|e| Error::new(ErrorKind::Tree, format!("`{name}`: {}", e.message)))?;
     Ok((tree, derived))

@@ -8,6 +8,7 @@
 
 pub mod btcpp;
 pub mod dot;
+pub mod json;
 pub mod promela;
 
 pub use btcpp::btcpp;
