@@ -9,6 +9,7 @@ use serde_json::json;
 use crate::error::{Error, ErrorKind};
 use crate::export::{self, Format as ExportFormat};
 use crate::ltl::{parse_assumptions, AssumptionPart};
+use crate::progress::Progress;
 use crate::simulate::{simulate as run, Strategy};
 use crate::spec::{Mode, Spec};
 use crate::synth::{synthesize, Derived, Synthesis};
@@ -144,6 +145,7 @@ fn synthesized(path: &Path, mode: Option<Mode>, json: bool) -> Result<(Spec, Syn
     if let Some(m) = mode {
         spec.mode = m;
     }
+    let _progress = Progress::start(&format!("synthesizing {}", path.display()), !json);
     // Synthesis checks its own output when the spec or (debug builds) the environment
     // asks, so that a wrong tree never reaches the user silently.
     let syn = if verify::self_check_requested(&spec) {
@@ -412,6 +414,7 @@ pub struct RenderOptions {
 pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>) -> Outcome {
     let spec = load(path, false)?;
     let fail = |e: Error| Failure::from_error(e, false);
+    let progress = Progress::start(&format!("drawing {}", path.display()), true);
     let svg = match opts.what {
         RenderWhat::World => crate::render::world(&spec, None),
         RenderWhat::Tree => {
@@ -449,6 +452,7 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>) -> Outcome 
         }
     }
     .map_err(fail)?;
+    drop(progress);
     match out {
         Some(file) => {
             write_file(file, &svg)?;
@@ -465,8 +469,10 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>) -> Outcome 
 pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
     let spec = load(path, json)?;
     let fail = |e: Error| Failure::from_error(e, json);
+    let progress = Progress::start(&format!("checking {}", path.display()), !json);
     let (tree, assumptions, derived, origin) = checked_tree(&spec, opts, json)?;
     let verdict = verify::verify(&spec, &tree, &assumptions).map_err(fail)?;
+    drop(progress);
     let texts: Vec<String> = assumptions
         .iter()
         .map(|a| assumption_text(a, &spec.symbols))

@@ -18,6 +18,7 @@ pub mod codegen;
 pub mod error;
 pub mod export;
 pub mod ltl;
+pub mod progress;
 pub mod render;
 pub mod simulate;
 pub mod source;

@@ -3,6 +3,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -13,6 +14,10 @@ use clap::{Parser, Subcommand, ValueEnum};
 #[derive(Parser)]
 #[command(name = "bt-synth", version, about)]
 struct Cli {
+    /// No progress line on standard error (one shows on a terminal for work that takes
+    /// over a second).
+    #[arg(long, short, global = true)]
+    quiet: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -177,6 +182,7 @@ fn strategy(env: Env) -> bt_synth::simulate::Strategy {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    bt_synth::progress::enable(!cli.quiet && std::io::stderr().is_terminal());
     let outcome = match cli.command {
         Command::Parse { spec, format } => cli::parse(&spec, matches!(format, Format::Json)),
         Command::Synth { spec, mode, format } => cli::synth(
