@@ -297,7 +297,7 @@ pub struct ExportOptions {
     pub ports: bool,
 }
 
-/// [`export`] with [`ExportOptions`].
+/// [`export()`] with [`ExportOptions`].
 pub fn export_with(
     path: &Path,
     format: ExportFormat,

@@ -66,9 +66,7 @@ fn synth_json_round_trips_through_check() {
         let mut future = doc.clone();
         future["schema"] = serde_json::json!(2);
         std::fs::write(&file, future.to_string()).unwrap();
-        let e = cli::check(&path, &opts, false)
-            .err()
-            .expect("schema 2 refused");
+        let e = cli::check(&path, &opts, false).expect_err("schema 2 refused");
         assert!(e.error.message.contains("schema 2"), "{}", e.error);
     }
 }
@@ -157,9 +155,7 @@ fn every_document_validates_against_the_schema() {
         tree: Some(bare),
         assume: Vec::new(),
     };
-    let failed = cli::check(&ex1, &opts, true)
-        .err()
-        .expect("a counterexample");
+    let failed = cli::check(&ex1, &opts, true).expect_err("a counterexample");
     docs.push(("counterexample", failed.stdout.expect("the JSON report")));
     let missing = cli::synth(&spec("no-such-spec.toml"), None, true)
         .err()

@@ -520,21 +520,9 @@ fn sidecar(
     })
 }
 
-/// `s` escaped for an XML attribute value.
+/// `s` escaped for an XML attribute value or text.
 fn attr(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\n' => out.push_str("&#10;"),
-            c => out.push(c),
-        }
-    }
-    out
+    crate::render::xml_escape(s)
 }
 
 /// `s` escaped for XML text.
@@ -557,10 +545,5 @@ mod tests {
         assert_eq!(slot_after(Control::Fallback, 0, 2, Status::Success), 0);
         assert_eq!(empty_id(Control::Sequence), "AlwaysSuccess");
         assert_eq!(empty_id(Control::Fallback), "AlwaysFailure");
-    }
-
-    #[test]
-    fn escapes() {
-        assert_eq!(attr(r#"a & "b" <c>"#), "a &amp; &quot;b&quot; &lt;c&gt;");
     }
 }

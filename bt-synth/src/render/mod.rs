@@ -80,5 +80,23 @@ pub fn world(spec: &Spec, overlay: Option<&Overlay>) -> Result<String> {
     Ok(svg.finish())
 }
 
+/// `s` escaped for XML text and attribute values (the SVG pictures and the
+/// BehaviorTree.CPP export).
+pub fn xml_escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\n' => out.push_str("&#10;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests;

@@ -255,3 +255,11 @@ fn a_path_outside_the_world_is_an_error() {
     };
     assert!(world(&spec, Some(&o)).is_err());
 }
+
+#[test]
+fn xml_escapes_markup_and_quotes() {
+    assert_eq!(
+        xml_escape("a & \"b\" <c> 'd'\n"),
+        "a &amp; &quot;b&quot; &lt;c&gt; &apos;d&apos;&#10;"
+    );
+}
