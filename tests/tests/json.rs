@@ -42,10 +42,27 @@ fn synth_json_round_trips_through_check() {
         let text = ok(cli::synth(&path, None, true));
         let doc: serde_json::Value = serde_json::from_str(&text).unwrap();
         assert_eq!(doc["schema"], 1, "{name}");
-        assert!(
-            !text.contains("4294967295") && !text.contains(": 255"),
-            "{name}: a sentinel"
-        );
+        for m in doc["tree"]["moves"].as_array().unwrap() {
+            let entries = m["entries"].as_array().unwrap();
+            assert!(
+                entries.iter().any(|e| e.is_null()),
+                "{name}: empty slots are null"
+            );
+            assert!(
+                entries
+                    .iter()
+                    .all(|e| e.is_null() || e["action"].as_u64() < Some(255)),
+                "{name}: a sentinel action"
+            );
+            assert!(
+                m["value"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .all(|v| v.is_null() || v.as_u64() < Some(u64::from(u32::MAX))),
+                "{name}: a sentinel value"
+            );
+        }
         let file = temp(&format!("{name}.json"));
         std::fs::write(&file, &text).unwrap();
         let opts = CheckOptions {

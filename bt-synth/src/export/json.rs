@@ -90,9 +90,14 @@ mod tests {
         let spec = Spec::load(&path).unwrap();
         let tree = synthesize(&spec).unwrap().tree;
         let value = tree_to_json(&tree);
-        let text = value.to_string();
-        assert!(!text.contains("4294967295"));
-        assert!(!text.contains(":255"));
+        for m in value["moves"].as_array().unwrap() {
+            for e in m["entries"].as_array().unwrap() {
+                assert!(e.is_null() || e["action"].as_u64() < Some(255), "{e}");
+            }
+            for v in m["value"].as_array().unwrap() {
+                assert!(v.is_null() || v.as_u64() < Some(u64::from(u32::MAX)), "{v}");
+            }
+        }
         let m = &value["moves"][0];
         assert!(m["entries"].as_array().unwrap().iter().any(Value::is_null));
         assert!(m["value"].as_array().unwrap().iter().any(Value::is_null));
