@@ -35,8 +35,10 @@ const MARGIN: f64 = 10.0;
 pub struct Geometry {
     /// Centre of each state.
     pub centres: Vec<(f64, f64)>,
-    /// Cell side (grids) or node diameter (graphs).
-    pub cell: f64,
+    /// The size path marks scale with: the cell on grids, less than a node on graphs.
+    pub mark: f64,
+    /// The start ring's radius.
+    pub ring: f64,
 }
 
 /// The label colour of state `s`: its first non-obstacle label, `None` when unlabelled.
@@ -155,7 +157,11 @@ pub fn draw(spec: &Spec) -> (Svg, Geometry, f64) {
                 None,
             );
             svg.end_group();
-            let geometry = Geometry { centres, cell };
+            let geometry = Geometry {
+                centres,
+                mark: cell,
+                ring: cell * 0.42,
+            };
             start_ring(&mut svg, spec, &geometry);
             (svg, geometry, width - LEGEND_WIDTH)
         }
@@ -228,10 +234,14 @@ pub fn draw(spec: &Spec) -> (Svg, Geometry, f64) {
                     ],
                     None,
                 );
-                svg.text(*x, *y, 11.0, &names[s], &[]);
+                svg.text(*x, *y - cell / 2.0 - 8.0, 12.0, &names[s], &[]);
             }
             svg.end_group();
-            let geometry = Geometry { centres, cell };
+            let geometry = Geometry {
+                centres,
+                mark: cell * 0.45,
+                ring: cell / 2.0 + 4.0,
+            };
             start_ring(&mut svg, spec, &geometry);
             (svg, geometry, side)
         }
@@ -278,10 +288,10 @@ fn start_ring(svg: &mut Svg, spec: &Spec, g: &Geometry) {
             ("class", "start".into()),
             ("cx", num(x)),
             ("cy", num(y)),
-            ("r", num(g.cell * 0.42)),
+            ("r", num(g.ring)),
             ("fill", "none".into()),
             ("stroke", "#1a9641".into()),
-            ("stroke-width", num((g.cell / 7.0).max(1.5))),
+            ("stroke-width", num((g.mark / 7.0).max(1.5))),
         ],
         None,
     );
@@ -451,7 +461,7 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
         ));
     }
     let centre = |i: usize| g.centres[o.states[i] as usize];
-    let width = (g.cell / 7.0).max(1.2);
+    let width = (g.mark / 7.0).max(1.2);
     svg.group(&[("class", "overlay".into())]);
     let parts: Vec<(&str, std::ops::Range<usize>)> = match o.kind {
         PathKind::Run => vec![("path", 0..n)],
@@ -515,7 +525,7 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
     if let Some(v) = o.violation {
         if v < n {
             let (x, y) = centre(v);
-            let r = g.cell * 0.22;
+            let r = g.mark * 0.22;
             svg.element(
                 "path",
                 &[
@@ -561,8 +571,8 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
         if i % every == 0 || i + 1 == n {
             // On a white tag, so numbers read on any cell colour.
             let label = (o.first_tick + i).to_string();
-            let size = (g.cell * 0.4).max(7.0);
-            let (tx, ty) = (x + g.cell * 0.3, y - g.cell * 0.3);
+            let size = (g.mark * 0.4).max(7.0);
+            let (tx, ty) = (x + g.mark * 0.3, y - g.mark * 0.3);
             let w = label.len() as f64 * size * 0.62 + 2.0;
             svg.rect(
                 tx - w / 2.0,
@@ -577,12 +587,12 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
         for (k, name) in spec.symbols.env.iter().enumerate() {
             if o.env.get(i).is_some_and(|e| e.iter().any(|v| v == name)) {
                 let c = ENV_COLOURS[k % ENV_COLOURS.len()];
-                let off = g.cell * (0.3 - 0.2 * k as f64);
+                let off = g.mark * (0.3 - 0.2 * k as f64);
                 env_mark(
                     svg,
-                    x - g.cell * 0.3,
+                    x - g.mark * 0.3,
                     y + off,
-                    (g.cell * 0.18).max(2.5),
+                    (g.mark * 0.18).max(2.5),
                     c,
                     &[
                         ("class", "env".into()),
