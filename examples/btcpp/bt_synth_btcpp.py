@@ -5,13 +5,21 @@ As a library: `Agent(sidecar)` holds the world state and the environment, and
 `register(factory, agent)` registers the four custom leaves against it (each leaf finds
 its parameters in the sidecar by its `name`, so no ports are needed).
 
-As a program, for the closed-loop test: `python bt_synth_btcpp.py CASES.json OUT.json`,
-where CASES.json is a list of `{"name", "xml", "sidecar", "envs"}` (`envs`: one
-environment bit set per tick, bit i = the sidecar's `environment[i]`); OUT.json gets,
-per case name, one `[state, status, action]` per tick.
+As a program:
+
+    python bt_synth_btcpp.py run TREE.xml TREE.sidecar.json [TICKS [SEED]]
+
+runs the tree closed loop against a random environment and prints one line per tick;
+
+    python bt_synth_btcpp.py CASES.json OUT.json
+
+is what the closed-loop test runs: CASES.json is a list of `{"name", "xml", "sidecar",
+"envs"}` (`envs`: one environment bit set per tick, bit i = the sidecar's
+`environment[i]`); OUT.json gets, per case name, one `[state, status, action]` per tick.
 """
 
 import json
+import random
 import sys
 
 import behaviortreepy as bt
@@ -128,9 +136,30 @@ def run(xml, sidecar, envs):
     return trace
 
 
+def demo(xml_file, sidecar_file, ticks, seed):
+    """Prints a run against a uniformly random environment."""
+    with open(xml_file) as f:
+        xml = f.read()
+    with open(sidecar_file) as f:
+        sidecar = json.load(f)
+    rng = random.Random(seed)
+    env_names = sidecar["environment"]
+    envs = [rng.getrandbits(len(env_names)) if env_names else 0 for _ in range(ticks)]
+    world = sidecar["world"]
+    for t, (bits, (state, status, action)) in enumerate(zip(envs, run(xml, sidecar, envs))):
+        held = [n for i, n in enumerate(env_names) if bits >> i & 1]
+        print("t=%-4d %-10s env {%s} %s -> %s" % (
+            t, world["states"][state], ",".join(held), status, world["actions"][action]))
+
+
 def main(argv):
+    if len(argv) >= 4 and argv[1] == "run":
+        ticks = int(argv[4]) if len(argv) > 4 else 20
+        seed = int(argv[5]) if len(argv) > 5 else 0
+        return demo(argv[2], argv[3], ticks, seed)
     if len(argv) != 3:
-        sys.exit("usage: bt_synth_btcpp.py CASES.json OUT.json")
+        sys.exit("usage: bt_synth_btcpp.py run TREE.xml TREE.sidecar.json [TICKS [SEED]]\n"
+                 "       bt_synth_btcpp.py CASES.json OUT.json")
     with open(argv[1]) as f:
         cases = json.load(f)
     out = {}
