@@ -15,25 +15,39 @@ fn example(file: &str) -> Spec {
     Spec::load(&path).unwrap()
 }
 
-/// The centre of each state as the world picture draws it, read back from its cells.
+/// The centre of each state as the world picture says: from the grid's geometry, or
+/// each graph node's circle.
 fn centres(doc: &roxmltree::Document, spec: &Spec) -> Vec<(f64, f64)> {
     let world = doc
         .descendants()
         .find(|n| n.attribute("class") == Some("world"))
         .expect("a world group");
     let f = |n: roxmltree::Node, a: &str| n.attribute(a).unwrap().parse::<f64>().unwrap();
-    let cells: Vec<(f64, f64)> = world
-        .children()
-        .filter(|n| n.has_tag_name("rect") || n.has_tag_name("circle"))
-        .take(spec.world.num_states())
-        .map(|n| match n.tag_name().name() {
-            "rect" => (
-                f(n, "x") + f(n, "width") / 2.0,
-                f(n, "y") + f(n, "height") / 2.0,
-            ),
-            _ => (f(n, "cx"), f(n, "cy")),
-        })
-        .collect();
+    let cells: Vec<(f64, f64)> = if world.attribute("data-rows").is_some() {
+        let (rows, cols) = (
+            f(world, "data-rows") as usize,
+            f(world, "data-cols") as usize,
+        );
+        let (cell, left, top) = (
+            f(world, "data-cell"),
+            f(world, "data-left"),
+            f(world, "data-top"),
+        );
+        (0..rows * cols)
+            .map(|s| {
+                let (r, c) = ((s / cols) as f64, (s % cols) as f64);
+                (left + (c + 0.5) * cell, top + (r + 0.5) * cell)
+            })
+            .collect()
+    } else {
+        let mut nodes: Vec<(usize, (f64, f64))> = world
+            .children()
+            .filter(|n| n.has_attribute("data-state"))
+            .map(|n| (f(n, "data-state") as usize, (f(n, "cx"), f(n, "cy"))))
+            .collect();
+        nodes.sort_by_key(|n| n.0);
+        nodes.into_iter().map(|n| n.1).collect()
+    };
     assert_eq!(cells.len(), spec.world.num_states());
     cells
 }
@@ -115,12 +129,43 @@ fn the_world_shows_labels_walls_one_way_cells_and_the_start() {
     for label in ["p1", "p2", "p3", "p4", "obstacle", "start"] {
         assert!(legend.contains(&label), "legend has {label}: {legend:?}");
     }
+    let starts: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("start"))
+        .collect();
+    assert_eq!(starts.len(), 1);
+    let at = |a: &str| starts[0].attribute(a).unwrap().parse::<f64>().unwrap();
     assert_eq!(
-        doc.descendants()
-            .filter(|n| n.attribute("class") == Some("start"))
-            .count(),
-        1
+        (at("cx"), at("cy")),
+        centres(&doc, &spec)[spec.world.initial() as usize]
     );
+    // Cells are drawn where the grid's geometry says: every obstacle cell's centre lies
+    // in a dark rectangle.
+    let dark: Vec<(f64, f64, f64, f64)> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("rect") && n.attribute("fill") == Some("#4a4a4a"))
+        .filter(|n| {
+            !n.ancestors()
+                .any(|a| a.attribute("class") == Some("legend"))
+        })
+        .map(|n| {
+            let f = |a: &str| n.attribute(a).unwrap().parse::<f64>().unwrap();
+            (f("x"), f("y"), f("width"), f("height"))
+        })
+        .collect();
+    let obstacle = spec
+        .symbols
+        .agent
+        .iter()
+        .position(|n| n == "obstacle")
+        .unwrap();
+    for (s, (x, y)) in centres(&doc, &spec).into_iter().enumerate() {
+        let inside = dark
+            .iter()
+            .any(|r| r.0 < x && x < r.0 + r.2 && r.1 < y && y < r.1 + r.3);
+        let is_obstacle = spec.world.label(s as u32) >> obstacle & 1 == 1;
+        assert_eq!(inside, is_obstacle, "state {s}");
+    }
     let one_way = doc
         .descendants()
         .filter(|n| n.attribute("class") == Some("one-way"))

@@ -19,6 +19,8 @@ struct Layout<'a> {
     /// (node, depth, centre x, box width, label lines), in drawing order.
     placed: Vec<(NodeId, usize, f64, f64, Vec<String>)>,
     depth: usize,
+    /// Each subtree's width, once computed.
+    widths: Vec<Option<f64>>,
 }
 
 impl Layout<'_> {
@@ -37,12 +39,17 @@ impl Layout<'_> {
     }
 
     /// The width subtree `id` needs.
-    fn width(&self, id: NodeId) -> f64 {
+    fn width(&mut self, id: NodeId) -> f64 {
+        if let Some(w) = self.widths[usize::from(id)] {
+            return w;
+        }
         let own = Self::box_width(&self.lines(id));
         let children = drawn_children(self.tree, id);
         let below: f64 = children.iter().map(|&c| self.width(c)).sum::<f64>()
             + GAP * children.len().saturating_sub(1) as f64;
-        own.max(below)
+        let w = own.max(below);
+        self.widths[usize::from(id)] = Some(w);
+        w
     }
 
     /// Places subtree `id` in the band starting at `left`.
@@ -74,6 +81,7 @@ pub fn tree(tree: &Tree, symbols: &Symbols) -> Result<String> {
         symbols,
         placed: Vec::new(),
         depth: 0,
+        widths: vec![None; tree.nodes.len()],
     };
     let width = layout.width(tree.root);
     layout.place(tree.root, 0, MARGIN);

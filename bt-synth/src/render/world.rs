@@ -41,21 +41,32 @@ pub struct Geometry {
     pub ring: f64,
 }
 
-/// The label colour of state `s`: its first non-obstacle label, `None` when unlabelled.
-fn colour(spec: &Spec, s: u32) -> Option<&'static str> {
-    let bits = spec.world.label(s);
-    let agent = &spec.symbols.agent;
-    if agent
-        .iter()
-        .position(|n| n == "obstacle")
-        .is_some_and(|i| bits >> i & 1 == 1)
-    {
-        return Some(OBSTACLE);
+/// How states are coloured: the obstacle label's bit, and each other label in use with
+/// its colour (computed once per picture).
+struct Palette {
+    obstacle: Option<usize>,
+    labels: Vec<(usize, &'static str)>,
+}
+
+impl Palette {
+    fn new(spec: &Spec) -> Palette {
+        Palette {
+            obstacle: spec.symbols.agent.iter().position(|n| n == "obstacle"),
+            labels: labels_in_use(spec),
+        }
     }
-    labels_in_use(spec)
-        .into_iter()
-        .find(|&(i, _)| bits >> i & 1 == 1)
-        .map(|(_, c)| c)
+
+    /// The colour of state `s`: obstacles dark, else its first label's, else `None`.
+    fn colour(&self, spec: &Spec, s: u32) -> Option<&'static str> {
+        let bits = spec.world.label(s);
+        if self.obstacle.is_some_and(|i| bits >> i & 1 == 1) {
+            return Some(OBSTACLE);
+        }
+        self.labels
+            .iter()
+            .find(|&&(i, _)| bits >> i & 1 == 1)
+            .map(|&(_, c)| c)
+    }
 }
 
 /// Each non-obstacle label that some state carries, with its colour.
@@ -110,26 +121,61 @@ pub fn draw(spec: &Spec) -> (Svg, Geometry, f64) {
             let width = cols as f64 * cell + 2.0 * MARGIN + LEGEND_WIDTH;
             let height = (rows as f64 * cell + 2.0 * MARGIN).max(legend_height(spec));
             let mut svg = Svg::new(width, height);
+            let palette = Palette::new(spec);
+            let fill = |s: u32| palette.colour(spec, s).unwrap_or(FREE);
+            // The grid's geometry, so tools can map a point back to its cell.
+            svg.group(&[
+                ("class", "world".into()),
+                ("data-rows", rows.to_string()),
+                ("data-cols", cols.to_string()),
+                ("data-cell", num(cell)),
+                ("data-left", num(MARGIN)),
+                ("data-top", num(MARGIN)),
+            ]);
             let mut centres = Vec::with_capacity(rows * cols);
-            svg.group(&[("class", "world".into())]);
+            for r in 0..rows {
+                // One rectangle per run of equally coloured cells keeps big maps small.
+                let mut c = 0;
+                while c < cols {
+                    let s = (r * cols + c) as u32;
+                    let run = (c..cols)
+                        .take_while(|&k| fill((r * cols + k) as u32) == fill(s))
+                        .count();
+                    let (x, y) = (MARGIN + c as f64 * cell, MARGIN + r as f64 * cell);
+                    svg.rect(x, y, run as f64 * cell, cell, fill(s), &[]);
+                    c += run;
+                }
+            }
+            if cell >= 4.0 {
+                let mut d = String::new();
+                for r in 0..=rows {
+                    let y = num(MARGIN + r as f64 * cell);
+                    let right = num(MARGIN + cols as f64 * cell);
+                    d.push_str(&format!("M {} {y} H {right} ", num(MARGIN)));
+                }
+                for c in 0..=cols {
+                    let x = num(MARGIN + c as f64 * cell);
+                    let bottom = num(MARGIN + rows as f64 * cell);
+                    d.push_str(&format!("M {x} {} V {bottom} ", num(MARGIN)));
+                }
+                svg.element(
+                    "path",
+                    &[
+                        ("d", d.trim_end().to_string()),
+                        ("stroke", "#d0d0d0".into()),
+                        ("stroke-width", num(cell / 28.0)),
+                        ("fill", "none".into()),
+                    ],
+                    None,
+                );
+            }
             for s in 0..(rows * cols) as u32 {
                 let (r, c) = (s as usize / cols, s as usize % cols);
                 let (x, y) = (MARGIN + c as f64 * cell, MARGIN + r as f64 * cell);
                 centres.push((x + cell / 2.0, y + cell / 2.0));
-                let fill = colour(spec, s).unwrap_or(FREE);
-                svg.rect(
-                    x,
-                    y,
-                    cell,
-                    cell,
-                    fill,
-                    &[
-                        ("stroke", "#d0d0d0".into()),
-                        ("stroke-width", num(cell / 28.0)),
-                    ],
-                );
+                let f = fill(s);
                 let ch = cells.get(s as usize).copied().unwrap_or('.');
-                if fill != FREE && fill != OBSTACLE && cell >= 10.0 && !ch.is_whitespace() {
+                if f != FREE && f != OBSTACLE && cell >= 10.0 && !ch.is_whitespace() {
                     svg.text(
                         x + cell / 2.0,
                         y + cell / 2.0,
@@ -221,11 +267,13 @@ pub fn draw(spec: &Spec) -> (Svg, Geometry, f64) {
                     &[("fill", "#555".into())],
                 );
             }
+            let palette = Palette::new(spec);
             for (s, (x, y)) in centres.iter().enumerate() {
-                let fill = colour(spec, s as u32).unwrap_or(FREE);
+                let fill = palette.colour(spec, s as u32).unwrap_or(FREE);
                 svg.element(
                     "circle",
                     &[
+                        ("data-state", s.to_string()),
                         ("cx", num(*x)),
                         ("cy", num(*y)),
                         ("r", num(cell / 2.0)),
