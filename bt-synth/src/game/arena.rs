@@ -124,6 +124,13 @@ pub struct Arena<'a> {
     inc: Vec<(u32, u8)>,
     /// The initial positions (one per valuation the `G b` allow at the start).
     pub initial: Vec<usize>,
+    /// `[s * V + e]`: whatever the agent does, the assumptions leave the environment no
+    /// answer. Reaching one is the environment's own doing: the agent wins there.
+    pub doomed: Vec<bool>,
+    /// `[t * T + tr]`: the environment may answer at `t` with a valuation that is not
+    /// doomed. The agent may only move where it is (it must leave the environment a way
+    /// to keep its assumptions).
+    invite: Vec<bool>,
 }
 
 /// Valuations (as a mask over `space`) at which `f` holds for label `label`.
@@ -526,7 +533,17 @@ impl<'a> Arena<'a> {
             inc_start,
             inc,
             initial: Vec::new(),
+            doomed: Vec::new(),
+            invite: Vec::new(),
         };
+        arena.doomed = super::keep::doomed(&arena);
+        arena.invite = (0..ns * arena.ntrig)
+            .map(|i| {
+                let (t, tr) = (i / arena.ntrig, i % arena.ntrig);
+                let ok = arena.allowed[arena.class_of[t] as usize * arena.ntrig + tr];
+                (0..nv).any(|e| ok >> e & 1 == 1 && !arena.doomed[t * nv + e])
+            })
+            .collect();
         let s0 = world.initial();
         let c0 = arena.class_of[s0 as usize] as usize;
         let a0 = arena.allowed[c0 * arena.ntrig];
@@ -571,6 +588,13 @@ impl<'a> Arena<'a> {
         self.class_of[s as usize] as usize
     }
 
+    /// Whether the environment is doomed at `p` (see [`Arena::doomed`]).
+    #[inline]
+    pub fn is_doomed(&self, p: usize) -> bool {
+        let (_, s, e) = self.decode(p);
+        self.doomed[s as usize * self.nv + e]
+    }
+
     /// Whether a safety conjunct fails at `p`.
     pub fn is_bad(&self, p: usize) -> bool {
         let (m, s, e) = self.decode(p);
@@ -588,7 +612,7 @@ impl<'a> Arena<'a> {
             return None;
         }
         let tr = self.trig_of[cs * self.nv + e] as usize;
-        if !self.open[ct * self.ntrig + tr] {
+        if !self.open[ct * self.ntrig + tr] || !self.invite[t as usize * self.ntrig + tr] {
             return None;
         }
         Some((m as usize * self.ns + t as usize) * self.ntrig + tr)
@@ -638,7 +662,7 @@ impl<'a> Arena<'a> {
         let t = (rest % self.ns) as u32;
         let m = (rest / self.ns) as u32;
         let ct = self.class(t);
-        if !self.open[ct * self.ntrig + tr] {
+        if !self.open[ct * self.ntrig + tr] || !self.invite[t as usize * self.ntrig + tr] {
             return;
         }
         let lo = self.inc_start[t as usize] as usize;

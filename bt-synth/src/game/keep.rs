@@ -149,3 +149,67 @@ fn env_safe(g: &Arena<'_>, cand: &[bool]) -> Vec<bool> {
         x = next;
     }
 }
+
+/// Per `s * V + e`: whether the environment has doomed itself there: no run, whatever
+/// the agent does, keeps the `G b`, `G(b -> X c)` and `GF b` assumptions for ever (the
+/// `FG` forms are left to the game's winning condition).
+pub fn doomed(g: &Arena<'_>) -> Vec<bool> {
+    let nv = g.nv;
+    let n = g.ns * nv;
+    let any_dead = g.allowed.iter().any(|&a| a == 0);
+    // Where every reachable answer can serve every `GF b`, nothing is doomed.
+    let every_node_serves = g.fair.iter().all(|(_, ce)| {
+        (0..g.class_label.len())
+            .all(|c| (0..g.ntrig).all(|tr| g.allowed[c * g.ntrig + tr] & ce[c] != 0))
+    });
+    if !any_dead && every_node_serves {
+        return vec![false; n];
+    }
+    let succ = |i: usize, f: &mut dyn FnMut(usize)| {
+        let (s, e) = ((i / nv) as u32, i % nv);
+        let tr = g.trig_of[g.class(s) * nv + e] as usize;
+        for t in g.world.post(s) {
+            let mut ok = g.allowed[g.class(t) * g.ntrig + tr];
+            while ok != 0 {
+                let e2 = ok.trailing_zeros() as usize;
+                ok &= ok - 1;
+                f(t as usize * nv + e2);
+            }
+        }
+    };
+    let mut pred: Vec<Vec<u32>> = vec![Vec::new(); n];
+    for i in 0..n {
+        succ(i, &mut |j| pred[j].push(i as u32));
+    }
+    let mut z = vec![true; n];
+    loop {
+        let mut next: Vec<bool> = (0..n)
+            .map(|i| {
+                let mut any = false;
+                succ(i, &mut |j| any |= z[j]);
+                z[i] && any
+            })
+            .collect();
+        for (_, ce) in &g.fair {
+            let mut reach: Vec<bool> = (0..n)
+                .map(|i| next[i] && ce[g.class((i / nv) as u32)] >> (i % nv) & 1 == 1)
+                .collect();
+            let mut stack: Vec<usize> = (0..n).filter(|&i| reach[i]).collect();
+            while let Some(j) = stack.pop() {
+                for &i in &pred[j] {
+                    if next[i as usize] && !reach[i as usize] {
+                        reach[i as usize] = true;
+                        stack.push(i as usize);
+                    }
+                }
+            }
+            for i in 0..n {
+                next[i] &= reach[i];
+            }
+        }
+        if next == z {
+            return z.iter().map(|&k| !k).collect();
+        }
+        z = next;
+    }
+}

@@ -97,9 +97,14 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
         h,
     };
     let universe: Vec<bool> = (0..np)
-        .map(|p| !g.is_bad(p) && env_ok.as_ref().is_none_or(|w| w[p]))
+        .map(|p| g.is_doomed(p) || (!g.is_bad(p) && env_ok.as_ref().is_none_or(|w| w[p])))
         .collect();
-    let win = solver.top(&universe);
+    // Doomed positions are won whatever the agent does there.
+    let doomed: Vec<bool> = (0..np).map(|p| g.is_doomed(p)).collect();
+    for p in (0..np).filter(|&p| doomed[p]) {
+        solver.record_all(p, crate::world::STAY);
+    }
+    let win = solver.top(&universe, &doomed);
     let wins = !g.initial.is_empty() && g.initial.iter().all(|&p| win[p]);
     Solution {
         win,
@@ -113,7 +118,7 @@ impl Solver<'_, '_> {
     /// with all of them set down, each lower layer a reachability game toward the
     /// winning positions above it. Much smaller games than the whole product; used
     /// where no `FG` condition spans the layers.
-    fn layered(&mut self, universe: &[bool]) -> Option<Vec<bool>> {
+    fn layered(&mut self, universe: &[bool], base: &[bool]) -> Option<Vec<bool>> {
         let g = self.g;
         let done: Vec<usize> = (0..g.bits.len())
             .filter(|&b| matches!(g.bits[b], super::arena::BitKind::Done(_)))
@@ -125,7 +130,7 @@ impl Solver<'_, '_> {
         let mut codes: Vec<u32> = (0..1u32 << done.len()).collect();
         codes.sort_by_key(|c| std::cmp::Reverse(c.count_ones()));
         let np = universe.len();
-        let mut win = vec![false; np];
+        let mut win = base.to_vec();
         let others: Vec<usize> = (0..g.goals.len())
             .filter(|&k| {
                 !done
@@ -144,8 +149,8 @@ impl Solver<'_, '_> {
                 .map(|p| universe[p] && g.decode(p).0 & done_mask == layer)
                 .collect();
             let z = if layer == done_mask {
-                let none = vec![false; np];
-                self.gr1_goals(&none, &inside, None, &others)
+                let here: Vec<bool> = (0..np).map(|p| base[p] && inside[p]).collect();
+                self.gr1_goals(&here, &inside, None, &others)
             } else {
                 self.reach(&win, &inside, None)
             };
@@ -156,18 +161,18 @@ impl Solver<'_, '_> {
         Some(win)
     }
 
-    fn top(&mut self, universe: &[bool]) -> Vec<bool> {
-        if let Some(win) = self.layered(universe) {
+    /// The winning region; `base` is won already (the doomed positions).
+    fn top(&mut self, universe: &[bool], base: &[bool]) -> Vec<bool> {
+        if let Some(win) = self.layered(universe, base) {
             return win;
         }
         let g = self.g;
         let Some((ce, broke)) = g.persist.clone() else {
-            let none = vec![false; universe.len()];
-            return self.psi(&none, universe);
+            return self.psi(base, universe);
         };
         let mut zc = universe.to_vec();
         loop {
-            let mut t = vec![false; zc.len()];
+            let mut t = base.to_vec();
             self.clock = 0;
             for p in 0..zc.len() {
                 if !zc[p] {

@@ -230,7 +230,10 @@ pub(super) fn run(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> R
         })
         .map(|a| format!("`{}`", assumption_text(a, &spec.symbols)))
         .collect();
-    if fair.is_empty() {
+    // A run the environment dooms breaks the assumptions by its own choice; vacuity is
+    // when every start is doomed, or a state it did not doom has no fair run.
+    let all_doomed = (0..p.initial).all(|v| p.doomed[v]);
+    if all_doomed || (fair.is_empty() && p.doomed.iter().any(|&d| !d)) {
         return vacuous(
             VacuityKind::NoFairRun,
             format!(
@@ -507,7 +510,8 @@ fn no_fair_continuation(prod: &Product, comp: &[u32]) -> Option<u32> {
     let mut reach = vec![false; prod.len()];
     let mut queue: VecDeque<u32> = VecDeque::new();
     for (v, &c) in comp.iter().enumerate() {
-        if c != u32::MAX {
+        // A doomed state breaks the assumptions by the environment's own choice.
+        if c != u32::MAX || prod.doomed[v] {
             reach[v] = true;
             queue.push_back(v as u32);
         }

@@ -17,6 +17,7 @@
 //! `check` (choosing the verdict).
 
 mod check;
+mod doomed;
 mod env;
 pub mod fair;
 mod lasso;

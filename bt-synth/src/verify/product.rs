@@ -58,8 +58,13 @@ pub(super) struct Product {
     pub initial: usize,
     /// The distinct tree memories.
     pub memories: Vec<Memory>,
-    /// The first state found where the assumptions leave the environment no move.
+    /// The first state found where the assumptions leave the environment no move after
+    /// the tree's action, though some other action would have left it one.
     pub dead_end: Option<u32>,
+    /// Per state: whatever the agent did, the assumptions would leave the environment
+    /// no move. The environment got there by its own choice: runs through such a state
+    /// break the assumptions through no fault of the tree.
+    pub doomed: Vec<bool>,
     /// Per task conjunct, its first violation if it is a safety part.
     pub bad: Vec<Option<Bad>>,
 }
@@ -142,6 +147,7 @@ impl Product {
             initial: 0,
             memories: Vec::new(),
             dead_end: None,
+            doomed: Vec::new(),
             bad: vec![None; n_task],
         };
         let mut ids: FxMap<(u32, u32, u16, u64), u32> = FxMap::default();
@@ -187,6 +193,7 @@ impl Product {
             Ok(id)
         };
 
+        let doomed_at = super::doomed::doomed(l.world, l.env, l.assume);
         let s0 = l.world.initial();
         let m0 = intern_mem(l.machine.initial_memory(), &mut p.memories);
         let label0 = l.world.label(s0);
@@ -204,8 +211,14 @@ impl Product {
             let (s, m, v, mon) = (p.state[i], p.mem[i], p.env[i], p.mon[i]);
             let label = l.world.label(s);
             let e = l.env.bits[v as usize];
+            let doomed = doomed_at
+                .get(s as usize * l.env.bits.len() + v as usize)
+                .copied()
+                .unwrap_or(false);
+            // A violation where the environment is doomed is no counterexample: no run
+            // that keeps the assumptions passes there.
             for &k in &safety {
-                if p.bad[k].is_none() && l.monitors.bad_state(k, mon, label, e) {
+                if p.bad[k].is_none() && !doomed && l.monitors.bad_state(k, mon, label, e) {
                     p.bad[k] = Some(Bad {
                         state: i as u32,
                         next: None,
@@ -227,7 +240,10 @@ impl Product {
                 let j = add(&mut p, &mut ids, key, i as u32)?;
                 p.succ.push(j);
                 for &k in &safety {
-                    if p.bad[k].is_none() && l.monitors.bad_edge(k, (label, e), (label2, e2)) {
+                    if p.bad[k].is_none()
+                        && !doomed
+                        && l.monitors.bad_edge(k, (label, e), (label2, e2))
+                    {
                         p.bad[k] = Some(Bad {
                             state: i as u32,
                             next: Some(j),
@@ -243,7 +259,8 @@ impl Product {
                     ),
                 ));
             }
-            if p.succ.len() == before && p.dead_end.is_none() {
+            p.doomed.push(doomed);
+            if p.succ.len() == before && p.dead_end.is_none() && !doomed {
                 p.dead_end = Some(i as u32);
             }
             p.start.push(p.succ.len() as u32);
