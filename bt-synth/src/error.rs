@@ -72,7 +72,7 @@ pub struct Error {
 }
 
 /// Why a task has no solution, as structured data (for compiler messages and JSON).
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Explanation {
     /// The conjunct that cannot be met, as written in the spec.
     pub conjunct: String,
@@ -82,6 +82,29 @@ pub struct Explanation {
     pub reason: String,
     /// The chain of reasoning, one step each.
     pub chain: Vec<String>,
+    /// A play against the environment's counter-strategy, from the start: a prefix and
+    /// the cycle it then repeats (empty when none was drawn).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub counter_play: Vec<PlayStep>,
+}
+
+/// One tick of a play: where the agent is, what it sees, what it does.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct PlayStep {
+    /// The tick.
+    pub tick: usize,
+    /// The state's name.
+    pub state: String,
+    /// The state's index in the world.
+    pub state_index: u32,
+    /// The environment propositions that hold.
+    pub env: Vec<String>,
+    /// The action taken.
+    pub action: String,
+    /// Whether this step is on the repeated cycle.
+    pub cycle: bool,
+    /// Whether a safety conjunct fails here.
+    pub violation: bool,
 }
 
 /// The library's `Result`.

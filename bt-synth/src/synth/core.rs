@@ -4,9 +4,14 @@
 
 use super::exact::wins_with;
 use super::{heuristic, mine};
-use crate::error::{Error, ErrorKind, Explanation, Result};
+use std::collections::HashMap;
+
+use crate::error::{Error, ErrorKind, Explanation, PlayStep, Result};
+use crate::game::{arena::Arena, solve::solve};
+use crate::ltl::Prop;
 use crate::ltl::{AssumptionPart, TaskPart};
 use crate::spec::{Mode, Spec};
+use crate::tree::{Machine, Memory, Tree};
 
 /// The `Unsatisfiable` error for `spec`, whose game under `declared` the agent loses.
 /// `strict`: no assumption may be derived (the error then says which would help).
@@ -37,9 +42,13 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             state: spec.world.state_name(spec.world.initial()),
             reason: String::new(),
             chain: Vec::new(),
+            ..Default::default()
         })
     });
     explanation.chain.push(core_line);
+    // In strict mode, what derive mode would add, and its tree: the play below shows
+    // that tree facing an environment that does not keep the added assumptions.
+    let mut guide: Option<Tree> = None;
     if strict {
         let mut derive = spec.clone();
         derive.mode = Mode::Derive;
@@ -54,6 +63,57 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             err = err.with_help(format!(
                 "declare the missing assumption, or use mode = \"derive\" ({line})"
             ));
+            let all: Vec<AssumptionPart> = declared
+                .iter()
+                .cloned()
+                .chain(m.derived.iter().map(|d| d.kind.clone()))
+                .collect();
+            guide = super::exact::solve_spec(spec, &all)?.tree;
+        }
+    }
+    if let Some(play) = counter_play(spec, declared, guide.as_ref())? {
+        let lines: Vec<String> = play
+            .iter()
+            .map(|p| {
+                format!(
+                    "{}t={} {} env {{{}}} -> {}",
+                    if p.cycle { "(cycle) " } else { "" },
+                    p.tick,
+                    p.state,
+                    p.env.join(","),
+                    p.action
+                )
+            })
+            .collect();
+        let prefix: Vec<u32> = play
+            .iter()
+            .filter(|p| !p.cycle)
+            .map(|p| p.state_index)
+            .collect();
+        let cycle: Vec<u32> = play
+            .iter()
+            .filter(|p| p.cycle)
+            .map(|p| p.state_index)
+            .collect();
+        let mark = play.iter().find(|p| p.violation).map(|p| p.state_index);
+        let who = if guide.is_some() {
+            "derive mode's tree"
+        } else {
+            "an agent taking the first safe move"
+        };
+        err.notes.push(format!(
+            "a play of {who} against the environment's counter-strategy (it answers so that the agent never wins): {}",
+            lines.join("; ")
+        ));
+        let map = crate::world::draw_path(&spec.world, &prefix, &cycle, mark);
+        if !map.is_empty() {
+            err.notes.push(format!(
+                "map (* prefix, o cycle, X violation):\n{}",
+                map.trim_end()
+            ));
+        }
+        if let Some(e) = err.explanation.as_mut() {
+            e.counter_play = play;
         }
     }
     Ok(err)
@@ -129,6 +189,88 @@ fn own_error(spec: &Spec, core: &[usize], strict: bool) -> Error {
         state: start,
         reason,
         chain: Vec::new(),
+        ..Default::default()
     }));
     err
+}
+
+/// One play from a losing start: the agent takes, in each position, the first action
+/// that does not break a safety conjunct at once (if any); the environment answers
+/// outside the agent's winning region, with a violation where it can. Ends when a
+/// position repeats (the cycle), at a violation, or where the agent has no move.
+fn counter_play(
+    spec: &Spec,
+    declared: &[AssumptionPart],
+    guide: Option<&Tree>,
+) -> Result<Option<Vec<PlayStep>>> {
+    let g = Arena::new(spec, declared)?;
+    let machine = guide.map(Machine::new);
+    let mut memory = machine.as_ref().map(|m| m.initial_memory());
+    let sol = solve(&g);
+    let Some(&start) = g.initial.iter().find(|&&p| !sol.win[p]) else {
+        return Ok(None);
+    };
+    let world = &spec.world;
+    let mut seen: HashMap<(usize, Option<Memory>), usize> = HashMap::new();
+    let mut steps: Vec<PlayStep> = Vec::new();
+    let mut p = start;
+    loop {
+        if let Some(&at) = seen.get(&(p, memory.clone())) {
+            for s in &mut steps[at..] {
+                s.cycle = true;
+            }
+            break;
+        }
+        seen.insert((p, memory.clone()), steps.len());
+        let (_, s, e) = g.decode(p);
+        let env: Vec<String> = (0..spec.symbols.env.len() as u16)
+            .filter(|&i| g.space.valuation(e) >> i & 1 == 1)
+            .map(|i| spec.symbols.name(Prop::Env(i)).to_string())
+            .collect();
+        let violation = g.is_bad(p);
+        // The first action some answer to which is safe, else the first action.
+        let mut choice: Option<(u8, bool)> = None;
+        if violation {
+            // The play ends where a safety conjunct fails.
+        } else if let (Some(machine), Some(memory)) = (&machine, memory.as_mut()) {
+            let out = machine.tick(world, memory, s, g.space.valuation(e));
+            choice = Some((out.action, true));
+        } else {
+            g.actions(p, |a, n| {
+                let mut safe = false;
+                g.answers(n, |q| safe |= !g.is_bad(q));
+                if choice.is_none_or(|(_, was_safe)| safe && !was_safe) {
+                    choice = Some((a, safe));
+                }
+            });
+        }
+        steps.push(PlayStep {
+            tick: steps.len(),
+            state: world.state_name(s),
+            state_index: s,
+            env,
+            action: choice.map_or("-".to_string(), |(a, _)| {
+                world.actions()[a as usize].clone()
+            }),
+            cycle: false,
+            violation,
+        });
+        let Some((a, _)) = choice else { break };
+        let Some(t) = world.tau(s, a) else { break };
+        let (m, _, _) = g.decode(p);
+        let Some(n) = g.node_after(m, s, e, t) else {
+            break;
+        };
+        let mut next: Option<usize> = None;
+        g.answers(n, |q| {
+            if !sol.win[q] && (next.is_none() || g.is_bad(q)) {
+                next = Some(q);
+            }
+        });
+        match next {
+            Some(q) => p = q,
+            None => break,
+        }
+    }
+    Ok(Some(steps))
 }

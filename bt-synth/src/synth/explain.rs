@@ -217,6 +217,7 @@ fn unsat(
         state: start.to_string(),
         reason,
         chain,
+        ..Default::default()
     }));
     err
 }

@@ -203,6 +203,7 @@ pub(crate) fn heuristic(spec: &Spec) -> Result<Synthesis> {
                 .iter()
                 .map(|b| format!("needs GF {}", b.display(&spec.symbols)))
                 .collect(),
+            ..Default::default()
         }));
         return Err(err);
     }

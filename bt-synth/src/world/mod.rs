@@ -2,8 +2,11 @@
 //! deterministic actions with the null action `stay` at index 0 in every state, labels
 //! as bitsets, successors and predecessors.
 
+mod draw;
 mod explicit;
 mod grid;
+
+pub use draw::draw_path;
 
 pub use explicit::{ExplicitSpec, Transition, MAX_ACTIONS};
 pub use grid::{Direction, DirectionSet, GridSpec, GRID_ACTIONS, MAX_GRID_CELLS};
