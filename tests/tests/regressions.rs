@@ -21,10 +21,12 @@ fn a_race_at_the_start_is_not_assumed_away_against_a_declared_promise() {
 
 #[test]
 fn a_race_is_not_assumed_away_against_a_declared_eventual_transition() {
-    let spec = load("race-against-eventual-transition.toml");
-    let syn = synthesize(&spec).expect("solvable: the agent idles in the r1 cell (2,0)");
-    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
-    assert!(verdict.is_verified(), "{verdict:?}");
+    // Meeting `G(!e0 -> false)` needs `e0` at every tick; with the declared
+    // `FG(r3 -> X !e0)` no such assumption can be kept against an agent that keeps
+    // visiting r3, so nothing keepable can be derived (issue 8: derived assumptions must
+    // be keepable whatever the agent does). The old planner derived `G e0`.
+    let err = synthesize(&load("race-against-eventual-transition.toml")).expect_err("no solution");
+    assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
 }
 
 #[test]

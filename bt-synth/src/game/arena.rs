@@ -679,6 +679,42 @@ impl<'a> Arena<'a> {
         }
     }
 
+    /// Like [`Arena::actions`] and [`Arena::node_preds`] together, for every move of the
+    /// world whatever the task or the assumptions' spirit say (only moves that leave the
+    /// environment no answer at all are left out): what "whatever the agent does" means.
+    #[inline]
+    pub fn any_actions(&self, p: usize, mut f: impl FnMut(u8, usize)) {
+        let (m, s, e) = self.decode(p);
+        let tr = self.trig_of[self.class(s) * self.nv + e] as usize;
+        for (a, t) in self.world.moves(s) {
+            if self.allowed[self.class(t) * self.ntrig + tr] != 0 {
+                f(a, (m as usize * self.ns + t as usize) * self.ntrig + tr);
+            }
+        }
+    }
+
+    /// Every `(p, a)` whose action leads to node `n`, as [`Arena::any_actions`] counts them.
+    #[inline]
+    pub fn any_node_preds(&self, n: usize, mut f: impl FnMut(usize, u8)) {
+        let tr = n % self.ntrig;
+        let rest = n / self.ntrig;
+        let t = (rest % self.ns) as u32;
+        let m = (rest / self.ns) as u32;
+        if self.allowed[self.class(t) * self.ntrig + tr] == 0 {
+            return;
+        }
+        let lo = self.inc_start[t as usize] as usize;
+        let hi = self.inc_start[t as usize + 1] as usize;
+        for &(s, a) in &self.inc[lo..hi] {
+            let cs = self.class(s);
+            for e in 0..self.nv {
+                if self.trig_of[cs * self.nv + e] as usize == tr {
+                    f(self.pos(m, s, e), a);
+                }
+            }
+        }
+    }
+
     /// Every node at which the environment may answer with position `q`.
     #[inline]
     pub fn position_preds(&self, q: usize, mut f: impl FnMut(usize)) {

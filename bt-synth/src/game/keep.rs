@@ -11,8 +11,14 @@
 
 use super::arena::Arena;
 
-/// The positions from which the environment can keep its liveness assumptions.
+/// The positions from which the environment can keep its liveness assumptions against
+/// every strategy the game allows the agent.
 pub fn env_wins(g: &Arena<'_>) -> Vec<bool> {
+    env_wins_against(g, false)
+}
+
+/// [`env_wins`] against the agent's legal moves, or (`any`) against every move.
+fn env_wins_against(g: &Arena<'_>, any: bool) -> Vec<bool> {
     let np = g.num_positions();
     let inside_c: Vec<bool> = match &g.persist {
         None => vec![true; np],
@@ -24,7 +30,7 @@ pub fn env_wins(g: &Arena<'_>) -> Vec<bool> {
             .collect(),
     };
     let stay = if g.persist.is_some() {
-        env_safe(g, &inside_c)
+        env_safe(g, &inside_c, any)
     } else {
         inside_c
     };
@@ -36,10 +42,10 @@ pub fn env_wins(g: &Arena<'_>) -> Vec<bool> {
             let target: Vec<bool> = (0..np)
                 .map(|p| {
                     let (_, s, e) = g.decode(p);
-                    z[p] && ce[g.class(s)] >> e & 1 == 1 && env_pre(g, p, &z)
+                    z[p] && ce[g.class(s)] >> e & 1 == 1 && env_pre(g, p, &z, any)
                 })
                 .collect();
-            let a = env_attr(g, &target, &z);
+            let a = env_attr(g, &target, &z, any);
             for p in 0..np {
                 next[p] &= a[p];
             }
@@ -50,7 +56,7 @@ pub fn env_wins(g: &Arena<'_>) -> Vec<bool> {
         z = next;
     }
     let all = vec![true; np];
-    env_attr(g, &z, &all)
+    env_attr(g, &z, &all, any)
 }
 
 /// Whether the assumptions of `g` can be kept by the environment from every position
@@ -59,7 +65,7 @@ pub fn keepable(g: &Arena<'_>) -> bool {
     if g.initial.is_empty() {
         return false;
     }
-    let win = env_wins(g);
+    let win = env_wins_against(g, true);
     let np = g.num_positions();
     let mut reach = vec![false; np];
     let mut stack = g.initial.clone();
@@ -79,7 +85,7 @@ pub fn keepable(g: &Arena<'_>) -> bool {
         {
             return false;
         }
-        g.actions(p, |_, n| {
+        g.any_actions(p, |_, n| {
             g.answers(n, |q| {
                 if !reach[q] {
                     reach[q] = true;
@@ -92,22 +98,31 @@ pub fn keepable(g: &Arena<'_>) -> bool {
 }
 
 /// Whether every legal action at `p` lets the environment answer inside `x`.
-fn env_pre(g: &Arena<'_>, p: usize, x: &[bool]) -> bool {
+fn env_pre(g: &Arena<'_>, p: usize, x: &[bool], any: bool) -> bool {
     let mut all = true;
-    g.actions(p, |_, n| {
+    let mut each = |_: u8, n: usize| {
         let mut some = false;
         g.answers(n, |q| some |= x[q]);
         all &= some;
-    });
+    };
+    if any {
+        g.any_actions(p, &mut each);
+    } else {
+        g.actions(p, &mut each);
+    }
     all
 }
 
 /// The positions of `within` from which the environment can force a visit to `target`.
-fn env_attr(g: &Arena<'_>, target: &[bool], within: &[bool]) -> Vec<bool> {
+fn env_attr(g: &Arena<'_>, target: &[bool], within: &[bool], any: bool) -> Vec<bool> {
     let np = g.num_positions();
     let mut left = vec![0u32; np];
     for (p, l) in left.iter_mut().enumerate() {
-        g.actions(p, |_, _| *l += 1);
+        if any {
+            g.any_actions(p, |_, _| *l += 1);
+        } else {
+            g.actions(p, |_, _| *l += 1);
+        }
     }
     let mut node_in = vec![false; g.num_nodes()];
     // With no legal action the play ends there: nothing more is asked of the environment.
@@ -124,7 +139,7 @@ fn env_attr(g: &Arena<'_>, target: &[bool], within: &[bool]) -> Vec<bool> {
             }
         });
         for n in nodes {
-            g.node_preds(n, |p, _| {
+            let mut each = |p: usize, _: u8| {
                 if !inside[p] && within[p] {
                     left[p] -= 1;
                     if left[p] == 0 {
@@ -132,17 +147,24 @@ fn env_attr(g: &Arena<'_>, target: &[bool], within: &[bool]) -> Vec<bool> {
                         queue.push(p);
                     }
                 }
-            });
+            };
+            if any {
+                g.any_node_preds(n, &mut each);
+            } else {
+                g.node_preds(n, &mut each);
+            }
         }
     }
     inside
 }
 
 /// `nu X. cand & pre(X)`: where the environment can stay inside `cand` for ever.
-fn env_safe(g: &Arena<'_>, cand: &[bool]) -> Vec<bool> {
+fn env_safe(g: &Arena<'_>, cand: &[bool], any: bool) -> Vec<bool> {
     let mut x = cand.to_vec();
     loop {
-        let next: Vec<bool> = (0..x.len()).map(|p| x[p] && env_pre(g, p, &x)).collect();
+        let next: Vec<bool> = (0..x.len())
+            .map(|p| x[p] && env_pre(g, p, &x, any))
+            .collect();
         if next == x {
             return x;
         }
@@ -156,7 +178,7 @@ fn env_safe(g: &Arena<'_>, cand: &[bool]) -> Vec<bool> {
 pub fn doomed(g: &Arena<'_>) -> Vec<bool> {
     let nv = g.nv;
     let n = g.ns * nv;
-    let any_dead = g.allowed.iter().any(|&a| a == 0);
+    let any_dead = g.allowed.contains(&0);
     // Where every reachable answer can serve every `GF b`, nothing is doomed.
     let every_node_serves = g.fair.iter().all(|(_, ce)| {
         (0..g.class_label.len())

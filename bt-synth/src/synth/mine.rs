@@ -78,10 +78,25 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         .cloned()
         .chain(derived.iter().map(|d| d.kind.clone()))
         .collect();
-    // Derived assumptions must not be what makes the set impossible to keep; declared
-    // ones the environment cannot keep against every agent are the user's to answer for.
-    if !keepable(&Arena::new(spec, &all)?) && keepable(&Arena::new(spec, declared)?) {
-        return Ok(None);
+    // The derived set must be keepable with the declared assumptions. Where the declared
+    // liveness assumptions cannot be kept against every agent on their own, that is not
+    // the derived set's doing: it is judged with the declared safety assumptions alone.
+    if !keepable(&Arena::new(spec, &all)?) {
+        let base: Vec<AssumptionPart> = if keepable(&Arena::new(spec, declared)?) {
+            declared.to_vec()
+        } else {
+            declared.iter().filter(|a| is_safety(a)).cloned().collect()
+        };
+        if base.len() == declared.len() {
+            return Ok(None);
+        }
+        let with: Vec<AssumptionPart> = base
+            .into_iter()
+            .chain(derived.iter().map(|d| d.kind.clone()))
+            .collect();
+        if !keepable(&Arena::new(spec, &with)?) {
+            return Ok(None);
+        }
     }
     let alternatives = if derived.is_empty() {
         Vec::new()
