@@ -31,6 +31,9 @@ pub enum BitKind {
     Triggered(usize),
     /// The last step broke the declared `FG(b -> X c)` (index into the assumptions).
     Broke(usize),
+    /// The agent's last move left the environment a valuation meeting the declared
+    /// `GF b` (index into the assumptions).
+    Offered(usize),
 }
 
 /// A condition on positions: holds where the state-and-valuation part holds, or where a
@@ -93,6 +96,9 @@ pub struct Arena<'a> {
     pub class_label: Vec<u64>,
     /// Number of trigger patterns `T` (pattern 0 triggers nothing).
     pub ntrig: usize,
+    /// Each pattern: bit `k` set when the `k`-th transition assumption (`G(b -> X c)` or
+    /// `FG(b -> X c)`, in order) is triggered.
+    pub patterns: Vec<u32>,
     /// `[class * V + e]`: the trigger pattern index of a position.
     pub trig_of: Vec<u16>,
     /// `[class(t) * T + tr]`: the valuations the environment may pick at `t`.
@@ -196,32 +202,6 @@ impl<'a> Arena<'a> {
                 bits.push(BitKind::Broke(t.0));
             }
         }
-        if bits.len() > MAX_BITS {
-            return Err(Error::new(
-                ErrorKind::NotImplemented,
-                format!(
-                    "the task and assumptions need {} monitor bits; the exact game supports at most {MAX_BITS}",
-                    bits.len()
-                ),
-            ));
-        }
-        if transitions.len() > 16 {
-            return Err(Error::new(
-                ErrorKind::NotImplemented,
-                "more than 16 transition assumptions G(b -> X c) / FG(b -> X c)",
-            ));
-        }
-        let nm = 1usize << bits.len();
-        let positions = nm.saturating_mul(ns).saturating_mul(nv);
-        if positions > MAX_POSITIONS {
-            return Err(Error::new(
-                ErrorKind::NotImplemented,
-                format!(
-                    "the game would have {positions} positions ({ns} states x {nv} valuations x {nm} monitor values); the limit is {MAX_POSITIONS}"
-                ),
-            ));
-        }
-
         // Trigger patterns of the transition assumptions, per (class, valuation).
         let mut pattern_ids: HashMap<u32, u16> = HashMap::from([(0, 0)]);
         let mut patterns: Vec<u32> = vec![0];
@@ -252,7 +232,6 @@ impl<'a> Arena<'a> {
             .collect();
         let full = space.full();
         let mut allowed = vec![0u64; nc * ntrig];
-        let mut upd = vec![(0u32, 0u32); nc * ntrig * nv];
         for c in 0..nc {
             let label = class_label[c];
             let base = always.iter().fold(full, |m, b| m & mask(&space, b, label));
@@ -264,6 +243,77 @@ impl<'a> Arena<'a> {
                     }
                 }
                 allowed[c * ntrig + tr] = ok;
+            }
+        }
+
+        // The agent must let the environment keep each `GF b`: come, again and again,
+        // where the environment may answer with `b`. Where that depends only on the
+        // state it is a goal on states; where it depends on which transition
+        // assumptions the last step triggered, a monitor bit records "the last move
+        // left the environment `b`".
+        let mut obligations: Vec<(usize, Vec<u64>)> = Vec::new();
+        for (j, a) in assumptions.iter().enumerate() {
+            let AssumptionPart::Recurrent { b } = a else {
+                continue;
+            };
+            let ce: Vec<u64> = class_label.iter().map(|&l| mask(&space, b, l)).collect();
+            let offers = |c: usize, tr: usize| allowed[c * ntrig + tr] & ce[c] != 0;
+            let live = |c: usize, tr: usize| allowed[c * ntrig + tr] != 0;
+            if (0..nc).all(|c| (0..ntrig).all(|tr| !live(c, tr) || offers(c, tr))) {
+                continue;
+            }
+            let by_state = (0..nc).all(|c| {
+                let mut here = (0..ntrig).filter(|&tr| live(c, tr)).map(|tr| offers(c, tr));
+                let first = here.next();
+                here.all(|o| Some(o) == first)
+            });
+            if by_state {
+                let per_class = (0..nc)
+                    .map(|c| {
+                        let o = (0..ntrig).filter(|&tr| live(c, tr)).all(|tr| offers(c, tr));
+                        if o {
+                            full
+                        } else {
+                            0
+                        }
+                    })
+                    .collect();
+                obligations.push((j, per_class));
+            } else {
+                bits.push(BitKind::Offered(j));
+                obligations.push((j, Vec::new()));
+            }
+        }
+        if bits.len() > MAX_BITS {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                format!(
+                    "the task and assumptions need {} monitor bits; the exact game supports at most {MAX_BITS}",
+                    bits.len()
+                ),
+            ));
+        }
+        if transitions.len() > 16 {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                "more than 16 transition assumptions G(b -> X c) / FG(b -> X c)",
+            ));
+        }
+        let nm = 1usize << bits.len();
+        let positions = nm.saturating_mul(ns).saturating_mul(nv);
+        if positions > MAX_POSITIONS {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                format!(
+                    "the game would have {positions} positions ({ns} states x {nv} valuations x {nm} monitor values); the limit is {MAX_POSITIONS}"
+                ),
+            ));
+        }
+
+        let mut upd = vec![(0u32, 0u32); nc * ntrig * nv];
+        for c in 0..nc {
+            let label = class_label[c];
+            for (tr, &pat) in patterns.iter().enumerate() {
                 for e in 0..nv {
                     let env = space.valuation(e);
                     let mut keep = 0u32;
@@ -298,6 +348,12 @@ impl<'a> Arena<'a> {
                                     set |= bit;
                                 } else {
                                     keep |= bit;
+                                }
+                            }
+                            BitKind::Offered(j) => {
+                                let b = assumptions[*j].formulas()[0];
+                                if allowed[c * ntrig + tr] & mask(&space, b, label) != 0 {
+                                    set |= bit;
                                 }
                             }
                             BitKind::Broke(j) => {
@@ -430,40 +486,27 @@ impl<'a> Arena<'a> {
         for b in broke_bit.iter().flatten() {
             broke_mask |= 1 << b;
         }
-        // The agent must let the environment keep each `GF b`: visit, again and again,
-        // states where the environment may answer with `b`. Where that depends on the
-        // transition assumptions' triggers the obligation is left to the verifier.
-        for (j, ce) in &fair {
-            let offers: Vec<Option<bool>> = (0..nc)
-                .map(|c| {
-                    let mut seen: Option<bool> = None;
-                    for tr in 0..ntrig {
-                        let ok = allowed[c * ntrig + tr];
-                        if ok == 0 {
-                            continue;
-                        }
-                        let here = ok & ce[c] != 0;
-                        if seen.is_some_and(|x| x != here) {
-                            return None;
-                        }
-                        seen = Some(here);
-                    }
-                    Some(seen.unwrap_or(true))
-                })
-                .collect();
-            if offers.iter().any(|o| o.is_none()) || offers.iter().all(|o| *o == Some(true)) {
-                continue;
-            }
-            goals.push(Goal {
-                conjunct: Goal::OBLIGE + j,
-                cond: Cond {
-                    ce: offers
-                        .iter()
-                        .map(|o| if *o == Some(true) { full } else { 0 })
-                        .collect(),
+        for (j, per_class) in obligations {
+            let cond = if per_class.is_empty() {
+                let bit = bits
+                    .iter()
+                    .position(|k| *k == BitKind::Offered(j))
+                    .unwrap_or(0);
+                Cond {
+                    ce: vec![0; nc],
+                    any: 1 << bit,
+                    none: 0,
+                }
+            } else {
+                Cond {
+                    ce: per_class,
                     any: 0,
                     none: 0,
-                },
+                }
+            };
+            goals.push(Goal {
+                conjunct: Goal::OBLIGE + j,
+                cond,
             });
         }
         let persist = match (persist_ce, broke_mask) {
@@ -519,6 +562,7 @@ impl<'a> Arena<'a> {
             class_of,
             class_label,
             ntrig,
+            patterns,
             trig_of,
             allowed,
             upd,

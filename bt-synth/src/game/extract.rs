@@ -97,15 +97,20 @@ pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[Assump
                 Some(AssumptionPart::Recurrent { b }) => show(spec, b),
                 _ => String::new(),
             };
-            let states: Vec<bool> = (0..g.ns)
-                .map(|s| goal.cond.ce[g.class(s as u32)] != 0)
-                .collect();
-            let region = b.region(
-                format!("may give {shown}"),
-                format!("the states where the environment may answer with `{shown}`"),
-                &states,
-            );
-            let inside = b.cond(Condition::InRegion(region));
+            let inside = if goal.cond.any != 0 {
+                let bit = goal.cond.any.trailing_zeros() as usize;
+                b.cond(Condition::Flag(b.flag_of[bit]))
+            } else {
+                let states: Vec<bool> = (0..g.ns)
+                    .map(|s| goal.cond.ce[g.class(s as u32)] != 0)
+                    .collect();
+                let region = b.region(
+                    format!("may give {shown}"),
+                    format!("the states where the environment may answer with `{shown}`"),
+                    &states,
+                );
+                b.cond(Condition::InRegion(region))
+            };
             let name = format!("Move to where the environment may give {shown}");
             let sel = b.select(k, &name, all_done);
             let label = format!("BT4: let the environment keep GF {shown}");
@@ -245,6 +250,36 @@ impl Builder<'_, '_> {
         let spec = self.spec;
         let yes = || Condition::Formula(BoolExpr::Const(true));
         let mut children = Vec::new();
+        // The transition assumptions' `b`, remembered for one tick where a bit needs them.
+        let transitions: Vec<(&BoolExpr, &BoolExpr)> = assumptions
+            .iter()
+            .filter_map(|a| match a {
+                AssumptionPart::Transition { b, c }
+                | AssumptionPart::EventualTransition { b, c } => Some((b, c)),
+                _ => None,
+            })
+            .collect();
+        let needs_before = self
+            .g
+            .bits
+            .iter()
+            .any(|k| matches!(k, BitKind::Broke(_) | BitKind::Offered(_)));
+        let before: Vec<u16> = if needs_before {
+            transitions
+                .iter()
+                .map(|(b, _)| {
+                    self.flag(
+                        format!("before[{}]", show(spec, b)),
+                        format!(
+                            "`{}` held at the previous tick (memory beyond eq. 13: which transition assumptions the last step triggered)",
+                            show(spec, b)
+                        ),
+                    )
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
         for kind in self.g.bits.clone() {
             match kind {
                 BitKind::Done(i) => {
@@ -311,28 +346,68 @@ impl Builder<'_, '_> {
                         format!("the last step broke `{text}` (memory beyond eq. 13: the strategy may depend on it)"),
                     );
                     self.flag_of.push(f);
-                    let prev = self.flag(
-                        format!("before[{}]", show(spec, b)),
-                        format!(
-                            "`{}` held at the previous tick (for `{text}`)",
-                            show(spec, b)
-                        ),
-                    );
-                    let was = self.cond(Condition::Flag(prev));
+                    let k = transitions
+                        .iter()
+                        .position(|(tb, tc)| *tb == b && *tc == c)
+                        .unwrap_or(0);
+                    let was = self.cond(Condition::Flag(before[k]));
                     let not_c = self.cond(Condition::Formula(c.clone().not()));
                     let set = self.add(Node::Action(Action::SetFlag(f)));
                     let broke = self.seq(vec![was, not_c, set], false, "broke");
                     let clear = self.add(Node::Action(Action::ClearFlag(f)));
                     children.push(self.fallback(vec![broke, clear], &format!("monitor {text}")));
-                    let cb = self.cond(Condition::Formula(b.clone()));
-                    let set = self.add(Node::Action(Action::SetFlag(prev)));
-                    let now = self.seq(vec![cb, set], false, "holds now");
-                    let clear = self.add(Node::Action(Action::ClearFlag(prev)));
-                    children.push(
-                        self.fallback(vec![now, clear], &format!("remember {}", show(spec, b))),
+                }
+                BitKind::Offered(j) => {
+                    let Some(AssumptionPart::Recurrent { b }) = assumptions.get(j) else {
+                        continue;
+                    };
+                    let shown = show(spec, b);
+                    let f = self.flag(
+                        format!("offered[{shown}]"),
+                        format!("the last move left the environment a way to give `{shown}` (memory beyond eq. 13: for `GF {shown}`)"),
                     );
+                    self.flag_of.push(f);
+                    // One child per trigger pattern, most triggers first: the first whose
+                    // `before` flags are all set is the last step's pattern.
+                    let g = self.g;
+                    let mut order: Vec<usize> = (0..g.ntrig).collect();
+                    order.sort_by_key(|&tr| std::cmp::Reverse(g.patterns[tr].count_ones()));
+                    let mut options = Vec::new();
+                    for tr in order {
+                        let states: Vec<bool> = (0..g.ns)
+                            .map(|t| {
+                                let c = g.class(t as u32);
+                                let label = g.class_label[c];
+                                g.allowed[c * g.ntrig + tr] & g.space.mask(b, label) != 0
+                            })
+                            .collect();
+                        let region = self.region(
+                            format!("may give {shown} (pattern {tr})"),
+                            format!("where the environment may answer with `{shown}` after a step triggering pattern {tr}"),
+                            &states,
+                        );
+                        let inside = self.cond(Condition::InRegion(region));
+                        let set = self.add(Node::Action(Action::SetFlag(f)));
+                        let yes_branch = self.seq(vec![inside, set], false, "offered");
+                        let clear = self.add(Node::Action(Action::ClearFlag(f)));
+                        let decide = self.fallback(vec![yes_branch, clear], "offered?");
+                        let mut seq: Vec<NodeId> = (0..transitions.len())
+                            .filter(|k| g.patterns[tr] >> k & 1 == 1)
+                            .map(|k| self.cond(Condition::Flag(before[k])))
+                            .collect();
+                        seq.push(decide);
+                        options.push(self.seq(seq, false, "after the last step"));
+                    }
+                    children.push(self.fallback(options, &format!("monitor GF {shown}")));
                 }
             }
+        }
+        for (k, (b, _)) in transitions.iter().enumerate().filter(|_| needs_before) {
+            let cb = self.cond(Condition::Formula((*b).clone()));
+            let set = self.add(Node::Action(Action::SetFlag(before[k])));
+            let now = self.seq(vec![cb, set], false, "holds now");
+            let clear = self.add(Node::Action(Action::ClearFlag(before[k])));
+            children.push(self.fallback(vec![now, clear], &format!("remember {}", show(spec, b))));
         }
         (!children.is_empty()).then(|| self.seq(children, false, "monitors"))
     }
