@@ -170,6 +170,8 @@ impl Builder {
         let mut opts = Options::new(self.module_name(written));
         opts.visibility = parse::<syn::Visibility>(&self.visibility, "visibility")?;
         opts.runtime = parse::<syn::Path>(&self.runtime, "runtime path")?;
+        // The written file is tracked by `cargo:rerun-if-changed`, not `include_str!`.
+        opts.include_spec = false;
         let input = SpecInput::File {
             path: path.clone(),
             display: written.to_string(),
@@ -197,7 +199,7 @@ impl Builder {
                 println!("cargo:rerun-if-changed={}", path.display());
             }
         }
-        let (_, source) = self.generate()?;
+        let (path, source) = self.generate()?;
         let dir = match &self.out_dir {
             Some(d) => d.clone(),
             None => std::env::var_os("OUT_DIR")
@@ -209,12 +211,13 @@ impl Builder {
         };
         let file = dir.join(format!("{}.rs", self.module_name(written)));
         if std::fs::read_to_string(&file).ok().as_deref() != Some(source.as_str()) {
-            std::fs::write(&file, source).map_err(|e| {
+            // OUT_DIR is the build's own: replacing the file there is expected.
+            crate::fsio::write_file(&file, source.as_bytes(), true, &[&path]).map_err(|e| {
                 BuildError(Error::new(
                     ErrorKind::Codegen,
                     format!(
                         "cannot write the module for `{written}` to OUT_DIR: {}",
-                        e.kind()
+                        e.message
                     ),
                 ))
             })?;

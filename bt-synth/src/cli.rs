@@ -8,8 +8,10 @@ use serde_json::json;
 
 use crate::error::{Error, ErrorKind};
 use crate::export::{self, Format as ExportFormat};
+use crate::fsio;
+use crate::limits::{MAX_SIM_STEPS, MAX_TREE_BYTES};
 use crate::ltl::{parse_assumptions, AssumptionPart};
-use crate::simulate::{simulate as run, Strategy};
+use crate::simulate::{Run, Strategy};
 use crate::spec::{Mode, Spec};
 use crate::synth::{synthesize, Synthesis};
 use crate::tree::Tree;
@@ -191,11 +193,13 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
     Ok(s)
 }
 
-/// `bt-synth codegen SPEC`: the module `synthesize!` would generate, formatted. The
-/// path is relative to the current directory, and named as given.
+/// `bt-synth codegen SPEC`: the module `synthesize!` would generate, formatted, without
+/// its `include_str!` of the spec (that tracks rebuilds inside a crate and would put
+/// this machine's absolute path into the printed file). The path is read relative to
+/// the current directory and named by [`fsio::display_name`].
 pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
     use crate::codegen::{self, Options, SpecInput};
-    let written = path.display().to_string();
+    let written = fsio::display_name(path);
     let module = module.map_or_else(
         || codegen::snake_name(&path.file_stem().unwrap_or_default().to_string_lossy()),
         str::to_string,
@@ -204,7 +208,9 @@ pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
         path: path.to_path_buf(),
         display: written,
     };
-    codegen::generate_module(&input, &Options::new(module))
+    let mut opts = Options::new(module);
+    opts.include_spec = false;
+    codegen::generate_module(&input, &opts)
         .and_then(codegen::format)
         .map_err(|e| Failure::from_error(e, false))
 }
@@ -226,36 +232,98 @@ pub fn all_assumptions(spec: &Spec, syn: &Synthesis) -> Vec<AssumptionPart> {
     verify::assumptions_of(spec, syn)
 }
 
-/// `bt-synth simulate SPEC`.
+/// `bt-synth simulate SPEC`, its output collected (see [`simulate_to`]).
 pub fn simulate(path: &Path, opts: SimulateOptions, json: bool) -> Outcome {
-    let (spec, syn) = synthesized(path, None, json)?;
-    let trace = run(
-        &spec,
-        &syn.tree,
-        &all_assumptions(&spec, &syn),
-        opts.strategy,
-        opts.steps,
-        opts.seed,
-    );
-    if json {
-        let out = json!({ "ok": true, "derived_assumptions": syn.derived, "trace": trace });
-        return Ok(format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
+    let mut out = Vec::new();
+    simulate_to(path, opts, json, &mut out)?;
+    Ok(String::from_utf8_lossy(&out).into_owned())
+}
+
+/// `bt-synth simulate SPEC`, streamed to `out` one tick at a time: memory does not
+/// grow with `--steps`, which is at most [`MAX_SIM_STEPS`].
+pub fn simulate_to(
+    path: &Path,
+    opts: SimulateOptions,
+    json: bool,
+    out: &mut dyn std::io::Write,
+) -> Result<(), Failure> {
+    if opts.steps as u64 > MAX_SIM_STEPS {
+        return Err(Failure::from_error(
+            Error::new(
+                ErrorKind::Limit,
+                format!(
+                    "--steps {}: at most {MAX_SIM_STEPS} ticks are simulated",
+                    opts.steps
+                ),
+            ),
+            json,
         ));
     }
-    let mut s = String::new();
-    let _ = writeln!(s, "derived assumptions: {}", syn.derived_formula());
-    for step in &trace {
-        if opts.map {
-            s.push_str(&draw(&spec, step.state));
+    let (spec, syn) = synthesized(path, None, json)?;
+    let assumptions = all_assumptions(&spec, &syn);
+    let trace = Run::new(&spec, &syn.tree, &assumptions, opts.strategy, opts.seed).take(opts.steps);
+    let written = if json {
+        simulate_json(&syn, trace, out)
+    } else {
+        simulate_text(&spec, &syn, trace, opts.map, out)
+    };
+    match written {
+        // A closed pipe (`| head`) ends the run; it is not an error.
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure::from_error(
+            Error::new(ErrorKind::Io, format!("cannot write the run: {e}")),
+            json,
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// The run as the JSON object `{"derived_assumptions", "ok", "trace"}`, pretty-printed
+/// as `serde_json` would print it whole, one step at a time.
+fn simulate_json(
+    syn: &Synthesis,
+    trace: impl Iterator<Item = crate::simulate::Step>,
+    out: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    let head =
+        serde_json::to_string_pretty(&json!({ "ok": true, "derived_assumptions": syn.derived }))
+            .unwrap_or_default();
+    // `head` ends with "\n}": reopen the object to add the trace after its last key.
+    write!(
+        out,
+        "{},\n  \"trace\": [",
+        head.trim_end_matches('}').trim_end()
+    )?;
+    let mut any = false;
+    for step in trace {
+        let text = serde_json::to_string_pretty(&step).unwrap_or_default();
+        write!(out, "{}\n", if any { "," } else { "" })?;
+        for (i, line) in text.lines().enumerate() {
+            write!(out, "{}    {line}", if i > 0 { "\n" } else { "" })?;
+        }
+        any = true;
+    }
+    writeln!(out, "{}]\n}}", if any { "\n  " } else { "" })
+}
+
+/// The run as text, a line per tick (after the map, with `--map`).
+fn simulate_text(
+    spec: &Spec,
+    syn: &Synthesis,
+    trace: impl Iterator<Item = crate::simulate::Step>,
+    map: bool,
+    out: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    writeln!(out, "derived assumptions: {}", syn.derived_formula())?;
+    for step in trace {
+        if map {
+            out.write_all(draw(spec, step.state).as_bytes())?;
         }
         let labels: Vec<&str> = (0..spec.symbols.agent.len())
             .filter(|&i| spec.world.label(step.state) >> i & 1 == 1)
             .map(|i| spec.symbols.agent[i].as_str())
             .collect();
-        let _ = writeln!(
-            s,
+        writeln!(
+            out,
             "t={:<4} state {:<8} labels {{{}}} env {{{}}} action {:<6} {}",
             step.tick,
             step.state_name,
@@ -263,9 +331,9 @@ pub fn simulate(path: &Path, opts: SimulateOptions, json: bool) -> Outcome {
             step.env_true.join(","),
             step.action,
             step.status
-        );
+        )?;
     }
-    Ok(s)
+    Ok(())
 }
 
 /// The grid with the agent drawn as `@` (empty for explicit worlds).
@@ -284,9 +352,11 @@ pub fn draw(spec: &Spec, at: u32) -> String {
     s
 }
 
-/// `bt-synth export SPEC --format FORMAT [-o FILE]`: synthesize, then write the result
-/// in `format`, to `out` if given (the output is then empty), else to the returned text.
-pub fn export(path: &Path, format: ExportFormat, out: Option<&Path>) -> Outcome {
+/// `bt-synth export SPEC --format FORMAT [-o FILE [--force]]`: synthesize, then write
+/// the result in `format`, to `out` if given (the output is then empty), else to the
+/// returned text. The file is written as [`fsio::write_file`] does: never the spec, an
+/// existing file only if `force`.
+pub fn export(path: &Path, format: ExportFormat, out: Option<&Path>, force: bool) -> Outcome {
     let (spec, syn) = synthesized(path, None, false)?;
     let text = match format {
         ExportFormat::Promela => export::promela(&spec, &syn),
@@ -294,15 +364,8 @@ pub fn export(path: &Path, format: ExportFormat, out: Option<&Path>) -> Outcome 
     .map_err(|e| Failure::from_error(e, false))?;
     match out {
         Some(file) => {
-            std::fs::write(file, text).map_err(|e| {
-                Failure::from_error(
-                    Error::new(
-                        ErrorKind::Io,
-                        format!("cannot write `{}`: {e}", file.display()),
-                    ),
-                    false,
-                )
-            })?;
+            fsio::write_file(file, text.as_bytes(), force, &[path])
+                .map_err(|e| Failure::from_error(e, false))?;
             Ok(String::new())
         }
         None => Ok(text),
@@ -332,7 +395,7 @@ pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
             let mut all: Vec<AssumptionPart> =
                 spec.assumptions.iter().map(|a| a.kind.clone()).collect();
             all.extend(derived.iter().cloned());
-            (tree, all, Vec::new(), file.display().to_string())
+            (tree, all, Vec::new(), fsio::display_name(file))
         }
         None => {
             let syn = synthesize(&spec).map_err(fail)?;
@@ -393,9 +456,14 @@ fn parse_formula(text: &str, spec: &Spec) -> Result<Vec<AssumptionPart>, Error> 
 /// --format json` (an object with `tree` and `derived_assumptions`), or a bare tree.
 /// Validated against the spec's world.
 pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>), Error> {
-    let name = file.display();
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| Error::new(ErrorKind::Io, format!("cannot read tree `{name}`: {e}")))?;
+    let name = fsio::display_name(file);
+    let bytes = fsio::read_capped(file, &name, "tree", MAX_TREE_BYTES)?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        Error::new(
+            ErrorKind::Tree,
+            format!("`{name}` is not UTF-8 text: {}", e.utf8_error()),
+        )
+    })?;
     let bad = |e: serde_json::Error| {
         Error::new(
             ErrorKind::Tree,

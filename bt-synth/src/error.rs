@@ -37,6 +37,8 @@ pub enum ErrorKind {
     /// Code generation failed: a bad module name or option, or an output file that
     /// could not be written.
     Codegen,
+    /// An input exceeds one of the limits of [`crate::limits`].
+    Limit,
 }
 
 /// Where in a spec file an error points.

@@ -16,6 +16,8 @@ pub mod cli;
 pub mod codegen;
 pub mod error;
 pub mod export;
+pub mod fsio;
+pub mod limits;
 pub mod ltl;
 pub mod simulate;
 pub mod source;

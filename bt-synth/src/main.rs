@@ -82,9 +82,13 @@ enum Command {
         /// What to write: `promela`, the closed loop with its LTL claim, for SPIN.
         #[arg(long, value_enum)]
         format: ExportFormat,
-        /// Write to this file instead of standard output.
+        /// Write to this file instead of standard output (never the spec; an existing
+        /// file only with `--force`).
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// Replace an existing output file (or a symbolic link, not its target).
+        #[arg(long)]
+        force: bool,
     },
     /// Synthesize and print the generated Rust module (what `synthesize!` expands to).
     Codegen {
@@ -149,7 +153,7 @@ fn main() -> ExitCode {
             seed,
             map,
             format,
-        } => cli::simulate(
+        } => cli::simulate_to(
             &spec,
             cli::SimulateOptions {
                 steps,
@@ -162,17 +166,21 @@ fn main() -> ExitCode {
                 map,
             },
             matches!(format, Format::Json),
-        ),
+            &mut std::io::BufWriter::new(std::io::stdout().lock()),
+        )
+        .map(|()| String::new()),
         Command::Export {
             spec,
             format,
             output,
+            force,
         } => cli::export(
             &spec,
             match format {
                 ExportFormat::Promela => bt_synth::export::Format::Promela,
             },
             output.as_deref(),
+            force,
         ),
         Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };

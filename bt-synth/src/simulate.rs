@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::ltl::{AssumptionPart, Prop};
 use crate::spec::Spec;
-use crate::tree::{Machine, Tree};
+use crate::tree::{Machine, Memory, Tree};
 
 /// How the simulated environment chooses its valuations.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,36 +80,92 @@ pub fn simulate(
     steps: usize,
     seed: u64,
 ) -> Vec<Step> {
-    let world = &spec.world;
-    let machine = Machine::new(tree);
-    let mut memory = machine.initial_memory();
-    let mut rng = Rng::new(seed);
-    let n_env = spec.symbols.env.len().min(16);
-    let mut since: Vec<usize> = vec![0; assumptions.len()];
-    let mut state = world.initial();
-    let mut prev: Option<(u32, u64)> = None;
-    let mut trace = Vec::with_capacity(steps);
-    for tick in 0..steps {
-        let label = world.label(state);
+    Run::new(spec, tree, assumptions, strategy, seed)
+        .take(steps)
+        .collect()
+}
+
+/// A run of `tree` under `assumptions`, one [`Step`] per tick for ever: memory is per
+/// tick, so a caller can stream a run of any length.
+pub struct Run<'a> {
+    spec: &'a Spec,
+    machine: Machine<'a>,
+    memory: Memory,
+    assumptions: &'a [AssumptionPart],
+    strategy: Strategy,
+    rng: Rng,
+    n_env: usize,
+    /// Per assumption, ticks since a `GF b` was last granted.
+    since: Vec<usize>,
+    state: u32,
+    prev: Option<(u32, u64)>,
+    tick: usize,
+}
+
+impl<'a> Run<'a> {
+    /// The run from the world's initial state.
+    pub fn new(
+        spec: &'a Spec,
+        tree: &'a Tree,
+        assumptions: &'a [AssumptionPart],
+        strategy: Strategy,
+        seed: u64,
+    ) -> Run<'a> {
+        let machine = Machine::new(tree);
+        let memory = machine.initial_memory();
+        Run {
+            spec,
+            machine,
+            memory,
+            assumptions,
+            strategy,
+            rng: Rng::new(seed),
+            n_env: spec.symbols.env.len().min(16),
+            since: vec![0; assumptions.len()],
+            state: spec.world.initial(),
+            prev: None,
+            tick: 0,
+        }
+    }
+}
+
+impl Iterator for Run<'_> {
+    type Item = Step;
+
+    fn next(&mut self) -> Option<Step> {
+        let Run {
+            spec,
+            machine,
+            memory,
+            assumptions,
+            strategy,
+            rng,
+            n_env,
+            since,
+            state,
+            prev,
+            tick,
+        } = self;
+        let (world, state_now, prev_now, tick_now) = (&spec.world, *state, *prev, *tick);
+        let label = world.label(state_now);
         let allowed = |env: u64, strict_fair: bool| {
             assumptions.iter().enumerate().all(|(k, a)| match a {
                 AssumptionPart::Always { b } => b.eval(label, env),
-                AssumptionPart::Transition { b, c } => {
-                    prev.is_none_or(|(ps, pe)| !b.eval(world.label(ps), pe) || c.eval(label, env))
-                }
+                AssumptionPart::Transition { b, c } => prev_now
+                    .is_none_or(|(ps, pe)| !b.eval(world.label(ps), pe) || c.eval(label, env)),
                 AssumptionPart::EventualTransition { b, c } => {
-                    tick < PERSIST_FROM
-                        || prev.is_none_or(|(ps, pe)| {
+                    tick_now < PERSIST_FROM
+                        || prev_now.is_none_or(|(ps, pe)| {
                             !b.eval(world.label(ps), pe) || c.eval(label, env)
                         })
                 }
-                AssumptionPart::Persistent { b } => tick < PERSIST_FROM || b.eval(label, env),
+                AssumptionPart::Persistent { b } => tick_now < PERSIST_FROM || b.eval(label, env),
                 AssumptionPart::Recurrent { b } => {
                     !strict_fair || since[k] < FAIRNESS_PERIOD || b.eval(label, env)
                 }
             })
         };
-        let all: Vec<u64> = (0..1u64 << n_env).collect();
+        let all: Vec<u64> = (0..1u64 << *n_env).collect();
         let mut options: Vec<u64> = all.iter().copied().filter(|&e| allowed(e, true)).collect();
         if options.is_empty() {
             options = all.iter().copied().filter(|&e| allowed(e, false)).collect();
@@ -117,20 +173,20 @@ pub fn simulate(
         if options.is_empty() {
             options = all.clone();
         }
-        let env = choose(&options, strategy, &mut rng, |e| {
+        let env = choose(&options, *strategy, rng, |e| {
             let mut m = memory.clone();
-            machine.tick(world, &mut m, state, e).action == crate::world::STAY
+            machine.tick(world, &mut m, state_now, e).action == crate::world::STAY
         });
         for (k, a) in assumptions.iter().enumerate() {
             if let AssumptionPart::Recurrent { b } = a {
                 since[k] = if b.eval(label, env) { 0 } else { since[k] + 1 };
             }
         }
-        let out = machine.tick(world, &mut memory, state, env);
-        trace.push(Step {
-            tick,
-            state,
-            state_name: world.state_name(state),
+        let out = machine.tick(world, memory, state_now, env);
+        let step = Step {
+            tick: tick_now,
+            state: state_now,
+            state_name: world.state_name(state_now),
             env,
             env_true: (0..spec.symbols.env.len())
                 .filter(|&i| env >> i & 1 == 1)
@@ -144,11 +200,12 @@ pub fn simulate(
                 Status::Running => "running",
             }
             .to_string(),
-        });
-        prev = Some((state, env));
-        state = world.tau(state, out.action).unwrap_or(state);
+        };
+        *prev = Some((state_now, env));
+        *state = world.tau(state_now, out.action).unwrap_or(state_now);
+        *tick += 1;
+        Some(step)
     }
-    trace
 }
 
 fn choose(

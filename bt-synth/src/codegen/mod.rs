@@ -47,6 +47,11 @@ pub struct Options {
     pub track: Option<PathBuf>,
     /// The spec's name as the user wrote it, for the docs.
     pub spec_name: String,
+    /// Whether [`generate_module`] sets `track` for a spec file (default `true`: the
+    /// macro's only way to make Cargo rebuild). Off for output that is a file of its
+    /// own (build scripts use `cargo:rerun-if-changed`; `bt-synth codegen` prints), so
+    /// that no absolute path of the build machine lands in it.
+    pub include_spec: bool,
 }
 
 impl Options {
@@ -59,6 +64,7 @@ impl Options {
             runtime: quote!(::bt_runtime),
             track: None,
             spec_name: String::new(),
+            include_spec: true,
         }
     }
 }
@@ -100,7 +106,7 @@ pub fn generate_module(input: &SpecInput, opts: &Options) -> Result<TokenStream>
     let spec = match input {
         SpecInput::File { path, display } => {
             let spec = Spec::load_named(path, display)?;
-            opts.track = Some(absolute(path));
+            opts.track = opts.include_spec.then(|| absolute(path));
             opts.spec_name = display.clone();
             spec
         }

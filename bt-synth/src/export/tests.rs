@@ -168,12 +168,12 @@ fn the_export_command_prints_or_writes_the_model() {
         env!("CARGO_MANIFEST_DIR"),
         "/../examples/specs/paper-example-2.toml"
     ));
-    let Ok(printed) = crate::cli::export(&spec, Format::Promela, None) else {
+    let Ok(printed) = crate::cli::export(&spec, Format::Promela, None, false) else {
         panic!("export failed");
     };
     assert!(printed.starts_with("/* bt-synth: the closed loop of"));
     let file = std::env::temp_dir().join(format!("bt-synth-export-{}.pml", std::process::id()));
-    let Ok(nothing) = crate::cli::export(&spec, Format::Promela, Some(&file)) else {
+    let Ok(nothing) = crate::cli::export(&spec, Format::Promela, Some(&file), true) else {
         panic!("export -o failed");
     };
     assert_eq!(nothing, "");

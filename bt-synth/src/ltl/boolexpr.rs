@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::limits::MAX_SUGGEST_LEN;
+
 /// A proposition: an agent (world label) proposition or an environment one, by index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Prop {
@@ -40,13 +42,24 @@ impl Symbols {
         }
     }
 
-    /// The declared name nearest to `name` (edit distance), for "did you mean".
+    /// The declared name nearest to `name` (edit distance), for "did you mean". The
+    /// distance is at least the difference in length, so only names close in length are
+    /// compared, and none longer than [`MAX_SUGGEST_LEN`]: the cost stays bounded.
     pub fn nearest(&self, name: &str) -> Option<&str> {
+        let len = name.chars().count();
+        if len > MAX_SUGGEST_LEN {
+            return None;
+        }
+        let allowed = |other: usize| (other.max(len) / 2).max(1) + 1;
         self.agent
             .iter()
             .chain(self.env.iter())
-            .map(|n| (edit_distance(name, n), n))
-            .filter(|(d, n)| *d <= (n.chars().count().max(name.chars().count()) / 2).max(1) + 1)
+            .filter_map(|n| {
+                let other = n.chars().count();
+                (other <= MAX_SUGGEST_LEN && other.abs_diff(len) <= allowed(other))
+                    .then(|| (edit_distance(name, n), n))
+                    .filter(|(d, _)| *d <= allowed(other))
+            })
             .min_by_key(|(d, _)| *d)
             .map(|(_, n)| n.as_str())
     }

@@ -17,7 +17,7 @@ use super::{FormulaError, Prop, Symbols};
 use crate::error::ErrorKind;
 
 /// Most levels of operator nesting a formula may have.
-pub(super) const MAX_DEPTH: usize = 256;
+pub const MAX_DEPTH: usize = 256;
 
 /// Index of a node in [`Ast::nodes`].
 pub(super) type NodeId = usize;

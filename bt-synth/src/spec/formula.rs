@@ -5,7 +5,8 @@ use std::ops::Range;
 
 use toml::Spanned;
 
-use crate::error::Result;
+use crate::error::{ErrorKind, Result};
+use crate::limits::MAX_FORMULA_BYTES;
 use crate::ltl::{Conjunct, FormulaError};
 use crate::source::Source;
 use crate::spec::strings;
@@ -34,10 +35,25 @@ pub(super) fn parse<K>(
     let text = formula.get_ref();
     let to_file =
         |range: Range<usize>| strings::file_range(&source.text, formula.span(), clamp(text, range));
+    if text.len() > MAX_FORMULA_BYTES {
+        return Err(source.error(
+            ErrorKind::Limit,
+            to_file(MAX_FORMULA_BYTES..MAX_FORMULA_BYTES + 1),
+            format!(
+                "the formula is {} bytes long; at most {MAX_FORMULA_BYTES} are supported",
+                text.len()
+            ),
+        ));
+    }
     match parse(text) {
         Ok(mut conjuncts) => {
-            for c in &mut conjuncts {
-                c.span = to_file(c.span.clone());
+            let ranges: Vec<Range<usize>> = conjuncts
+                .iter()
+                .map(|c| clamp(text, c.span.clone()))
+                .collect();
+            let placed = strings::file_ranges(&source.text, formula.span(), &ranges);
+            for (c, span) in conjuncts.iter_mut().zip(placed) {
+                c.span = span;
             }
             Ok(conjuncts)
         }

@@ -48,11 +48,13 @@ mod raw;
 pub mod strings;
 
 use std::ops::Range;
-use std::path::{Component, Path, PathBuf};
+use std::path::Path;
 
 use serde::Deserialize;
 
 use crate::error::{Error, ErrorKind, Result};
+pub use crate::fsio::display_name;
+use crate::limits::{MAX_CONJUNCTS, MAX_SPEC_BYTES};
 use crate::ltl::{self, AssumptionPart, Conjunct, Symbols, TaskPart};
 use crate::source::Source;
 use crate::world::World;
@@ -95,7 +97,8 @@ pub struct Spec {
 
 impl Spec {
     /// Read and check the spec file at `path`. Errors name the file by
-    /// [`display_name`]`(path)`, never by an absolute path.
+    /// [`display_name`]`(path)`. FIFOs, devices and files over
+    /// [`MAX_SPEC_BYTES`] are refused before reading.
     pub fn load(path: &Path) -> Result<Spec> {
         Spec::load_named(path, &display_name(path))
     }
@@ -103,12 +106,7 @@ impl Spec {
     /// Read and check the spec file at `path`, naming it `display_name` in errors (the
     /// macro passes the path as the user wrote it, relative to their crate).
     pub fn load_named(path: &Path, display_name: &str) -> Result<Spec> {
-        let bytes = std::fs::read(path).map_err(|e| {
-            Error::new(
-                ErrorKind::Io,
-                format!("cannot read spec `{display_name}`: {e}"),
-            )
-        })?;
+        let bytes = crate::fsio::read_capped(path, display_name, "spec", MAX_SPEC_BYTES)?;
         Spec::parse_bytes(display_name, bytes)
     }
 
@@ -136,6 +134,16 @@ impl Spec {
 
     /// Check the spec held in `source`.
     pub fn parse(source: Source) -> Result<Spec> {
+        if source.text.len() as u64 > MAX_SPEC_BYTES {
+            return Err(source.error(
+                ErrorKind::Limit,
+                MAX_SPEC_BYTES as usize..MAX_SPEC_BYTES as usize + 1,
+                format!(
+                    "the spec is {} bytes; at most {MAX_SPEC_BYTES} are supported",
+                    source.text.len()
+                ),
+            ));
+        }
         let raw = {
             let doc = toml_edit::ImDocument::parse(source.text.as_str())
                 .map_err(|e| syntax_error(&source, &e))?;
@@ -149,12 +157,14 @@ impl Spec {
             env,
         };
         let task = formula::parse(&source, &raw.task, |t| ltl::parse_task(t, &symbols))?;
+        too_many(&source, &task, "the task has")?;
         let mut assumptions = Vec::new();
         if let Some(list) = raw.assumptions {
             let span = list.span();
             for f in list.into_inner().into_list(span) {
                 let parsed = formula::parse(&source, &f, |t| ltl::parse_assumptions(t, &symbols))?;
                 assumptions.extend(parsed);
+                too_many(&source, &assumptions, "the declared assumptions have")?;
             }
         }
         let mode = match raw.mode.as_ref().map(|m| (m, m.get_ref().as_str())) {
@@ -183,45 +193,20 @@ impl Spec {
     }
 }
 
-/// The name errors show for the spec at `path`: the path as given if relative; if
-/// absolute, relative to the current directory when inside it, else the file name only
-/// (an absolute path would leak the machine's layout into messages and snapshots).
-pub fn display_name(path: &Path) -> String {
-    if path.is_relative() {
-        return path.display().to_string();
+/// An error at the first conjunct past [`MAX_CONJUNCTS`], if there is one (`what`
+/// is the sentence's subject and verb).
+fn too_many<K>(source: &Source, conjuncts: &[ltl::Conjunct<K>], what: &str) -> Result<()> {
+    match conjuncts.get(MAX_CONJUNCTS) {
+        None => Ok(()),
+        Some(c) => Err(source.error(
+            ErrorKind::Limit,
+            c.span.clone(),
+            format!(
+                "{what} {} conjuncts; at most {MAX_CONJUNCTS} are supported",
+                conjuncts.len()
+            ),
+        )),
     }
-    let path = normalize(path);
-    if let Ok(cwd) = std::env::current_dir() {
-        let canonical = cwd.canonicalize().ok();
-        for base in std::iter::once(&cwd).chain(canonical.as_ref()) {
-            if let Ok(rel) = path.strip_prefix(normalize(base)) {
-                if !rel.as_os_str().is_empty() {
-                    return rel.display().to_string();
-                }
-            }
-        }
-    }
-    path.file_name().map_or_else(
-        || "<spec>".to_string(),
-        |n| n.to_string_lossy().into_owned(),
-    )
-}
-
-/// `path` with `.` and `..` resolved lexically, so that `cwd/../x` does not count as
-/// inside `cwd`. (Symlinks may make this differ from the filesystem's view; it only
-/// chooses a display name.)
-fn normalize(path: &Path) -> PathBuf {
-    let mut out = PathBuf::new();
-    for c in path.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                out.pop();
-            }
-            c => out.push(c),
-        }
-    }
-    out
 }
 
 /// Invalid TOML.

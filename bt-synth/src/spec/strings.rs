@@ -5,8 +5,8 @@
 //! the first newline TOML drops after `"""` / `'''`, `\r\n` (decoded as `\n`) and, in
 //! multi-line basic strings, a line-ending backslash that swallows all whitespace up to
 //! the next non-blank character. These functions re-walk the raw literal to undo that.
-//! They are only called to place errors and conjunct spans, so the linear walk per call
-//! is cheap; a span that is not a string literal degrades to plain addition.
+//! One walk places all of a formula's conjuncts ([`file_ranges`]), so loading stays
+//! linear in the file; a span that is not a string literal degrades to plain addition.
 
 use std::ops::Range;
 
@@ -127,35 +127,63 @@ pub fn file_offset(text: &str, span: Range<usize>, offset: usize) -> usize {
 /// in `text`: from the start of the unit holding `range.start` to the end of the unit
 /// holding the last byte of `range`.
 pub fn file_range(text: &str, span: Range<usize>, range: Range<usize>) -> Range<usize> {
+    let start = range.start;
+    file_ranges(text, span.clone(), std::slice::from_ref(&range))
+        .pop()
+        .unwrap_or(span.start + start..span.start + start)
+}
+
+/// [`file_range`] of each of `ranges`, in one walk over the literal when they are sorted
+/// and do not overlap (a formula's conjuncts), so that mapping them all is linear.
+pub fn file_ranges(text: &str, span: Range<usize>, ranges: &[Range<usize>]) -> Vec<Range<usize>> {
+    let in_order = ranges.windows(2).all(|w| w[0].end <= w[1].start);
+    if !in_order && ranges.len() > 1 {
+        return ranges
+            .iter()
+            .map(|r| file_range(text, span.clone(), r.clone()))
+            .collect();
+    }
     let Some((units, content_end)) = units(text, span.clone()) else {
-        let start = span.start.saturating_add(range.start).min(span.end);
-        let end = span.start.saturating_add(range.end).clamp(start, span.end);
-        return start..end;
+        return ranges
+            .iter()
+            .map(|range| {
+                let start = span.start.saturating_add(range.start).min(span.end);
+                let end = span.start.saturating_add(range.end).clamp(start, span.end);
+                start..end
+            })
+            .collect();
     };
+    let mut units = units.filter(|u| u.decoded > 0).peekable();
+    // Decoded bytes before the unit `units.peek()` returns.
     let mut decoded = 0usize;
-    let mut start = None;
-    for unit in units {
-        if unit.decoded == 0 {
+    let mut out = Vec::with_capacity(ranges.len());
+    for range in ranges {
+        while let Some(u) = units.next_if(|u| decoded + u.decoded <= range.start) {
+            decoded += u.decoded;
+        }
+        let Some(first) = units.peek() else {
+            out.push(content_end..content_end);
+            continue;
+        };
+        let s = first.raw.0;
+        if range.end <= range.start {
+            out.push(s..s);
             continue;
         }
-        let next = decoded + unit.decoded;
-        if start.is_none() && range.start < next {
-            start = Some(unit.raw.0);
-        }
-        if let Some(s) = start {
-            if range.end <= next {
-                let end = if range.end > range.start {
-                    unit.raw.1
-                } else {
-                    s
-                };
-                return s..end;
+        // The unit holding the range's last byte ends it; it is not consumed, since the
+        // next range may start inside it.
+        let mut end = content_end;
+        while let Some(u) = units.peek() {
+            if range.end <= decoded + u.decoded {
+                end = u.raw.1;
+                break;
             }
+            decoded += u.decoded;
+            units.next();
         }
-        decoded = next;
+        out.push(s..end.max(s));
     }
-    let s = start.unwrap_or(content_end);
-    s..content_end.max(s)
+    out
 }
 
 #[cfg(test)]
@@ -239,6 +267,28 @@ mod tests {
         let (_, span) = value(text);
         let r = file_range(text, span, 1..3);
         assert_eq!(&text[r], r"\u00e9");
+    }
+
+    #[test]
+    fn one_walk_places_sorted_ranges_as_single_calls_do() {
+        let text = "v = \"a\\u00e9b & c\\td & eee\"";
+        let (decoded, span) = value(text);
+        let ranges = [0..1, 1..3, 3..4, 4..4, 7..9, 12..decoded.len(), 20..30];
+        let batch = file_ranges(text, span.clone(), &ranges);
+        let single: Vec<_> = ranges
+            .iter()
+            .map(|r| {
+                let mut one = file_ranges(text, span.clone(), std::slice::from_ref(r));
+                one.pop().unwrap()
+            })
+            .collect();
+        assert_eq!(batch, single);
+        assert_eq!(&text[batch[1].clone()], "\\u00e9");
+        // Out of order: each is placed on its own, with the same result.
+        let rev: Vec<_> = ranges.iter().rev().cloned().collect();
+        let mut back = file_ranges(text, span, &rev);
+        back.reverse();
+        assert_eq!(back, batch);
     }
 
     #[test]

@@ -64,9 +64,11 @@ fn paper_examples_load_with_their_start_cells() {
         );
         assert_eq!(cell(&spec, spec.world.initial()), start, "{file}");
         assert_eq!(spec.symbols.env, env, "{file}");
+        // The examples lie outside the test's directory: named as given.
         assert_eq!(
-            spec.source.name, file,
-            "{file}: display name is the file name"
+            spec.source.name,
+            examples().join(file).display().to_string(),
+            "{file}: display name is the path as given"
         );
         assert_eq!(spec.mode, Mode::Derive);
     }
@@ -290,16 +292,6 @@ fn odd_parser_spans_do_not_panic() {
     })
     .unwrap_err();
     assert_eq!(err.location.unwrap().column, 6);
-}
-
-#[test]
-fn display_names_are_never_absolute() {
-    assert_eq!(display_name(Path::new("specs/a.toml")), "specs/a.toml");
-    let cwd = std::env::current_dir().unwrap();
-    assert_eq!(display_name(&cwd.join("x/b.toml")), "x/b.toml");
-    assert_eq!(display_name(Path::new("/nowhere/else/c.toml")), "c.toml");
-    assert_eq!(display_name(&cwd.join("../d.toml")), "d.toml");
-    assert_eq!(display_name(&cwd.join("./x/./e.toml")), "x/e.toml");
 }
 
 #[test]

@@ -150,6 +150,7 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
         });
     }
     let tree = build::build(spec, &c, &plan);
+    tree.check_size(spec)?;
     let stats = Stats {
         states: spec.world.num_states(),
         nodes: tree.nodes.len(),

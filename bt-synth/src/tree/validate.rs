@@ -4,7 +4,9 @@
 
 use super::{Action, Condition, Machine, Node, Tree};
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_TREE_NODES;
 use crate::ltl::{BoolExpr, Prop, Symbols};
+use crate::spec::Spec;
 use crate::world::World;
 
 /// The deepest tree accepted: the interpreter and the runtime's check recurse once per
@@ -123,6 +125,33 @@ impl Tree {
             }
         }
         Ok(())
+    }
+
+    /// Check that every id of the tree fits its `u16`: at most [`MAX_TREE_NODES`] nodes,
+    /// and as many flags, move tables, regions and guards. Synthesis calls it last, so a
+    /// task too large for the ids is an error with the figure (located at the spec's
+    /// task) rather than a tree whose ids wrapped.
+    pub fn check_size(&self, spec: &Spec) -> Result<()> {
+        let counts = [
+            ("nodes", self.nodes.len()),
+            ("memory flags", self.flags.len()),
+            ("move tables", self.moves.len()),
+            ("regions", self.regions.len()),
+            ("guards", self.guards.len()),
+        ];
+        match counts.iter().find(|(_, n)| *n > MAX_TREE_NODES) {
+            None => Ok(()),
+            Some((what, n)) => Err(spec
+                .source
+                .error(
+                    ErrorKind::Limit,
+                    spec.task_span.clone(),
+                    format!(
+                        "the task needs a tree with {n} {what}; at most {MAX_TREE_NODES} are supported (ids are 16-bit)"
+                    ),
+                )
+                .with_help("split the task, or merge conjuncts that repeat the same goal")),
+        }
     }
 
     /// The root's subtree is a tree no deeper than [`MAX_TREE_DEPTH`], walked without

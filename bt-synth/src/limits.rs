@@ -1,0 +1,35 @@
+//! Every size limit of bt-synth in one place, so the README's Limits section, the
+//! errors and the tests name the same numbers.
+//!
+//! Each limit is checked before the work it bounds, and exceeding one is an error
+//! ([`ErrorKind::Limit`](crate::ErrorKind::Limit), exit code 2) that names the figure,
+//! never a panic, an abort or a silently truncated result.
+
+/// The largest spec file read, in bytes (32 MiB: a 2048 x 2048 map is about 4.2 MB).
+pub const MAX_SPEC_BYTES: u64 = 32 << 20;
+
+/// The largest tree file (`bt-synth check --tree`) read, in bytes.
+pub const MAX_TREE_BYTES: u64 = 256 << 20;
+
+/// The longest formula string, in bytes (a task, or one assumption string).
+pub const MAX_FORMULA_BYTES: usize = 1 << 20;
+
+/// The most conjuncts of the task, and separately of the declared assumptions.
+pub const MAX_CONJUNCTS: usize = 10_000;
+
+/// The deepest nesting of operators in one formula (longer `&`/`|` chains are
+/// regrouped and do not count against it).
+pub use crate::ltl::MAX_DEPTH as MAX_FORMULA_DEPTH;
+
+/// The most nodes of a tree: node ids are `u16`.
+pub use bt_runtime::MAX_NODES as MAX_TREE_NODES;
+
+/// The most cells of a grid (2048 x 2048).
+pub use crate::world::MAX_GRID_CELLS;
+
+/// The most ticks of one `bt-synth simulate` run.
+pub const MAX_SIM_STEPS: u64 = 100_000_000;
+
+/// The longest name for which "did you mean" looks for a near declared name: the edit
+/// distance is quadratic in the names' lengths.
+pub const MAX_SUGGEST_LEN: usize = 128;
