@@ -46,7 +46,8 @@ impl Source {
         let (src_shown, pad) = if src.chars().count() > 160 {
             let skip = (column - 1).saturating_sub(40);
             let shown: String = src.chars().skip(skip).take(120).collect();
-            (format!("...{shown}"), column - 1 - skip + 3)
+            let dots = if skip > 0 { "..." } else { "" };
+            (format!("{dots}{shown}"), column - 1 - skip + dots.len())
         } else {
             (src.to_string(), before.chars().count())
         };

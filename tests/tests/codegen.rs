@@ -44,11 +44,26 @@ fn output_is_byte_identical_across_runs_and_processes() {
     }
 }
 
+/// The build script's file is the macro's expansion but for the `include_str!` that
+/// makes Cargo rebuild (the build script prints `cargo:rerun-if-changed` instead), so
+/// it holds no absolute path of the machine that built it.
 #[test]
 fn builder_file_is_the_macro_expansion_formatted() {
     for (module, written) in PAPER {
-        let expansion = codegen::format(tokens(written, module)).unwrap();
+        let input = SpecInput::File {
+            path: Path::new(env!("CARGO_MANIFEST_DIR")).join(written),
+            display: written.to_string(),
+        };
+        let mut opts = Options::new(module);
+        opts.include_spec = false;
+        let untracked = codegen::generate_module(&input, &opts).unwrap();
+        let expansion = codegen::format(untracked).unwrap();
+        assert!(codegen::format(tokens(written, module))
+            .unwrap()
+            .contains("include_str!"));
         let file = out_file(module);
+        assert!(!file.contains("include_str!"), "{module}");
+        assert!(!file.contains(env!("CARGO_MANIFEST_DIR")), "{module}");
         let body = file
             .split_once('\n')
             .map(|(header, body)| {

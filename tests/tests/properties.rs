@@ -4,7 +4,9 @@
 //!
 //! `cargo test` runs 500 seeded cases and 256 proptest cases (which shrink a failure to
 //! a small spec); `BT_PROPTEST_CASES=20000 cargo test --release -p bt-tests --test
-//! properties` is the soak.
+//! properties` is the soak, with as many of each. The seeded test runs every case and
+//! prints its totals (verified, no solution, vacuous, counterexamples, errors) before
+//! it fails.
 
 use bt_synth::synth::synthesize;
 use bt_synth::verify::{verify_synthesis, Verdict};
@@ -22,78 +24,156 @@ fn memoryless(choice: &[u8]) -> bt_synth::tree::Tree {
     )
 }
 
-/// What happened to one case.
+/// What happened to one case. Everything but `Verified` and `NoSolution` is a failure.
 #[derive(Debug, PartialEq, Eq)]
 enum Outcome {
     Verified,
     NoSolution,
+    /// The assumptions make the task vacuous; the report says how.
+    Vacuous(String),
+    Counterexample(String),
+    /// The spec did not load, synthesis failed without an explanation, or the
+    /// verifier gave up.
+    Error(String),
 }
 
-/// Synthesize and verify one case; `Err` describes a failure with the spec.
-fn check(c: &Case) -> Result<Outcome, String> {
-    let spec = Spec::parse(Source::new("case.toml", c.text.clone()))
-        .map_err(|e| format!("the generated spec must load: {e}\n{}", c.text))?;
+impl Outcome {
+    fn failure(&self) -> Option<&str> {
+        match self {
+            Outcome::Verified | Outcome::NoSolution => None,
+            Outcome::Vacuous(e) | Outcome::Counterexample(e) | Outcome::Error(e) => Some(e),
+        }
+    }
+}
+
+/// Synthesize and verify one case; a failure's text holds the spec.
+fn check(c: &Case) -> Outcome {
+    let spec = match Spec::parse(Source::new("case.toml", c.text.clone())) {
+        Ok(spec) => spec,
+        Err(e) => return Outcome::Error(format!("the generated spec must load: {e}\n{}", c.text)),
+    };
     let syn = match synthesize(&spec) {
         Ok(syn) => syn,
         Err(e) if e.kind == ErrorKind::Unsatisfiable && e.explanation.is_some() => {
-            return Ok(Outcome::NoSolution)
+            return Outcome::NoSolution
         }
         Err(e) => {
-            return Err(format!(
+            return Outcome::Error(format!(
                 "synthesis failed without an explanation: {e}\n{}",
                 c.text
             ))
         }
     };
-    match verify_synthesis(&spec, &syn).map_err(|e| format!("verifier error: {e}\n{}", c.text))? {
-        Verdict::Verified { .. } => Ok(Outcome::Verified),
-        other => Err(format!(
+    let verdict = match verify_synthesis(&spec, &syn) {
+        Ok(v) => v,
+        Err(e) => return Outcome::Error(format!("verifier error: {e}\n{}", c.text)),
+    };
+    let report = || {
+        format!(
             "not verified: {}\n--- spec\n{}\n--- tree\n{}\n--- derived: {}",
-            serde_json::to_string(&other).unwrap_or_default(),
+            serde_json::to_string(&verdict).unwrap_or_default(),
             c.text,
             syn.tree.to_text(&spec.symbols),
             syn.derived_formula()
-        )),
+        )
+    };
+    match verdict {
+        Verdict::Verified { .. } => Outcome::Verified,
+        Verdict::Vacuous { .. } => Outcome::Vacuous(report()),
+        Verdict::Counterexample { .. } => Outcome::Counterexample(report()),
     }
 }
 
-fn cases() -> u64 {
+/// `BT_PROPTEST_CASES`, else `default`.
+fn cases_or(default: u64) -> u64 {
     std::env::var("BT_PROPTEST_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(500)
+        .unwrap_or(default)
 }
 
+/// Seeded cases to run.
+fn cases() -> u64 {
+    cases_or(500)
+}
+
+/// Tallies of a soak's outcomes.
+#[derive(Debug, Default)]
+struct Totals {
+    verified: u64,
+    no_solution: u64,
+    vacuous: u64,
+    counterexamples: u64,
+    errors: u64,
+}
+
+impl Totals {
+    fn add(&mut self, o: &Outcome) {
+        match o {
+            Outcome::Verified => self.verified += 1,
+            Outcome::NoSolution => self.no_solution += 1,
+            Outcome::Vacuous(_) => self.vacuous += 1,
+            Outcome::Counterexample(_) => self.counterexamples += 1,
+            Outcome::Error(_) => self.errors += 1,
+        }
+    }
+
+    fn failures(&self) -> u64 {
+        self.vacuous + self.counterexamples + self.errors
+    }
+}
+
+/// Every seed runs, however many fail: the totals are printed before the test fails,
+/// with the first few failing seeds in full.
 #[test]
 fn seeded_random_specs_are_solved_and_verified_or_explained() {
     let started = std::time::Instant::now();
-    let (mut verified, mut unsat) = (0, 0);
+    let mut totals = Totals::default();
+    let mut shown = Vec::new();
     for seed in 0..cases() {
-        match check(&case(seed)) {
-            Ok(Outcome::Verified) => verified += 1,
-            Ok(Outcome::NoSolution) => unsat += 1,
-            Err(e) => panic!("seed {seed}: {e}"),
+        let outcome = check(&case(seed));
+        totals.add(&outcome);
+        if let Some(e) = outcome.failure() {
+            eprintln!("seed {seed}: failed");
+            if shown.len() < 3 {
+                shown.push(format!("seed {seed}: {e}"));
+            }
         }
     }
     println!(
-        "{} cases: {verified} verified, {unsat} without solution, in {:.1} s",
-        verified + unsat,
+        "{} cases: {} verified, {} no solution, {} vacuous, {} counterexamples, {} errors, in {:.1} s",
+        cases(),
+        totals.verified,
+        totals.no_solution,
+        totals.vacuous,
+        totals.counterexamples,
+        totals.errors,
         started.elapsed().as_secs_f64()
     );
     assert!(
-        verified > 0 && unsat > 0,
+        totals.failures() == 0,
+        "{} of {} cases failed ({totals:?}); the first:\n{}",
+        totals.failures(),
+        cases(),
+        shown.join("\n\n")
+    );
+    assert!(
+        totals.verified > 0 && totals.no_solution > 0,
         "the generator covers both outcomes"
     );
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: u32::try_from(cases_or(256)).unwrap_or(u32::MAX),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn shrinkable_random_specs_are_solved_and_verified_or_explained(bytes in prop::collection::vec(any::<u8>(), 0..160)) {
-        let c = case_from(&bytes);
-        if let Err(e) = check(&c) {
-            return Err(TestCaseError::fail(e));
+        if let Some(e) = check(&case_from(&bytes)).failure() {
+            return Err(TestCaseError::fail(e.to_string()));
         }
     }
 }

@@ -4,7 +4,7 @@
 use proc_macro2::{Ident, Span, TokenStream};
 
 use super::names::{camel, ident, snake, upper, Namespace};
-use super::Options;
+use super::{tables, Options};
 use crate::error::{Error, ErrorKind, Result};
 use crate::spec::Spec;
 use crate::synth::Synthesis;
@@ -64,8 +64,14 @@ pub struct Model<'a> {
     pub state_names: Option<Vec<Ident>>,
     /// Move-table entry packing.
     pub entry: EntryCode,
-    /// Static names of the move tables.
+    /// Static names of the move tables' distinct rows.
     pub tables: Vec<Ident>,
+    /// Static names of the move tables' per-state row indices.
+    pub table_index: Vec<Ident>,
+    /// Bytes of one per-state row index, per move table.
+    pub table_index_width: Vec<usize>,
+    /// On grids, each action's step in state indices (see [`tables::grid_steps`]).
+    pub grid_steps: Option<Vec<i64>>,
     /// Static names of the regions.
     pub regions: Vec<Ident>,
     /// `Tree` fields of the flags.
@@ -165,11 +171,21 @@ impl<'a> Model<'a> {
             action_bits,
         };
 
-        let mut statics = Namespace::with_reserved(&["LABELS", "NEXT"]);
-        let tables = tree
+        let mut statics = Namespace::with_reserved(&["LABELS", "NEXT", "MOVES"]);
+        let mut tables = Vec::new();
+        let mut table_index = Vec::new();
+        for t in &tree.moves {
+            let name = statics.claim(upper(&t.name, "TABLE"), "_");
+            table_index.push(ident(&statics.claim(format!("{name}_ROW"), "_")));
+            tables.push(ident(&name));
+        }
+        let table_index_width = tree
             .moves
             .iter()
-            .map(|m| ident(&statics.claim(upper(&m.name, "TABLE"), "_")))
+            .map(|t| {
+                let rows = tables::distinct_rows(t, |e| entry.pack(e));
+                tables::width_for(rows as u64 - 1)
+            })
             .collect();
         let regions = tree
             .regions
@@ -219,6 +235,9 @@ impl<'a> Model<'a> {
             state_names,
             entry,
             tables,
+            table_index,
+            table_index_width,
+            grid_steps: tables::grid_steps(world),
             regions,
             flags,
             memory,
@@ -234,6 +253,16 @@ impl<'a> Model<'a> {
     /// The world.
     pub fn world(&self) -> &World {
         &self.spec.world
+    }
+
+    /// Bytes of one `LABELS` entry.
+    pub fn label_width(&self) -> usize {
+        tables::width_for(bit_max(self.spec.symbols.agent.len()))
+    }
+
+    /// Bytes of one state index in a table.
+    pub fn state_width(&self) -> usize {
+        tables::width_for(self.world().num_states().saturating_sub(1) as u64)
     }
 }
 

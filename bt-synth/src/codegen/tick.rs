@@ -109,22 +109,60 @@ fn expr(m: &Model, e: &BoolExpr) -> TokenStream {
                 quote!(!#t)
             }
         },
-        BoolExpr::And(a, b) => {
-            let same = |e: &BoolExpr| matches!(e, BoolExpr::And(..));
-            let (a, b) = (operand(m, a, same), operand(m, b, same));
-            quote!(#a && #b)
-        }
-        BoolExpr::Or(a, b) => {
-            let same = |e: &BoolExpr| matches!(e, BoolExpr::Or(..));
-            let (a, b) = (operand(m, a, same), operand(m, b, same));
-            quote!(#a || #b)
-        }
+        BoolExpr::And(..) => chain(m, e, |e| matches!(e, BoolExpr::And(..)), quote!(&&)),
+        BoolExpr::Or(..) => chain(m, e, |e| matches!(e, BoolExpr::Or(..)), quote!(||)),
         BoolExpr::Implies(a, b) => expr(m, &BoolExpr::Or(Box::new((**a).clone().not()), b.clone())),
         BoolExpr::Iff(a, b) => {
             let (a, b) = (operand(m, a, |_| false), operand(m, b, |_| false));
             quote!(#a == #b)
         }
     }
+}
+
+/// Operands joined without parentheses at most: rustc and prettyplease recurse once per
+/// operand of a flat `a || b || ...`, so longer chains are grouped.
+const GROUP: usize = 16;
+
+/// The `&&` or `||` chain at `e` (`same` tells its nodes apart from its operands) as
+/// groups of at most [`GROUP`] operands, nested in parentheses: the nesting is
+/// logarithmic in the chain's length, however the formula associates.
+fn chain(m: &Model, e: &BoolExpr, same: fn(&BoolExpr) -> bool, op: TokenStream) -> TokenStream {
+    fn operands<'e>(e: &'e BoolExpr, same: fn(&BoolExpr) -> bool, out: &mut Vec<&'e BoolExpr>) {
+        match e {
+            BoolExpr::And(a, b) | BoolExpr::Or(a, b) if same(e) => {
+                operands(a, same, out);
+                operands(b, same, out);
+            }
+            _ => out.push(e),
+        }
+    }
+    let mut list = Vec::new();
+    operands(e, same, &mut list);
+    let join = |items: &[TokenStream]| {
+        let mut t = TokenStream::new();
+        for (i, x) in items.iter().enumerate() {
+            if i > 0 {
+                t.extend(op.clone());
+            }
+            t.extend(x.clone());
+        }
+        t
+    };
+    let mut items: Vec<TokenStream> = list.iter().map(|x| operand(m, x, same)).collect();
+    while items.len() > GROUP {
+        items = items
+            .chunks(GROUP)
+            .map(|c| {
+                if c.len() == 1 {
+                    c[0].clone()
+                } else {
+                    let t = join(c);
+                    quote!((#t))
+                }
+            })
+            .collect();
+    }
+    join(&items)
 }
 
 /// A leaf as an expression of type `Status`, and what it reads.
@@ -150,11 +188,10 @@ fn leaf(m: &Model, id: NodeId) -> (TokenStream, Uses) {
             quote!(#status::from_bool(in_region(&#r, state)))
         }
         Node::Condition(Condition::Guard { mov, rank }) => {
-            let t = &m.tables[*mov as usize];
-            let r = ulit(*rank as usize);
+            let slot = super::tables::slot(m, *mov as usize, *rank as usize);
             uses.state = true;
             uses.env = true;
-            quote!(#status::from_bool(guard(#t[state.index()][#r], state, env)))
+            quote!(#status::from_bool(guard(#slot, state, env)))
         }
         Node::Action(Action::SetFlag(i)) => {
             let f = &m.flags[*i as usize];
@@ -165,11 +202,10 @@ fn leaf(m: &Model, id: NodeId) -> (TokenStream, Uses) {
             quote!(set_flag(&mut self.#f, false))
         }
         Node::Action(Action::Step { mov, rank }) => {
-            let t = &m.tables[*mov as usize];
-            let r = ulit(*rank as usize);
+            let slot = super::tables::slot(m, *mov as usize, *rank as usize);
             uses.state = true;
             uses.action = true;
-            quote!(step(#t[state.index()][#r], action))
+            quote!(step(#slot, action))
         }
         Node::Sequence { .. } | Node::Fallback { .. } => unreachable!("not a leaf"),
     };

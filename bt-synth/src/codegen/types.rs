@@ -52,6 +52,7 @@ pub fn state(m: &Model) -> TokenStream {
     ));
 
     let labels = m.label_ty.as_ref().map(|_| {
+        let width = ulit(m.label_width());
         let methods = m.props.iter().enumerate().map(|(i, name)| {
             let prop = &m.spec.symbols.agent[i];
             let mask = lit(1u64 << i);
@@ -60,7 +61,7 @@ pub fn state(m: &Model) -> TokenStream {
                 #d
                 #[inline]
                 pub fn #name(self) -> bool {
-                    LABELS[self.index()] & #mask != 0
+                    table_entry(LABELS, self.index(), #width) & #mask != 0
                 }
             }
         });
@@ -259,11 +260,41 @@ pub fn tau(m: &Model) -> TokenStream {
         }
     };
     let d = doc(text);
+    let ty = &m.state_ty;
+    let body = match &m.grid_steps {
+        Some(steps) => {
+            let n = ulit(steps.len());
+            let steps = steps.iter().map(|&d| {
+                let v = Literal::i64_unsuffixed(d.abs());
+                if d < 0 {
+                    quote!(-#v)
+                } else {
+                    quote!(#v)
+                }
+            });
+            quote! {
+                // The step of each action in state indices.
+                const STEP: [isize; #n] = [#(#steps),*];
+                let (i, a) = (state.index(), action.index());
+                if MOVES[i] >> a & 1 == 0 {
+                    return state;
+                }
+                State(i.wrapping_add_signed(STEP[a]) as #ty)
+            }
+        }
+        None => {
+            let width = ulit(m.state_width());
+            let actions = ulit(m.world().num_actions());
+            quote! {
+                State(table_entry(NEXT, state.index() * #actions + action.index(), #width) as #ty)
+            }
+        }
+    };
     quote! {
         #d
         #[inline]
         pub fn tau(state: State, action: Action) -> State {
-            State(NEXT[state.index()][action.index()])
+            #body
         }
     }
 }
