@@ -295,8 +295,11 @@ fn simulate_json(
     )?;
     let mut any = false;
     for step in trace {
-        let text = serde_json::to_string_pretty(&step).unwrap_or_default();
-        write!(out, "{}\n", if any { "," } else { "" })?;
+        // Through a `Value`, so keys are sorted as in the whole object.
+        let text = serde_json::to_value(&step)
+            .and_then(|v| serde_json::to_string_pretty(&v))
+            .unwrap_or_default();
+        writeln!(out, "{}", if any { "," } else { "" })?;
         for (i, line) in text.lines().enumerate() {
             write!(out, "{}    {line}", if i > 0 { "\n" } else { "" })?;
         }

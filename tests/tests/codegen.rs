@@ -10,6 +10,8 @@ use bt_synth::codegen::{self, Options, SpecInput};
 use proc_macro2::{TokenStream, TokenTree};
 
 bt_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
+// 7,000 operands in one `|`: this crate's build is the test that rustc copes.
+bt_runtime::synthesize!(mod wide_or from "specs/wide-or.toml");
 
 /// The paper's examples: module name, path as written (relative to this crate).
 const PAPER: [(&str, &str); 3] = [
@@ -261,4 +263,16 @@ fn state_action_env_api() {
     assert_ne!(tree, snapshot);
     assert!(tree.a_star && tree.b_star, "reached A and B: {tree:?}");
     assert!(seen.len() >= 3);
+}
+
+#[test]
+fn a_formula_of_7000_operands_builds_and_its_tree_reaches_the_goal() {
+    let mut tree = wide_or::Tree::new();
+    let mut state = wide_or::State::INITIAL;
+    let env = wide_or::Env::from_bits(0);
+    for _ in 0..20 {
+        let (_, action) = tree.tick(state, &env);
+        state = wide_or::tau(state, action);
+    }
+    assert!(state.is_dock(), "ends in {:?}", state);
 }
