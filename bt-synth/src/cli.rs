@@ -467,6 +467,15 @@ pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>)
             format!("`{name}` is not UTF-8 text: {}", e.utf8_error()),
         )
     })?;
+    parse_tree(&text, &name, spec)
+}
+
+/// The tree in `text` (the contents of the file named `name`), as [`read_tree`] reads it.
+pub fn parse_tree(
+    text: &str,
+    name: &str,
+    spec: &Spec,
+) -> Result<(Tree, Vec<AssumptionPart>), Error> {
     let bad = |e: serde_json::Error| {
         Error::new(
             ErrorKind::Tree,
@@ -474,7 +483,7 @@ pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>)
         )
         .with_help("give the output of `bt-synth synth --format json`, or its `tree` field")
     };
-    let value: serde_json::Value = serde_json::from_str(&text).map_err(bad)?;
+    let value: serde_json::Value = serde_json::from_str(text).map_err(bad)?;
     let (tree_value, derived) = match value {
         serde_json::Value::Object(mut obj) if obj.contains_key("tree") => {
             let mut derived = Vec::new();
