@@ -1,5 +1,6 @@
 //! Every class of spec error: its kind, and exactly where it points (1-based line and
-//! column of the file), with no absolute path anywhere in what the user sees.
+//! column of the file), naming the file relative to the current directory when it is
+//! under it and as given otherwise.
 //! Inputs that once could crash a loader (huge maps, deep nesting, bad bytes) are here
 //! too: they must come back as located errors, never as panics or hangs.
 
@@ -16,8 +17,8 @@ fn parse_err(text: &str) -> Error {
     }
 }
 
-/// Assert that `e` is of `kind`, points at `line`:`column` of `file`, and shows no
-/// absolute path.
+/// Assert that `e` is of `kind`, points at `line`:`column` of `file`, and, for a file
+/// named relatively, shows no absolute path.
 fn assert_at_in(e: &Error, file: &str, kind: ErrorKind, line: usize, column: usize) {
     assert_eq!(e.kind, kind, "wrong kind: {e}");
     let loc = e
@@ -26,7 +27,9 @@ fn assert_at_in(e: &Error, file: &str, kind: ErrorKind, line: usize, column: usi
         .unwrap_or_else(|| panic!("no location: {e}"));
     assert_eq!((loc.line, loc.column), (line, column), "wrong place: {e}");
     assert_eq!(loc.file, file, "{e}");
-    assert_no_absolute_path(e);
+    if Path::new(file).is_relative() {
+        assert_no_absolute_path(e);
+    }
 }
 
 fn assert_at(e: &Error, kind: ErrorKind, line: usize, column: usize) {
@@ -52,7 +55,7 @@ fn grid(map: &str, legend: &str) -> String {
 }
 
 /// Write `bytes` to a fresh file under the target's temporary directory (an absolute
-/// path outside the current directory, so its display name is the file name).
+/// path outside the current directory, so it is named as given).
 fn temp_file(name: &str, bytes: &[u8]) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("spec_errors");
     std::fs::create_dir_all(&dir).unwrap();
@@ -77,23 +80,33 @@ fn non_utf8_input_points_at_the_first_invalid_byte() {
         b"task = \"F A\"\n# caf\xE9 au lait\n[world]\n",
     );
     let e = Spec::load(&path).unwrap_err();
-    assert_at_in(&e, "latin1.toml", ErrorKind::Syntax, 2, 6);
+    assert_at_in(&e, &path.display().to_string(), ErrorKind::Syntax, 2, 6);
     assert!(e.message.contains("UTF-8"), "{e}");
     let e = Spec::parse_bytes("spec.toml", b"\xFFtask".to_vec()).unwrap_err();
     assert_at(&e, ErrorKind::Syntax, 1, 1);
 }
 
 #[test]
-fn unreadable_files_are_io_errors_without_absolute_paths() {
+fn unreadable_files_are_io_errors_naming_the_path() {
     let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join("spec_errors/does-not-exist.toml");
     let e = Spec::load(&path).unwrap_err();
     assert_eq!(e.kind, ErrorKind::Io);
-    assert!(e.message.contains("does-not-exist.toml"), "{e}");
+    assert!(
+        e.message
+            .contains(&format!("cannot read spec `{}`", path.display())),
+        "{e}"
+    );
+    // Under the current directory, however given: relative.
+    let inside = std::env::current_dir()
+        .unwrap()
+        .join("no-dir/../missing.toml");
+    let e = Spec::load(&inside).unwrap_err();
+    assert!(e.message.contains("cannot read spec `missing.toml`"), "{e}");
     assert_no_absolute_path(&e);
 }
 
 #[test]
-fn loaded_files_are_named_by_their_file_name_when_outside_the_current_dir() {
+fn loaded_files_outside_the_current_dir_are_named_as_given() {
     let path = temp_file(
         "bad-mode.toml",
         grid("#S.A#", "")
@@ -101,7 +114,7 @@ fn loaded_files_are_named_by_their_file_name_when_outside_the_current_dir() {
             .as_bytes(),
     );
     let e = Spec::load(&path).unwrap_err();
-    assert_at_in(&e, "bad-mode.toml", ErrorKind::Spec, 1, 8);
+    assert_at_in(&e, &path.display().to_string(), ErrorKind::Spec, 1, 8);
     let e = Spec::load_named(&path, "specs/custom.toml").unwrap_err();
     assert_eq!(e.location.unwrap().file, "specs/custom.toml");
 }
