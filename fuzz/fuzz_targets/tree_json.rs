@@ -31,7 +31,8 @@ map = """
 
 fn spec() -> &'static Spec {
     static SPEC_CELL: OnceLock<Spec> = OnceLock::new();
-    SPEC_CELL.get_or_init(|| Spec::parse(Source::new("fuzz.toml", SPEC)).expect("the fixed spec loads"))
+    SPEC_CELL
+        .get_or_init(|| Spec::parse(Source::new("fuzz.toml", SPEC)).expect("the fixed spec loads"))
 }
 
 fuzz_target!(|data: &[u8]| {

@@ -38,6 +38,16 @@ enum Outcome {
 }
 
 impl Outcome {
+    fn name(&self) -> &'static str {
+        match self {
+            Outcome::Verified => "verified",
+            Outcome::NoSolution => "no solution",
+            Outcome::Vacuous(_) => "vacuous",
+            Outcome::Counterexample(_) => "counterexample",
+            Outcome::Error(_) => "error",
+        }
+    }
+
     fn failure(&self) -> Option<&str> {
         match self {
             Outcome::Verified | Outcome::NoSolution => None,
@@ -134,7 +144,7 @@ fn seeded_random_specs_are_solved_and_verified_or_explained() {
         let outcome = check(&case(seed));
         totals.add(&outcome);
         if let Some(e) = outcome.failure() {
-            eprintln!("seed {seed}: failed");
+            eprintln!("seed {seed}: {}", outcome.name());
             if shown.len() < 3 {
                 shown.push(format!("seed {seed}: {e}"));
             }
