@@ -402,7 +402,7 @@ fn a_10_mb_map_fails_cleanly_and_fast() {
     assert!(text.len() > 10_000_000);
     let started = Instant::now();
     let e = parse_err(&text);
-    assert_at(&e, ErrorKind::World, 4, 7);
+    assert_at(&e, ErrorKind::Limit, 4, 7);
     assert!(e.message.contains("at most"), "{}", e.message);
     assert!(
         started.elapsed() < Duration::from_secs(20),

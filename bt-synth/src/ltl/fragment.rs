@@ -714,7 +714,7 @@ mod tests {
 
         let text = format!("F {}A", "!".repeat(n));
         let e = parse_task(&text, &rooms()).unwrap_err();
-        assert_eq!(e.kind, ErrorKind::Formula);
+        assert_eq!(e.kind, ErrorKind::Limit);
         assert_eq!(
             e.message,
             "formula nested too deeply (more than 256 levels)"

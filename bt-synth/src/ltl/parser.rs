@@ -450,6 +450,7 @@ pub(super) fn too_deep(span: Range<usize>) -> FormulaError {
         span,
         format!("formula nested too deeply (more than {MAX_DEPTH} levels)"),
     );
+    err.kind = ErrorKind::Limit;
     err.help = Some("simplify the formula, e.g. drop double negations".to_string());
     err
 }
@@ -642,7 +643,7 @@ mod tests {
     fn deep_operators_are_rejected() {
         let text = format!("{}p", "!".repeat(100_000));
         let e = err(&text);
-        assert_eq!(e.kind, ErrorKind::Formula);
+        assert_eq!(e.kind, ErrorKind::Limit);
         assert_eq!(
             e.message,
             "formula nested too deeply (more than 256 levels)"

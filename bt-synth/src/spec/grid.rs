@@ -51,7 +51,7 @@ pub(super) fn build(source: &Source, world: &RawWorld) -> Result<World> {
             Some(r) => strings::file_range(&source.text, map_text.span(), r),
             None => map_text.span(),
         };
-        let err = source.error(ErrorKind::World, range, e.message);
+        let err = source.error(e.kind, range, e.message);
         match e.help {
             Some(h) => err.with_help(h),
             None => err,

@@ -8,6 +8,8 @@
 use std::collections::HashMap;
 use std::ops::Range;
 
+use crate::error::ErrorKind;
+
 use crate::world::{DirectionSet, MAX_GRID_CELLS};
 
 /// What a legend character means.
@@ -63,6 +65,8 @@ pub(super) struct Map {
 /// A problem at a byte range of the map text, or with the map as a whole (`None`).
 #[derive(Debug)]
 pub(super) struct MapError {
+    /// `World`, or `Limit` for a map over [`MAX_GRID_CELLS`].
+    pub kind: ErrorKind,
     pub range: Option<Range<usize>>,
     pub message: String,
     pub help: Option<String>,
@@ -74,6 +78,7 @@ fn fail<T>(
     help: Option<&str>,
 ) -> Result<T, MapError> {
     Err(MapError {
+        kind: ErrorKind::World,
         range,
         message,
         help: help.map(str::to_string),
@@ -104,13 +109,14 @@ pub(super) fn read(text: &str, legend: &Legend, start: Option<char>) -> Result<M
     match rows.checked_mul(cols) {
         Some(n) if n <= MAX_GRID_CELLS => {}
         _ => {
-            return fail(
-                None,
-                format!(
+            return Err(MapError {
+                kind: ErrorKind::Limit,
+                range: None,
+                message: format!(
                     "the map has {rows} rows of {cols} cells; at most {MAX_GRID_CELLS} cells are supported"
                 ),
-                None,
-            )
+                help: None,
+            })
         }
     }
     let n = rows * cols;
