@@ -362,3 +362,34 @@ fn printed_modules_hold_no_absolute_path_and_wide_formulas_stay_shallow() {
         .unwrap();
     assert!(longest <= 16, "{longest} operands in one group");
 }
+
+/// Per-state tables are byte strings: a few bytes of source per cell (integer arrays took
+/// about 80, and gigabytes of tokens to format).
+#[test]
+fn generated_modules_take_a_few_bytes_per_cell() {
+    let n = 200;
+    let mut map = String::new();
+    for r in 0..n {
+        for c in 0..n {
+            map.push(match (r, c) {
+                (1, 1) => 'S',
+                (r, c) if r == n - 2 && c == n - 2 => 'D',
+                (1, c) if c == n - 2 => 'L',
+                (r, c) if r == 0 || c == 0 || r == n - 1 || c == n - 1 => '#',
+                (r, c) if r % 4 == 2 && c % 7 != 0 => '#',
+                _ => '.',
+            });
+        }
+        map.push('\n');
+    }
+    let text = WORLD.replace("#######\n#S..^L#\n#D.####\n#######\n", &map);
+    let text = format!("task = \"G !obstacle & F dock & GF lab & G(alarm -> !lab)\"\n{text}");
+    let spec = bt_synth::Spec::parse(bt_synth::Source::new("big.toml", text)).unwrap();
+    assert_eq!(spec.world.num_states(), n * n);
+    let syn = bt_synth::synth::synthesize(&spec).unwrap();
+    let opts = bt_synth::codegen::Options::new("big");
+    let code = bt_synth::codegen::format(bt_synth::codegen::generate(&spec, &syn, &opts).unwrap())
+        .unwrap();
+    let per_cell = code.len() / (n * n);
+    assert!(per_cell < 32, "{per_cell} bytes per cell");
+}
