@@ -1,8 +1,8 @@
 //! The library's one error type.
 //!
 //! Every error that comes from a spec carries a [`Location`]: the spec's display name
-//! (never an absolute path), a 1-based line and column, and the source line with a caret
-//! under the offending bytes, so the message reads like a compiler's.
+//! (see [`crate::fsio::display_name`]), a 1-based line and column, and the source line
+//! with a caret under the offending bytes, so the message reads like a compiler's.
 
 use std::fmt;
 
@@ -44,7 +44,8 @@ pub enum ErrorKind {
 /// Where in a spec file an error points.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Location {
-    /// The spec's display name, as the user gave it (relative), never an absolute path.
+    /// The spec's display name: relative to the current directory when the file is
+    /// under it, else as the user gave it (the macro: as written in the crate).
     pub file: String,
     /// 1-based line.
     pub line: usize,
