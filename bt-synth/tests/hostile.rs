@@ -322,6 +322,14 @@ fn paths_are_relative_under_the_cwd_and_as_given_elsewhere() {
         let err = bad_input(&run(&dir.join("sub"), &[cmd, &abs]), None);
         assert!(err.contains(&format!("--> {abs}:1:")), "{cmd}: {err}");
     }
+    // A generated file never holds the absolute path, even when given one.
+    spec(&dir, "G !obstacle & F dock");
+    let out = run(&dir.join("sub"), &["codegen", &abs]);
+    assert!(out.status.success());
+    let code = String::from_utf8(out.stdout).unwrap();
+    assert!(code.contains("from `spec.toml`"), "{}", &code[..200]);
+    assert!(!code.contains(&abs));
+    spec(&dir, "G !obstacle & F nothing_here");
     let err = bad_input(
         &run(
             &dir.join("sub"),

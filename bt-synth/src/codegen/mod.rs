@@ -107,7 +107,16 @@ pub fn generate_module(input: &SpecInput, opts: &Options) -> Result<TokenStream>
         SpecInput::File { path, display } => {
             let spec = Spec::load_named(path, display)?;
             opts.track = opts.include_spec.then(|| absolute(path));
-            opts.spec_name = display.clone();
+            // The docs are generated text: an absolute path (a spec given as one, outside
+            // the current directory) would be this machine's, so only its file name.
+            let shown = Path::new(display);
+            opts.spec_name = if shown.is_absolute() {
+                shown
+                    .file_name()
+                    .map_or_else(String::new, |n| n.to_string_lossy().into_owned())
+            } else {
+                display.clone()
+            };
             spec
         }
         SpecInput::Inline { text, name } => {
