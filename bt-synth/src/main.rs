@@ -89,7 +89,8 @@ enum Command {
         /// `dot`, the tree for Graphviz (py_trees' conventions).
         #[arg(long, value_enum)]
         format: ExportFormat,
-        /// Write to this file instead of standard output.
+        /// Write to this file instead of standard output (never the spec; an existing
+        /// file only with `--force`).
         #[arg(short, long)]
         output: Option<PathBuf>,
         /// `btcpp`: write the sidecar JSON here (default: beside `-o FILE`, as
@@ -100,6 +101,9 @@ enum Command {
         /// that declare them).
         #[arg(long)]
         ports: bool,
+        /// Replace existing output files (or symbolic links, not their targets).
+        #[arg(long)]
+        force: bool,
     },
     /// Draw an SVG picture: the world, a simulated run over it (time order, environment
     /// ticks marked), the counterexample `check` finds, or the tree.
@@ -124,9 +128,13 @@ enum Command {
         /// `counterexample`: a further assumption (repeatable).
         #[arg(long)]
         assume: Vec<String>,
-        /// Write to this file instead of standard output.
+        /// Write to this file instead of standard output (never the spec; an existing
+        /// file only with `--force`).
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// Replace an existing output file (or a symbolic link, not its target).
+        #[arg(long)]
+        force: bool,
     },
     /// Synthesize and print the generated Rust module (what `synthesize!` expands to).
     Codegen {
@@ -210,7 +218,7 @@ fn main() -> ExitCode {
             seed,
             map,
             format,
-        } => cli::simulate(
+        } => cli::simulate_to(
             &spec,
             cli::SimulateOptions {
                 steps,
@@ -219,13 +227,16 @@ fn main() -> ExitCode {
                 map,
             },
             matches!(format, Format::Json),
-        ),
+            &mut std::io::BufWriter::new(std::io::stdout().lock()),
+        )
+        .map(|()| String::new()),
         Command::Export {
             spec,
             format,
             output,
             sidecar,
             ports,
+            force,
         } => cli::export_with(
             &spec,
             match format {
@@ -234,7 +245,11 @@ fn main() -> ExitCode {
                 ExportFormat::Dot => bt_synth::export::Format::Dot,
             },
             output.as_deref(),
-            &cli::ExportOptions { sidecar, ports },
+            &cli::ExportOptions {
+                sidecar,
+                ports,
+                force,
+            },
         ),
         Command::Render {
             spec,
@@ -245,6 +260,7 @@ fn main() -> ExitCode {
             tree,
             assume,
             output,
+            force,
         } => cli::render(
             &spec,
             &cli::RenderOptions {
@@ -263,6 +279,7 @@ fn main() -> ExitCode {
                 check: cli::CheckOptions { tree, assume },
             },
             output.as_deref(),
+            force,
         ),
         Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };
