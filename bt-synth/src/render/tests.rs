@@ -325,13 +325,13 @@ fn the_render_command_writes_or_prints_and_refuses_what_it_cannot_draw() {
         check: CheckOptions::default(),
     };
     for what in [RenderWhat::World, RenderWhat::Run, RenderWhat::Tree] {
-        let Ok(svg) = render(&path, &opts(what), None) else {
+        let Ok(svg) = render(&path, &opts(what), None, false) else {
             panic!("{what:?} fails");
         };
         assert!(roxmltree::Document::parse(&svg).is_ok(), "{what:?}");
     }
     let file = std::env::temp_dir().join(format!("bt-synth-render-{}.svg", std::process::id()));
-    let Ok(nothing) = render(&path, &opts(RenderWhat::Run), Some(&file)) else {
+    let Ok(nothing) = render(&path, &opts(RenderWhat::Run), Some(&file), false) else {
         panic!("render -o fails");
     };
     assert_eq!(nothing, "");
@@ -340,7 +340,7 @@ fn the_render_command_writes_or_prints_and_refuses_what_it_cannot_draw() {
         .contains("class=\"tick\""));
     let _ = std::fs::remove_file(&file);
     // The synthesized tree verifies: there is no counterexample to draw.
-    let Err(failure) = render(&path, &opts(RenderWhat::Counterexample), None) else {
+    let Err(failure) = render(&path, &opts(RenderWhat::Counterexample), None, false) else {
         panic!("a verified tree has no counterexample");
     };
     assert!(
