@@ -284,9 +284,10 @@ fn simulate_json(
     trace: impl Iterator<Item = crate::simulate::Step>,
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
-    let head =
-        serde_json::to_string_pretty(&json!({ "ok": true, "derived_assumptions": syn.derived }))
-            .unwrap_or_default();
+    let head = serde_json::to_string_pretty(&export::json::document(
+        json!({ "ok": true, "derived_assumptions": syn.derived }),
+    ))
+    .unwrap_or_default();
     // `head` ends with "\n}": reopen the object to add the trace after its last key.
     write!(
         out,

@@ -6,7 +6,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use bt_synth::limits::{MAX_CONJUNCTS, MAX_SIM_STEPS, MAX_SPEC_BYTES, MAX_TREE_NODES};
+use bt_synth::limits::{MAX_CONJUNCTS, MAX_SIM_STEPS, MAX_SPEC_BYTES};
 
 /// The README's corridor world, with the task left to the caller.
 const WORLD: &str = r##"environment = ["alarm"]
@@ -70,21 +70,20 @@ fn repeat(item: &str, n: usize, sep: &str) -> String {
 }
 
 #[test]
-fn a_task_too_large_for_16_bit_node_ids_is_refused_with_the_figure() {
+fn a_goal_repeated_thousands_of_times_is_one_goal_not_wrapped_node_ids() {
+    // 5,462 copies of `F dock` once pushed the tree past 65,536 nodes and the 16-bit ids
+    // wrapped. A conjunct written twice is one obligation: the tree has one goal for it
+    // (a tree too large for its ids is refused by `Tree::check_size`, tested there).
     let dir = scratch("nodes");
     spec(&dir, &repeat("F dock", 5462, " & "));
-    for cmd in [
-        &["synth", "spec.toml"][..],
-        &["simulate", "spec.toml", "--steps", "5"],
-    ] {
-        let err = bad_input(&run(&dir, cmd), Some("spec.toml:1:8"));
-        assert!(
-            err.contains(&format!("at most {MAX_TREE_NODES} are supported")),
-            "{err}"
-        );
-    }
-    // Below the limit the same goal repeated still synthesizes a tree that reaches it.
-    spec(&dir, &repeat("F dock", 100, " & "));
+    let out = run(&dir, &["synth", "spec.toml"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.matches("BT2: F dock").count(), 1, "{text}");
     let out = run(&dir, &["simulate", "spec.toml", "--steps", "10"]);
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).contains("labels {dock}"));
@@ -197,8 +196,9 @@ fn the_streamed_simulation_is_the_collected_run() {
         40,
         3,
     );
-    let whole =
-        serde_json::json!({ "ok": true, "derived_assumptions": syn.derived, "trace": trace });
+    let whole = bt_synth::export::json::document(
+        serde_json::json!({ "ok": true, "derived_assumptions": syn.derived, "trace": trace }),
+    );
     assert_eq!(streamed, whole);
     // Byte for byte what serde_json prints for the whole object.
     assert_eq!(

@@ -166,10 +166,22 @@ impl<'a> Arena<'a> {
             .collect();
         let nc = class_label.len();
 
+        // A conjunct written twice is one obligation: one bit, one goal.
+        let mut seen_parts: std::collections::HashSet<(&str, Vec<&BoolExpr>)> =
+            std::collections::HashSet::new();
+        let repeated: Vec<bool> = spec
+            .task
+            .iter()
+            .map(|c| !seen_parts.insert((c.kind.part_name(), c.kind.formulas())))
+            .collect();
+
         // Monitor bits, in task order.
         let mut bits = Vec::new();
         let mut bit_of: HashMap<usize, usize> = HashMap::new();
         for (i, c) in spec.task.iter().enumerate() {
+            if repeated[i] {
+                continue;
+            }
             let kind = match &c.kind {
                 TaskPart::Reach { .. } => Some(BitKind::Done(i)),
                 TaskPart::Response { .. } => Some(BitKind::Pending(i)),
@@ -285,10 +297,11 @@ impl<'a> Arena<'a> {
             }
         }
         if bits.len() > MAX_BITS {
-            return Err(Error::new(
-                ErrorKind::NotImplemented,
+            return Err(spec.source.error(
+                ErrorKind::Limit,
+                spec.task_span.clone(),
                 format!(
-                    "the task and assumptions need {} monitor bits; the exact game supports at most {MAX_BITS}",
+                    "the task and assumptions need {} monitor bits (one per distinct `F p`, response, triggered conjunct and some assumptions); the exact game supports at most {MAX_BITS}",
                     bits.len()
                 ),
             ));
@@ -374,6 +387,9 @@ impl<'a> Arena<'a> {
         let mut inv_fail = vec![0u32; nc];
         let mut nr: Vec<(&BoolExpr, &BoolExpr)> = Vec::new();
         for (i, t) in spec.task.iter().enumerate() {
+            if repeated[i] {
+                continue;
+            }
             match &t.kind {
                 TaskPart::Safety { p } => {
                     for c in 0..nc {
@@ -433,6 +449,9 @@ impl<'a> Arena<'a> {
         let mut goals = Vec::new();
         let mut stay = Vec::new();
         for (i, t) in spec.task.iter().enumerate() {
+            if repeated[i] {
+                continue;
+            }
             let bit = bit_of.get(&i).map(|&b| 1u32 << b).unwrap_or(0);
             match &t.kind {
                 TaskPart::Reach { .. } => goals.push(Goal {

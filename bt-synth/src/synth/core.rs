@@ -71,7 +71,13 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             guide = super::exact::solve_spec(spec, &all)?.tree;
         }
     }
-    if let Some(play) = counter_play(spec, declared, guide.as_ref())? {
+    // The play shows derive mode's tree facing an environment that does not keep the
+    // assumptions it needs; without such a tree a play would only show the agent stuck.
+    let play = match &guide {
+        Some(tree) => counter_play(spec, declared, tree)?,
+        None => None,
+    };
+    if let Some(play) = play {
         let lines: Vec<String> = play
             .iter()
             .map(|p| {
@@ -96,13 +102,8 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             .map(|p| p.state_index)
             .collect();
         let mark = play.iter().find(|p| p.violation).map(|p| p.state_index);
-        let who = if guide.is_some() {
-            "derive mode's tree"
-        } else {
-            "an agent taking the first safe move"
-        };
         err.notes.push(format!(
-            "a play of {who} against the environment's counter-strategy (it answers so that the agent never wins): {}",
+            "a play of derive mode's tree against the environment's counter-strategy (it answers so that the agent never wins): {}",
             lines.join("; ")
         ));
         let map = crate::world::draw_path(&spec.world, &prefix, &cycle, mark);
@@ -194,24 +195,23 @@ fn own_error(spec: &Spec, core: &[usize], strict: bool) -> Error {
     err
 }
 
-/// One play from a losing start: the agent takes, in each position, the first action
-/// that does not break a safety conjunct at once (if any); the environment answers
-/// outside the agent's winning region, with a violation where it can. Ends when a
-/// position repeats (the cycle), at a violation, or where the agent has no move.
+/// One play from a losing start: the agent runs `tree` (derive mode's), the environment
+/// answers outside the agent's winning region, with a violation where it can. Ends when
+/// a situation repeats (the cycle), at a violation, or where the agent has no move.
 fn counter_play(
     spec: &Spec,
     declared: &[AssumptionPart],
-    guide: Option<&Tree>,
+    tree: &Tree,
 ) -> Result<Option<Vec<PlayStep>>> {
     let g = Arena::new(spec, declared)?;
-    let machine = guide.map(Machine::new);
-    let mut memory = machine.as_ref().map(|m| m.initial_memory());
+    let machine = Machine::new(tree);
+    let mut memory = machine.initial_memory();
     let sol = solve(&g);
     let Some(&start) = g.initial.iter().find(|&&p| !sol.win[p]) else {
         return Ok(None);
     };
     let world = &spec.world;
-    let mut seen: HashMap<(usize, Option<Memory>), usize> = HashMap::new();
+    let mut seen: HashMap<(usize, Memory), usize> = HashMap::new();
     let mut steps: Vec<PlayStep> = Vec::new();
     let mut p = start;
     loop {
@@ -228,34 +228,21 @@ fn counter_play(
             .map(|i| spec.symbols.name(Prop::Env(i)).to_string())
             .collect();
         let violation = g.is_bad(p);
-        // The first action some answer to which is safe, else the first action.
-        let mut choice: Option<(u8, bool)> = None;
-        if violation {
-            // The play ends where a safety conjunct fails.
-        } else if let (Some(machine), Some(memory)) = (&machine, memory.as_mut()) {
-            let out = machine.tick(world, memory, s, g.space.valuation(e));
-            choice = Some((out.action, true));
-        } else {
-            g.actions(p, |a, n| {
-                let mut safe = false;
-                g.answers(n, |q| safe |= !g.is_bad(q));
-                if choice.is_none_or(|(_, was_safe)| safe && !was_safe) {
-                    choice = Some((a, safe));
-                }
-            });
-        }
+        let choice = (!violation).then(|| {
+            machine
+                .tick(world, &mut memory, s, g.space.valuation(e))
+                .action
+        });
         steps.push(PlayStep {
             tick: steps.len(),
             state: world.state_name(s),
             state_index: s,
             env,
-            action: choice.map_or("-".to_string(), |(a, _)| {
-                world.actions()[a as usize].clone()
-            }),
+            action: choice.map_or("-".to_string(), |a| world.actions()[a as usize].clone()),
             cycle: false,
             violation,
         });
-        let Some((a, _)) = choice else { break };
+        let Some(a) = choice else { break };
         let Some(t) = world.tau(s, a) else { break };
         let (m, _, _) = g.decode(p);
         let Some(n) = g.node_after(m, s, e, t) else {

@@ -52,6 +52,8 @@ pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved>
             return Ok(none(verify_micros));
         }
         let tree = extract(spec, &arena, &sol, assumptions);
+        // Ids are 16-bit: a larger tree is refused with the figure, never wrapped.
+        tree.check_size(spec)?;
         let started = Instant::now();
         let verdict = crate::verify::verify(spec, &tree, assumptions)?;
         verify_micros += started.elapsed().as_micros();

@@ -210,3 +210,35 @@ pub(crate) fn check_formula(f: &BoolExpr, symbols: &Symbols) -> Result<(), Prop>
     });
     bad.map_or(Ok(()), Err)
 }
+
+#[cfg(test)]
+mod size_tests {
+    use crate::limits::MAX_TREE_NODES;
+    use crate::tree::{Condition, Node, Tree};
+    use crate::{ErrorKind, Source, Spec};
+
+    #[test]
+    fn a_tree_too_large_for_16_bit_ids_is_refused_with_the_figure() {
+        let spec = Spec::parse(Source::new(
+            "spec.toml",
+            "task = \"F goal\"\n[world]\nkind = \"grid\"\nstart = [0, 0]\nmap = \"\"\"\n.g\n\"\"\"\n[world.legend]\n\".\" = []\n\"g\" = [\"goal\"]\n",
+        ))
+        .expect("loads");
+        let leaf = Node::Condition(Condition::Formula(crate::ltl::BoolExpr::Const(true)));
+        let mut tree = Tree {
+            nodes: vec![leaf; MAX_TREE_NODES],
+            ..Tree::default()
+        };
+        tree.check_size(&spec)
+            .expect("exactly at the limit is fine");
+        tree.nodes.push(tree.nodes[0].clone());
+        let e = tree.check_size(&spec).expect_err("one more is refused");
+        assert_eq!(e.kind, ErrorKind::Limit);
+        assert!(
+            e.message.contains(&format!("{} nodes", MAX_TREE_NODES + 1)),
+            "{}",
+            e.message
+        );
+        assert_eq!(e.position().as_deref(), Some("spec.toml:1:8"));
+    }
+}

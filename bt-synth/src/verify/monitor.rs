@@ -33,7 +33,7 @@ pub(super) enum Watch {
 }
 
 /// How a monitor bit evolves from one tick to the next.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 enum Update {
     /// `bit |= e(w)`.
     Latch(BoolExpr),
@@ -63,7 +63,11 @@ impl Monitors {
     /// The observers of `task`; an error if it needs more than [`MAX_MONITORS`] bits.
     pub fn new(task: &[Conjunct<TaskPart>]) -> Result<Monitors> {
         let mut updates: Vec<Update> = Vec::new();
+        // Conjuncts written twice watch the same bit: it evolves identically.
         let bit = |u: Update, updates: &mut Vec<Update>| {
+            if let Some(i) = updates.iter().position(|x| *x == u) {
+                return i as u8;
+            }
             updates.push(u);
             (updates.len() - 1) as u8
         };
