@@ -27,7 +27,7 @@ use serde::Serialize;
 
 use attractor::{Candidate, Fairness};
 use constraints::{is_race, trigger, Constraints, Handling, Race};
-use envspace::{EnvSpace, MAX_ENV};
+use envspace::EnvSpace;
 use plan::Plan;
 
 use crate::error::{Error, ErrorKind, Result};
@@ -360,37 +360,10 @@ fn wrap(s: &str) -> String {
     }
 }
 
+/// The relevant valuations, as the game counts them.
 fn env_space(spec: &Spec) -> Result<EnvSpace> {
-    let mut props = Vec::new();
-    let mut note = |e: &BoolExpr| {
-        e.any_prop(&mut |p| {
-            if let Prop::Env(i) = p {
-                props.push(i);
-            }
-            false
-        });
-    };
-    for f in spec.task.iter().flat_map(|c| c.kind.formulas()) {
-        note(f);
-    }
-    for f in spec.assumptions.iter().flat_map(|a| a.kind.formulas()) {
-        note(f);
-    }
-    props.sort_unstable();
-    props.dedup();
-    if props.len() > MAX_ENV {
-        return Err(spec
-            .source
-            .error(
-                ErrorKind::NotImplemented,
-                spec.task_span.clone(),
-                format!(
-                    "the formulas mention {} environment propositions; synthesis supports at most {MAX_ENV}",
-                    props.len()
-                ),
-            ));
-    }
-    Ok(EnvSpace::new(props))
+    let declared: Vec<AssumptionPart> = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
+    crate::game::arena::env_space(spec, &declared)
 }
 
 fn declared_fairness(spec: &Spec) -> Vec<Fairness> {
