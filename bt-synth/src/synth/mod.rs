@@ -3,7 +3,7 @@
 //!
 //! Synthesis solves the exact game of [`crate::game`] under the declared assumptions
 //! ([`exact`]). In strict mode that is the verdict. In derive mode, when the declared
-//! assumptions do not suffice, [`mine`] looks for the weakest assumptions in the
+//! assumptions do not suffice, `mine` looks for the weakest assumptions in the
 //! fragment's forms that do. Every tree is verified before it is returned.
 //!
 //! The earlier planner ([`constraints`], [`attractor`], [`plan`], [`build`]) is kept as
