@@ -17,7 +17,18 @@ fn grids(c: &mut Criterion) {
     for size in [50, 200, 1000] {
         let text = common::rooms_spec(size, EXAMPLE_1_TASK, &["alarm"]);
         let spec = Spec::parse(Source::new("bench.toml", text)).expect("the bench spec loads");
-        synthesize(&spec).expect("the bench task has a solution");
+        let once = synthesize(&spec).expect("the bench task has a solution");
+        // The game's size next to the world's, and what verifying the tree costs.
+        let st = &once.stats;
+        eprintln!(
+            "{size}x{size}: world {} states, {} edges; game {} positions, {} edges; synthesis {:.1} ms of which verification {:.1} ms",
+            st.states,
+            st.world_edges,
+            st.positions,
+            st.game_edges,
+            st.micros as f64 / 1000.0,
+            st.verify_micros as f64 / 1000.0
+        );
         group.bench_function(format!("{size}x{size}"), |b| {
             b.iter(|| synthesize(&spec).expect("solves"))
         });
