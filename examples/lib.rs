@@ -24,7 +24,7 @@ pub fn show_run(name: &str, steps: usize) -> Result<(), bt_synth::Error> {
     let syn = synthesize(&spec)?;
     println!("{}", syn.tree.to_text(&spec.symbols));
     println!("derived assumptions: {}\n", syn.derived_formula());
-    let assumptions = bt_synth::cli::all_assumptions(&spec, &syn);
+    let assumptions = bt_synth::verify::assumptions_of(&spec, &syn);
     let trace = simulate(
         &spec,
         &syn.tree,

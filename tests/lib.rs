@@ -7,9 +7,9 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-use bt_runtime::Status;
 use bt_synth::tree::{Machine, Tree};
 use bt_synth::Spec;
+use bt_synth_runtime::Status;
 
 /// One tick of a run: the state ticked in, the root's status, the action's index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,7 +87,7 @@ pub fn env_inputs(seed: u64, n: usize, props: usize) -> Vec<u64> {
         .collect()
 }
 
-/// The same run through the interpreter ([`Machine`], which ticks `bt-runtime`'s data
+/// The same run through the interpreter ([`Machine`], which ticks `bt-synth-runtime`'s data
 /// interpreter): the reference semantics.
 pub fn machine_trace(spec: &Spec, tree: &Tree, envs: &[u64]) -> Trace {
     let machine = Machine::new(tree);
@@ -120,6 +120,12 @@ pub fn first_difference(a: &Trace, b: &Trace) -> Option<(usize, Option<Step>, Op
 #[path = "gen.rs"]
 pub mod gen;
 
+/// The `bt-synth` command's subcommands as functions returning their output: the
+/// binary's own module (`bt-synth/src/bin/bt-synth/cli.rs`), compiled here too so the
+/// tests can run a subcommand without a process.
+#[path = "../bt-synth/src/bin/bt-synth/cli.rs"]
+pub mod cli;
+
 use std::path::Path as StdPath;
 
 use bt_synth::simulate::{simulate, Step as SimStep, Strategy};
@@ -150,7 +156,7 @@ pub fn run(
     steps: usize,
     seed: u64,
 ) -> Vec<SimStep> {
-    let assumptions = bt_synth::cli::all_assumptions(spec, syn);
+    let assumptions = bt_synth::verify::assumptions_of(spec, syn);
     simulate(spec, &syn.tree, &assumptions, strategy, steps, seed)
 }
 

@@ -1,6 +1,6 @@
 //! `no_std`, allocation-free behavior tree runtime for trees synthesized by bt-synth.
 //!
-//! Everything here is [`bt_runtime_core`] re-exported: [`Status`], the node semantics
+//! Everything here is [`bt_synth_runtime_core`] re-exported: [`Status`], the node semantics
 //! ([`Control`], [`start_index`], [`resume_index`], [`tick_children`]), and the
 //! interpreter ([`tick`]) for trees held as data. See that crate's docs for the exact
 //! node semantics, which generated code and the interpreter share.
@@ -10,11 +10,11 @@
 //!
 //! ```toml
 //! [dependencies]
-//! bt-runtime = { version = "0.1", features = ["macros"] }
+//! bt-synth-runtime = { version = "0.1", features = ["macros"] }
 //! ```
 //!
 //! ```ignore
-//! bt_runtime::synthesize!(pub mod mission from "specs/patrol.toml");
+//! bt_synth_runtime::synthesize!(pub mod mission from "specs/patrol.toml");
 //!
 //! let mut tree = mission::Tree::new();
 //! let mut state = mission::State::INITIAL;
@@ -22,14 +22,14 @@
 //! state = mission::tau(state, action);
 //! ```
 //!
-//! By default the crate has no dependencies but `bt-runtime-core` (itself dependency
+//! By default the crate has no dependencies but `bt-synth-runtime-core` (itself dependency
 //! free); `macros` adds host-side ones only (the macro runs in the compiler).
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 #[doc(inline)]
-pub use bt_runtime_core::*;
+pub use bt_synth_runtime_core::*;
 
 /// Synthesizes a behavior tree from a spec at compile time; see `bt_synth_macros`.
 #[cfg(feature = "macros")]

@@ -1,19 +1,19 @@
 //! The `synthesize!` macro: a behavior tree synthesized from a spec at compile time,
-//! as a typed `no_std` module. Use it through `bt-runtime` with its `macros` feature:
+//! as a typed `no_std` module. Use it through `bt-synth-runtime` with its `macros` feature:
 //!
 //! ```toml
 //! [dependencies]
-//! bt-runtime = { version = "0.1", features = ["macros"] }
+//! bt-synth-runtime = { version = "0.1", features = ["macros"] }
 //! ```
 //!
 //! # Syntax
 //!
 //! ```ignore
 //! // From a spec file, relative to the crate's directory (where its Cargo.toml is):
-//! bt_runtime::synthesize!(pub mod mission from "specs/patrol.toml");
+//! bt_synth_runtime::synthesize!(pub mod mission from "specs/patrol.toml");
 //!
 //! // Inline, for small worlds and tests: the TOML spec as a string literal.
-//! bt_runtime::synthesize!(mod tiny = r#"
+//! bt_synth_runtime::synthesize!(mod tiny = r#"
 //!     task = "F goal"
 //!     [world]
 //!     kind = "explicit"
@@ -30,7 +30,7 @@
 //! `mod`. The expansion is exactly the module that
 //! `bt_synth::build::Builder` writes for the same spec (both call
 //! `bt_synth::codegen::generate_module`); see `bt_synth::codegen` for its contents.
-//! The generated code refers to `::bt_runtime`, so the crate must depend on it.
+//! The generated code refers to `::bt_synth_runtime`, so the crate must depend on it.
 //!
 //! # Errors
 //!
@@ -94,6 +94,9 @@ impl Parse for Input {
             input.parse::<Token![;]>()?;
         }
         if !input.is_empty() {
+            if inline && input.peek(LitStr) {
+                return Err(syn::Error::new(spec.span(), early_end(&spec)));
+            }
             return Err(input.error(
                 "expected the end of `synthesize!(mod NAME from \"spec.toml\")` or `synthesize!(mod NAME = \"...toml...\")`",
             ));
@@ -106,6 +109,26 @@ impl Parse for Input {
             inline,
         })
     }
+}
+
+/// The message for an inline spec whose literal ended early: a string literal follows
+/// it, so the text went on past a `"` followed by as many `#` as the literal opened with
+/// (in a grid spec, most often the legend line `"#" = ["obstacle"]` inside `r#"...."#`).
+fn early_end(spec: &LitStr) -> String {
+    let written = spec.token().to_string();
+    let hashes = written
+        .strip_prefix('r')
+        .map(|rest| rest.len() - rest.trim_start_matches('#').len());
+    let (ended, more) = match hashes {
+        Some(n) => (format!("\"{}", "#".repeat(n)), "#".repeat(n + 1)),
+        None => ("\"".to_string(), "#".to_string()),
+    };
+    format!(
+        "the inline spec ends early, at the first `{ended}` in its text (a legend line such \
+         as `\"#\" = [\"obstacle\"]`?)\n\
+         help: open it with `r{more}\"` and close it with `\"{more}`: \
+         `synthesize!(mod NAME = r{more}\"...\"{more})`"
+    )
 }
 
 /// Synthesizes a behavior tree from a spec and expands to its module.

@@ -18,7 +18,8 @@
 //! ```
 //!
 //! The module is exactly what `synthesize!(pub mod patrol from "specs/patrol.toml")`
-//! expands to (both call [`codegen::generate_module`]), formatted with prettyplease.
+//! expands to (both call [`codegen::generate_module`]), formatted with prettyplease
+//! (the `format` feature, on by default; without it, the same tokens unformatted).
 //! Errors are [`BuildError`] values wrapping the library's [`Error`]: their `Display`
 //! is the macro's `compile_error!` message, and so is their `Debug`, so a build script
 //! whose `main` returns one fails the build showing that message.
@@ -75,7 +76,7 @@ pub struct Builder {
     spec: Option<String>,
     module: Option<String>,
     visibility: String,
-    runtime: String,
+    runtime: Option<String>,
     out_dir: Option<PathBuf>,
     emit_rerun: bool,
 }
@@ -87,13 +88,14 @@ impl Default for Builder {
 }
 
 impl Builder {
-    /// A builder with no spec yet, for a `pub` module using `::bt_runtime`.
+    /// A builder with no spec yet, for a `pub` module using the runtime crate's default
+    /// path ([`codegen::Options::new`]'s, `::bt_synth_runtime`).
     pub fn new() -> Builder {
         Builder {
             spec: None,
             module: None,
             visibility: "pub".to_string(),
-            runtime: "::bt_runtime".to_string(),
+            runtime: None,
             out_dir: None,
             emit_rerun: true,
         }
@@ -119,10 +121,10 @@ impl Builder {
         self
     }
 
-    /// The runtime crate's path in generated code (default `::bt_runtime`; for a crate
-    /// depending on `bt-runtime-core` directly, `::bt_runtime_core`).
+    /// The runtime crate's path in generated code (default `::bt_synth_runtime`; for a
+    /// crate depending on `bt-synth-runtime-core` directly, `::bt_synth_runtime_core`).
     pub fn runtime(mut self, path: impl Into<String>) -> Builder {
-        self.runtime = path.into();
+        self.runtime = Some(path.into());
         self
     }
 
@@ -169,7 +171,9 @@ impl Builder {
         let path = codegen::resolve(written, &[base])?;
         let mut opts = Options::new(self.module_name(written));
         opts.visibility = parse::<syn::Visibility>(&self.visibility, "visibility")?;
-        opts.runtime = parse::<syn::Path>(&self.runtime, "runtime path")?;
+        if let Some(runtime) = &self.runtime {
+            opts.runtime = parse::<syn::Path>(runtime, "runtime path")?;
+        }
         let input = SpecInput::File {
             path: path.clone(),
             display: written.to_string(),

@@ -12,7 +12,6 @@
 #![warn(missing_docs)]
 
 pub mod build;
-pub mod cli;
 pub mod codegen;
 pub mod error;
 pub mod export;

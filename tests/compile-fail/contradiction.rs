@@ -1,4 +1,4 @@
 // Never hot, and eventually hot.
-bt_runtime::synthesize!(mod mission from "specs/contradiction.toml");
+bt_synth_runtime::synthesize!(mod mission from "specs/contradiction.toml");
 
 fn main() {}

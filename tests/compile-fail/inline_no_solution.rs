@@ -1,5 +1,5 @@
 // An inline spec with no solution: the location is within the string.
-bt_runtime::synthesize!(mod mission = r#"
+bt_synth_runtime::synthesize!(mod mission = r#"
 task = "F goal"
 [world]
 kind = "explicit"

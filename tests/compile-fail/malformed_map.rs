@@ -1,4 +1,4 @@
 // The map's second row is shorter than the others.
-bt_runtime::synthesize!(mod mission from "specs/malformed-map.toml");
+bt_synth_runtime::synthesize!(mod mission from "specs/malformed-map.toml");
 
 fn main() {}

@@ -1,4 +1,4 @@
 // The spec file does not exist.
-bt_runtime::synthesize!(mod mission from "specs/no-such-spec.toml");
+bt_synth_runtime::synthesize!(mod mission from "specs/no-such-spec.toml");
 
 fn main() {}

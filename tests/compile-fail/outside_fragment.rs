@@ -1,4 +1,4 @@
 // `U` (until) is not in the fragment.
-bt_runtime::synthesize!(mod mission from "specs/outside-fragment.toml");
+bt_synth_runtime::synthesize!(mod mission from "specs/outside-fragment.toml");
 
 fn main() {}

@@ -1,4 +1,4 @@
 // A one-way cell (`>`, entered only by moving east) lets the agent go from A to B but
-bt_runtime::synthesize!(mod mission from "specs/recurrence-apart.toml");
+bt_synth_runtime::synthesize!(mod mission from "specs/recurrence-apart.toml");
 
 fn main() {}

@@ -1,4 +1,4 @@
 // The start cell is hot, and the task says never be in a hot cell.
-bt_runtime::synthesize!(mod mission from "specs/start-violates-safety.toml");
+bt_synth_runtime::synthesize!(mod mission from "specs/start-violates-safety.toml");
 
 fn main() {}

@@ -1,4 +1,4 @@
 // A is walled off from the start.
-bt_runtime::synthesize!(mod mission from "specs/unreachable-target.toml");
+bt_synth_runtime::synthesize!(mod mission from "specs/unreachable-target.toml");
 
 fn main() {}

@@ -2,13 +2,13 @@
 // attributes and visibilities on the module, and the generated API works.
 #![deny(warnings)]
 
-bt_runtime::synthesize!(pub mod example_1 from "../examples/specs/paper-example-1.toml");
-bt_runtime::synthesize!(pub(crate) mod example_2 from "../examples/specs/paper-example-2.toml");
-bt_runtime::synthesize!(
+bt_synth_runtime::synthesize!(pub mod example_1 from "../examples/specs/paper-example-1.toml");
+bt_synth_runtime::synthesize!(pub(crate) mod example_2 from "../examples/specs/paper-example-2.toml");
+bt_synth_runtime::synthesize!(
     /// Example 3, the traps.
     mod example_3 from "../examples/specs/paper-example-3.toml"
 );
-bt_runtime::synthesize!(mod errands = r#"
+bt_synth_runtime::synthesize!(mod errands = r#"
 task = "F goal & G(type -> X !hall)"
 environment = ["type"]
 [world]
@@ -27,7 +27,7 @@ transitions = [
 "#);
 
 fn main() {
-    use bt_runtime::Status;
+    use bt_synth_runtime::Status;
 
     let mut tree = example_1::Tree::new();
     let mut state = example_1::State::INITIAL;

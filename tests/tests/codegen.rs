@@ -9,7 +9,7 @@ use bt_synth::build::Builder;
 use bt_synth::codegen::{self, Options, SpecInput};
 use proc_macro2::{TokenStream, TokenTree};
 
-bt_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
+bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
 
 /// The paper's examples: module name, path as written (relative to this crate).
 const PAPER: [(&str, &str); 3] = [
@@ -102,7 +102,7 @@ fn generated_code_uses_only_core_and_the_runtime() {
                 continue; // a relative path such as `Status :: Success`
             }
             assert!(
-                rest.starts_with("bt_runtime"),
+                rest.starts_with("bt_synth_runtime"),
                 "{module}: absolute path `::{}`",
                 &rest[..20.min(rest.len())]
             );

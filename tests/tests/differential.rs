@@ -12,9 +12,9 @@ use bt_synth::tree::Tree;
 use bt_synth::Spec;
 use bt_tests::{env_inputs, first_difference, generated::CASES, machine_trace, runner, Trace};
 
-bt_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
-bt_runtime::synthesize!(mod example_2 from "../examples/specs/paper-example-2.toml");
-bt_runtime::synthesize!(mod example_3 from "../examples/specs/paper-example-3.toml");
+bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
+bt_synth_runtime::synthesize!(mod example_2 from "../examples/specs/paper-example-2.toml");
+bt_synth_runtime::synthesize!(mod example_3 from "../examples/specs/paper-example-3.toml");
 
 const TICKS: usize = 10_000;
 

@@ -1,5 +1,5 @@
 //! The product as a user meets it: a crate outside this workspace, with path
-//! dependencies on `bt-runtime` (feature `macros`) and `bt-synth` (build dependency),
+//! dependencies on `bt-synth-runtime` (feature `macros`) and `bt-synth` (build dependency),
 //! uses both `synthesize!` and the build-script API on the paper's Example 1, builds,
 //! and runs; then each of its specs in turn is changed to one with no solution, and the
 //! build fails with the library's message.
@@ -21,7 +21,7 @@ const BUILD_RS: &str = r#"fn main() -> Result<(), bt_synth::build::BuildError> {
 
 const MAIN_RS: &str = r#"#![deny(warnings)]
 
-bt_runtime::synthesize!(mod expanded from "specs/expanded.toml");
+bt_synth_runtime::synthesize!(mod expanded from "specs/expanded.toml");
 include!(concat!(env!("OUT_DIR"), "/built.rs"));
 
 fn main() {
@@ -84,7 +84,7 @@ fn outside_crate_builds_runs_and_fails_without_a_solution() {
     let manifest = format!(
         "[package]\nname = \"outside-agent\"\nversion = \"0.1.0\"\nedition = \"2021\"\npublish = false\n\n\
          # Its own workspace: it is not part of any other.\n[workspace]\n\n\
-         [dependencies]\nbt-runtime = {{ path = {:?}, features = [\"macros\"] }}\n\n\
+         [dependencies]\nbt-synth-runtime = {{ path = {:?}, features = [\"macros\"] }}\n\n\
          [build-dependencies]\nbt-synth = {{ path = {:?} }}\n",
         root.join("bt-runtime").display().to_string(),
         root.join("bt-synth").display().to_string(),
@@ -136,5 +136,40 @@ fn outside_crate_builds_runs_and_fails_without_a_solution() {
     );
     assert!(shown.contains("--> specs/built.toml:2:23"), "{shown}");
 
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A crate that only uses the macro depends on the runtime alone, and its dependency
+/// tree has none of the command's dependencies (clap, serde_json) nor prettyplease:
+/// `bt-synth-macros` takes `bt-synth` without default features.
+#[test]
+fn a_macro_user_builds_no_cli_dependencies() {
+    let root = workspace().canonicalize().unwrap();
+    let dir = std::env::temp_dir().join(format!("bt-synth-macro-only-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("src")).unwrap();
+    let manifest = format!(
+        "[package]\nname = \"macro-only\"\nversion = \"0.1.0\"\nedition = \"2021\"\npublish = false\n\n\
+         [workspace]\n\n\
+         [dependencies]\nbt-synth-runtime = {{ path = {:?}, features = [\"macros\"] }}\n",
+        root.join("bt-runtime").display().to_string(),
+    );
+    std::fs::write(dir.join("Cargo.toml"), manifest).unwrap();
+    std::fs::write(dir.join("src/main.rs"), "fn main() {}\n").unwrap();
+    std::fs::copy(root.join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
+
+    let tree = cargo(&dir, &["tree", "--prefix", "none", "--format", "{p}"]);
+    assert!(tree.status.success(), "cargo tree failed:\n{}", text(&tree));
+    let listed = String::from_utf8_lossy(&tree.stdout);
+    let names: Vec<&str> = listed
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    for wanted in ["bt-synth-runtime", "bt-synth-macros", "bt-synth", "syn"] {
+        assert!(names.contains(&wanted), "{wanted} missing from\n{listed}");
+    }
+    for unwanted in ["clap", "serde_json", "prettyplease"] {
+        assert!(!names.contains(&unwanted), "{unwanted} in\n{listed}");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

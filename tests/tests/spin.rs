@@ -318,7 +318,7 @@ fn synthesized(file: &str) -> (Spec, Tree, Vec<AssumptionPart>) {
     let path = Path::new(bt_examples::SPEC_DIR).join(file);
     let spec = Spec::load(&path).unwrap_or_else(|e| panic!("{file}: {e}"));
     let syn = synthesize(&spec).unwrap_or_else(|e| panic!("{file}: {e}"));
-    let assumptions = bt_synth::cli::all_assumptions(&spec, &syn);
+    let assumptions = bt_synth::verify::assumptions_of(&spec, &syn);
     (spec, syn.tree, assumptions)
 }
 
@@ -391,7 +391,7 @@ fn check(case: &Case) -> String {
     run(&dir, "gcc", &["-DNOREDUCE", "-O2", "-o", "pan", "pan.c"]);
     let gcc_secs = t.elapsed().as_secs_f64();
     let whole = pan(&dir, "spec");
-    // SPIN's runs must be runs of the tree as `bt-runtime` ticks it: the trail of a
+    // SPIN's runs must be runs of the tree as `bt-synth-runtime` ticks it: the trail of a
     // violation, and random simulations of a verified loop.
     let replayed = if whole.errors > 0 {
         replay(case, &run(&dir, "spin", &["-t", "model.pml"]))
@@ -546,7 +546,7 @@ fn trail(dir: &Path) -> String {
 }
 
 /// Check that the `tick s=.. act=.. <env>=..` lines the model prints are a run of
-/// `case.tree` under `bt-runtime`'s semantics from the initial state: same state,
+/// `case.tree` under `bt-synth-runtime`'s semantics from the initial state: same state,
 /// same action at every tick. The number of ticks checked, or the first difference.
 fn replay(case: &Case, out: &str) -> Result<usize, String> {
     let world = &case.spec.world;
@@ -586,7 +586,7 @@ fn replay(case: &Case, out: &str) -> Result<usize, String> {
         };
         if s != state {
             return Err(format!(
-                "tick {ticks}: SPIN is in {}, bt-runtime in {}",
+                "tick {ticks}: SPIN is in {}, bt-synth-runtime in {}",
                 world.state_name(s),
                 world.state_name(state)
             ));
@@ -594,7 +594,7 @@ fn replay(case: &Case, out: &str) -> Result<usize, String> {
         let ours = machine.tick(world, &mut memory, state, env);
         if ours.action != act {
             return Err(format!(
-                "tick {ticks} in {}: SPIN's tree chose {}, bt-runtime's {}",
+                "tick {ticks} in {}: SPIN's tree chose {}, bt-synth-runtime's {}",
                 world.state_name(s),
                 world.actions()[act as usize],
                 world.actions()[ours.action as usize]

@@ -5,10 +5,10 @@
 
 use std::path::{Path, PathBuf};
 
-use bt_synth::cli::{self, CheckOptions};
 use bt_synth::tree::Entry;
 use bt_synth::verify::{self, VacuityKind, Verdict};
 use bt_synth::{ErrorKind, Spec};
+use bt_tests::cli::{self, CheckOptions};
 
 const EXAMPLES: [&str; 5] = [
     "paper-example-1.toml",

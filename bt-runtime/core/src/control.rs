@@ -69,7 +69,7 @@ pub const fn resume_index(child: u16, result: Status) -> u16 {
 /// index is not kept and the node restarts at 0.
 ///
 /// ```
-/// use bt_runtime::{tick_children, Control, Status};
+/// use bt_synth_runtime::{tick_children, Control, Status};
 ///
 /// let mut slot = 0u16;
 /// let children = [Status::Success, Status::Running, Status::Success];

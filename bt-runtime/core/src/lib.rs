@@ -1,5 +1,5 @@
-//! The core of `bt-runtime`: everything but the `synthesize!` re-export. Depend on
-//! `bt-runtime`, which re-exports all of this; this crate exists so that `bt-synth`
+//! The core of `bt-synth-runtime`: everything but the `synthesize!` re-export. Depend on
+//! `bt-synth-runtime`, which re-exports all of this; this crate exists so that `bt-synth`
 //! (which the macro runs) can use the same types without a dependency cycle.
 //!
 //! `no_std`, allocation-free behavior tree runtime for trees synthesized by bt-synth.
@@ -49,7 +49,7 @@
 //! # Example
 //!
 //! ```
-//! use bt_runtime::{tick, Leaves, Node, Status, Tree};
+//! use bt_synth_runtime::{tick, Leaves, Node, Status, Tree};
 //!
 //! /// A robot that walks east until it reaches the goal at x = 2.
 //! struct Robot { x: u8 }

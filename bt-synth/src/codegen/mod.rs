@@ -3,7 +3,8 @@
 //! [`generate`] turns a spec and its [`Synthesis`] into the tokens of one module item;
 //! [`generate_module`] also loads and synthesizes the spec, and is what both the
 //! `synthesize!` macro and the build-script [`Builder`](crate::build::Builder) call, so
-//! the two produce the same module. [`format()`] pretty-prints tokens as a source file.
+//! the two produce the same module. [`format()`] writes tokens as a source file (pretty-printed with the `format`
+//! feature, on by default).
 //!
 //! The generated module (see [`module`]) holds `State`, `Action`, `Env`, `tau`, the
 //! label queries, and `Tree`, whose `tick` is one private function per control node of
@@ -11,7 +12,7 @@
 //! semantics (so it ticks the same as [`Machine`](crate::tree::Machine)). Per-state data
 //! (labels, transitions, move choices, regions) lives in `static` tables, so the code
 //! grows with the formula and only the tables with the map. Generated code names only
-//! `core::` items and the runtime crate (default `::bt_runtime`), never allocates, has no
+//! `core::` items and the runtime crate (default `::bt_synth_runtime`), never allocates, has no
 //! `unsafe`, and is deterministic: the same spec gives byte-identical output.
 
 mod model;
@@ -50,13 +51,13 @@ pub struct Options {
 }
 
 impl Options {
-    /// Options for a public module called `module`, using `::bt_runtime`.
+    /// Options for a public module called `module`, using `::bt_synth_runtime`.
     pub fn new(module: impl Into<String>) -> Options {
         Options {
             module: module.into(),
             visibility: quote!(pub),
             attributes: TokenStream::new(),
-            runtime: quote!(::bt_runtime),
+            runtime: quote!(::bt_synth_runtime),
             track: None,
             spec_name: String::new(),
         }
@@ -122,7 +123,12 @@ pub fn format(tokens: TokenStream) -> Result<String> {
             format!("internal error: generated code does not parse: {e}"),
         )
     })?;
-    Ok(prettyplease::unparse(&file))
+    #[cfg(feature = "format")]
+    let text = prettyplease::unparse(&file);
+    // Without the `format` feature: the same tokens on one line (valid, not pretty).
+    #[cfg(not(feature = "format"))]
+    let text = format!("{}\n", quote::ToTokens::into_token_stream(file));
+    Ok(text)
 }
 
 /// Resolve a spec path as the user wrote it against the first of `bases` (crate

@@ -175,22 +175,3 @@ fn a_malformed_tree_is_an_error() {
     let e = promela(&spec, &syn).unwrap_err();
     assert!(e.message.contains("malformed tree"), "{e}");
 }
-
-#[test]
-fn the_export_command_prints_or_writes_the_model() {
-    let spec = PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../examples/specs/paper-example-2.toml"
-    ));
-    let Ok(printed) = crate::cli::export(&spec, Format::Promela, None) else {
-        panic!("export failed");
-    };
-    assert!(printed.starts_with("/* bt-synth: the closed loop of"));
-    let file = std::env::temp_dir().join(format!("bt-synth-export-{}.pml", std::process::id()));
-    let Ok(nothing) = crate::cli::export(&spec, Format::Promela, Some(&file)) else {
-        panic!("export -o failed");
-    };
-    assert_eq!(nothing, "");
-    assert_eq!(std::fs::read_to_string(&file).unwrap(), printed);
-    let _ = std::fs::remove_file(&file);
-}

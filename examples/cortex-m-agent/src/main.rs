@@ -15,7 +15,7 @@ use core::panic::PanicInfo;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 
-bt_runtime::synthesize!(mod mission from "../specs/paper-example-1.toml");
+bt_synth_runtime::synthesize!(mod mission from "../specs/paper-example-1.toml");
 
 /// Ticks to run.
 const TICKS: u32 = 200;

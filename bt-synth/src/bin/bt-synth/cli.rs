@@ -6,15 +6,15 @@ use std::path::{Path, PathBuf};
 
 use serde_json::json;
 
-use crate::error::{Error, ErrorKind};
-use crate::export::{self, Format as ExportFormat};
-use crate::ltl::{parse_assumptions, AssumptionPart};
-use crate::simulate::{simulate as run, Strategy};
-use crate::spec::{Mode, Spec};
-use crate::synth::{synthesize, Synthesis};
-use crate::tree::Tree;
-use crate::verify::{self, assumption_text, Step, Verdict};
-use crate::world::Layout;
+use bt_synth::error::{Error, ErrorKind};
+use bt_synth::export::{self, Format as ExportFormat};
+use bt_synth::ltl::{parse_assumptions, AssumptionPart};
+use bt_synth::simulate::{simulate as run, Strategy};
+use bt_synth::spec::{Mode, Spec};
+use bt_synth::synth::{synthesize, Synthesis};
+use bt_synth::tree::Tree;
+use bt_synth::verify::{self, assumption_text, Step, Verdict};
+use bt_synth::world::Layout;
 
 /// A failed command: the error, the exit code, and anything for standard output.
 pub struct Failure {
@@ -194,7 +194,7 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
 /// `bt-synth codegen SPEC`: the module `synthesize!` would generate, formatted. The
 /// path is relative to the current directory, and named as given.
 pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
-    use crate::codegen::{self, Options, SpecInput};
+    use bt_synth::codegen::{self, Options, SpecInput};
     let written = path.display().to_string();
     let module = module.map_or_else(
         || codegen::snake_name(&path.file_stem().unwrap_or_default().to_string_lossy()),

@@ -3,11 +3,13 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+use std::io::{self, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use bt_synth::cli;
 use clap::{Parser, Subcommand, ValueEnum};
+
+mod cli;
 
 /// Synthesize correct-by-construction behavior trees from LTL specs.
 #[derive(Parser)]
@@ -121,7 +123,15 @@ enum Env {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // `--help` and `--version` are "errors" printed to stdout; a closed pipe there
+            // is not worth a panic either.
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
     let outcome = match cli.command {
         Command::Parse { spec, format } => cli::parse(&spec, matches!(format, Format::Json)),
         Command::Synth { spec, mode, format } => cli::synth(
@@ -176,17 +186,34 @@ fn main() -> ExitCode {
         ),
         Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };
-    match outcome {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
-        }
-        Err(failure) => {
-            if let Some(out) = &failure.stdout {
-                print!("{out}");
-            }
-            eprintln!("error: {}", failure.error);
-            ExitCode::from(failure.code)
+    let (stdout, stderr, code) = match outcome {
+        Ok(text) => (text, None, 0),
+        Err(failure) => (
+            failure.stdout.unwrap_or_default(),
+            Some(format!("error: {}\n", failure.error)),
+            failure.code,
+        ),
+    };
+    match emit(&mut io::stdout().lock(), &stdout) {
+        Ok(()) => {}
+        // The reader went away (`bt-synth synth x.toml | head -1`): nothing more to say to
+        // it, and nothing went wrong on our side.
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => return ExitCode::from(code),
+        Err(e) => {
+            let _ = writeln!(io::stderr(), "error: cannot write to standard output: {e}");
+            return ExitCode::from(if code == 0 { 2 } else { code });
         }
     }
+    if let Some(message) = stderr {
+        // Best effort: with standard error closed too there is no one left to tell.
+        let _ = io::stderr().lock().write_all(message.as_bytes());
+    }
+    ExitCode::from(code)
+}
+
+/// Write all of `text` and flush, returning the first I/O error instead of panicking
+/// as `print!` does.
+fn emit(out: &mut impl Write, text: &str) -> io::Result<()> {
+    out.write_all(text.as_bytes())?;
+    out.flush()
 }

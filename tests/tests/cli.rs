@@ -1,0 +1,115 @@
+//! The `bt-synth` command as a user runs it: its subcommands as functions, and the
+//! binary itself where the process matters (a reader that goes away).
+
+use std::io::{BufRead, BufReader, Read};
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+use bt_synth::export::Format;
+use bt_tests::cli;
+
+fn example(name: &str) -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs")).join(name)
+}
+
+#[test]
+fn the_export_command_prints_or_writes_the_model() {
+    let spec = example("paper-example-2.toml");
+    let Ok(printed) = cli::export(&spec, Format::Promela, None) else {
+        panic!("export failed");
+    };
+    assert!(printed.starts_with("/* bt-synth: the closed loop of"));
+    let file = std::env::temp_dir().join(format!("bt-synth-export-{}.pml", std::process::id()));
+    let Ok(nothing) = cli::export(&spec, Format::Promela, Some(&file)) else {
+        panic!("export -o failed");
+    };
+    assert_eq!(nothing, "");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), printed);
+    let _ = std::fs::remove_file(&file);
+}
+
+fn bt_synth(args: &[&str]) -> Command {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_bt-synth-cli"));
+    cmd.args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .env("RUST_BACKTRACE", "1");
+    cmd
+}
+
+/// `bt-synth codegen SPEC | head -1`: the reader takes one line and closes the pipe;
+/// the module is far longer than a pipe's buffer, so later writes fail with EPIPE. The
+/// command exits 0, silently, without a panic.
+#[test]
+fn a_closed_pipe_is_a_clean_exit() {
+    let spec = example("paper-example-1.toml");
+    let mut child = bt_synth(&["codegen", spec.to_str().unwrap()])
+        .spawn()
+        .expect("run bt-synth");
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    let mut first = String::new();
+    stdout.read_line(&mut first).unwrap();
+    assert!(!first.is_empty(), "the module's first line");
+    drop(stdout);
+    let mut stderr = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
+    let status = child.wait().unwrap();
+    assert_eq!(stderr, "", "nothing on stderr, no panic");
+    assert_eq!(status.code(), Some(0), "{status}");
+
+    // The same with the pipe closed before the first byte, and a failing command: its
+    // exit code is kept (1: no solution), its message still goes to stderr.
+    let unsolvable = PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/specs/unreachable-target.toml"
+    ));
+    for (args, code) in [
+        (vec!["synth", spec.to_str().unwrap()], 0),
+        (
+            vec!["synth", unsolvable.to_str().unwrap(), "--format", "json"],
+            1,
+        ),
+    ] {
+        let mut child = bt_synth(&args).spawn().expect("run bt-synth");
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert_eq!(out.status.code(), Some(code), "{args:?}: {stderr}");
+        if code == 1 {
+            assert!(
+                stderr.starts_with("error: no behavior tree satisfies"),
+                "{stderr}"
+            );
+        }
+    }
+}
+
+/// Any other I/O error on standard output is a message and exit code 2, not a panic:
+/// `/dev/full` fails every write with ENOSPC.
+#[test]
+fn a_failing_stdout_is_an_error_message() {
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full");
+    let Ok(full) = full else {
+        eprintln!("no /dev/full here: skipped");
+        return;
+    };
+    let spec = example("paper-example-1.toml");
+    let out = bt_synth(&["synth", spec.to_str().unwrap()])
+        .stdout(full)
+        .output()
+        .expect("run bt-synth");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(
+        stderr.starts_with("error: cannot write to standard output:"),
+        "{stderr}"
+    );
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+}
