@@ -54,3 +54,9 @@ pub fn show_run(name: &str, steps: usize) -> Result<(), bt_synth::Error> {
     }
     Ok(())
 }
+
+/// The README's Rust blocks, compiled (and run, unless marked `no_run`) as doctests of
+/// this crate, whose `specs/` holds the spec files they name.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
