@@ -194,16 +194,20 @@ fn main() -> ExitCode {
             failure.code,
         ),
     };
-    match emit(&mut io::stdout().lock(), &stdout) {
-        Ok(()) => {}
+    let code = match emit(&mut io::stdout().lock(), &stdout) {
+        Ok(()) => code,
         // The reader went away (`bt-synth synth x.toml | head -1`): nothing more to say to
         // it, and nothing went wrong on our side.
-        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => return ExitCode::from(code),
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => code,
         Err(e) => {
             let _ = writeln!(io::stderr(), "error: cannot write to standard output: {e}");
-            return ExitCode::from(if code == 0 { 2 } else { code });
+            if code == 0 {
+                2
+            } else {
+                code
+            }
         }
-    }
+    };
     if let Some(message) = stderr {
         // Best effort: with standard error closed too there is no one left to tell.
         let _ = io::stderr().lock().write_all(message.as_bytes());
