@@ -1,31 +1,12 @@
-//! The `bt-synth` command as a user runs it: its subcommands as functions, and the
-//! binary itself where the process matters (a reader that goes away).
+//! The `bt-synth` binary where the process matters: a reader that goes away, an
+//! output that cannot be written.
 
 use std::io::{BufRead, BufReader, Read};
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
-use bt_synth::export::Format;
-use bt_tests::cli;
-
 fn example(name: &str) -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs")).join(name)
-}
-
-#[test]
-fn the_export_command_prints_or_writes_the_model() {
-    let spec = example("paper-example-2.toml");
-    let Ok(printed) = cli::export(&spec, Format::Promela, None) else {
-        panic!("export failed");
-    };
-    assert!(printed.starts_with("/* bt-synth: the closed loop of"));
-    let file = std::env::temp_dir().join(format!("bt-synth-export-{}.pml", std::process::id()));
-    let Ok(nothing) = cli::export(&spec, Format::Promela, Some(&file)) else {
-        panic!("export -o failed");
-    };
-    assert_eq!(nothing, "");
-    assert_eq!(std::fs::read_to_string(&file).unwrap(), printed);
-    let _ = std::fs::remove_file(&file);
 }
 
 fn bt_synth(args: &[&str]) -> Command {

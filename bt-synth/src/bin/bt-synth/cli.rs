@@ -9,9 +9,10 @@ use serde_json::json;
 use bt_synth::error::{Error, ErrorKind};
 use bt_synth::export::{self, Format as ExportFormat};
 use bt_synth::ltl::{parse_assumptions, AssumptionPart};
+use bt_synth::progress::Progress;
 use bt_synth::simulate::{simulate as run, Strategy};
 use bt_synth::spec::{Mode, Spec};
-use bt_synth::synth::{synthesize, Synthesis};
+use bt_synth::synth::{synthesize, Derived, Synthesis};
 use bt_synth::tree::Tree;
 use bt_synth::verify::{self, assumption_text, Step, Verdict};
 use bt_synth::world::Layout;
@@ -33,13 +34,7 @@ impl Failure {
             ErrorKind::Unverified => 3,
             _ => 2,
         };
-        let stdout = json.then(|| {
-            format!(
-                "{}\n",
-                serde_json::to_string_pretty(&json!({ "ok": false, "error": error }))
-                    .unwrap_or_default()
-            )
-        });
+        let stdout = json.then(|| json_text(json!({ "ok": false, "error": error })));
         Failure {
             error: Box::new(error),
             code,
@@ -48,7 +43,17 @@ impl Failure {
     }
 }
 
-type Outcome = Result<String, Failure>;
+/// What a command returns: its standard output, or a [`Failure`].
+pub type Outcome = Result<String, Failure>;
+
+/// A JSON document as printed: schema 1 (see [`export::json`]), pretty, one line feed.
+fn json_text(fields: serde_json::Value) -> String {
+    let doc = export::json::document(fields);
+    format!(
+        "{}\n",
+        serde_json::to_string_pretty(&doc).unwrap_or_default()
+    )
+}
 
 fn load(path: &Path, json: bool) -> Result<Spec, Failure> {
     Spec::load(path).map_err(|e| Failure::from_error(e, json))
@@ -82,10 +87,7 @@ pub fn parse(path: &Path, json: bool) -> Outcome {
             "task": task,
             "assumptions": assumptions,
         });
-        return Ok(format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
-        ));
+        return Ok(json_text(out));
     }
     let mut s = String::new();
     let _ = writeln!(
@@ -143,6 +145,7 @@ fn synthesized(path: &Path, mode: Option<Mode>, json: bool) -> Result<(Spec, Syn
     if let Some(m) = mode {
         spec.mode = m;
     }
+    let _progress = Progress::start(&format!("synthesizing {}", path.display()), !json);
     // Synthesis checks its own output when the spec or (debug builds) the environment
     // asks, so that a wrong tree never reaches the user silently.
     let syn = if verify::self_check_requested(&spec) {
@@ -160,15 +163,12 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
     if json {
         let out = json!({
             "ok": true,
-            "tree": syn.tree,
+            "tree": export::json::tree_to_json(&syn.tree),
             "derived_assumptions": syn.derived,
             "alternatives": syn.alternatives,
             "stats": syn.stats,
         });
-        return Ok(format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
-        ));
+        return Ok(json_text(out));
     }
     let mut s = String::new();
     s.push_str(&syn.tree.to_text(&spec.symbols));
@@ -239,10 +239,7 @@ pub fn simulate(path: &Path, opts: SimulateOptions, json: bool) -> Outcome {
     );
     if json {
         let out = json!({ "ok": true, "derived_assumptions": syn.derived, "trace": trace });
-        return Ok(format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
-        ));
+        return Ok(json_text(out));
     }
     let mut s = String::new();
     let _ = writeln!(s, "derived assumptions: {}", syn.derived_formula());
@@ -286,27 +283,72 @@ pub fn draw(spec: &Spec, at: u32) -> String {
 
 /// `bt-synth export SPEC --format FORMAT [-o FILE]`: synthesize, then write the result
 /// in `format`, to `out` if given (the output is then empty), else to the returned text.
+// The command itself calls `export_with`; the tests call this.
+#[allow(dead_code)]
 pub fn export(path: &Path, format: ExportFormat, out: Option<&Path>) -> Outcome {
+    export_with(path, format, out, &ExportOptions::default())
+}
+
+/// Options of `bt-synth export` beyond the format and the output file.
+#[derive(Clone, Debug, Default)]
+pub struct ExportOptions {
+    /// `btcpp`: where to write the sidecar JSON (default: beside `-o FILE` as
+    /// `FILE`'s stem + `.sidecar.json`; not written when the XML goes to stdout).
+    pub sidecar: Option<PathBuf>,
+    /// `btcpp`: also write the leaves' parameters as ports.
+    pub ports: bool,
+}
+
+/// [`export()`] with [`ExportOptions`].
+pub fn export_with(
+    path: &Path,
+    format: ExportFormat,
+    out: Option<&Path>,
+    opts: &ExportOptions,
+) -> Outcome {
     let (spec, syn) = synthesized(path, None, false)?;
+    let fail = |e: Error| Failure::from_error(e, false);
     let text = match format {
-        ExportFormat::Promela => export::promela(&spec, &syn),
-    }
-    .map_err(|e| Failure::from_error(e, false))?;
+        ExportFormat::Promela => export::promela(&spec, &syn).map_err(fail)?,
+        ExportFormat::Btcpp => {
+            let options = export::btcpp::Options {
+                main_tree: export::btcpp::tree_id(&spec),
+                ports: opts.ports,
+            };
+            let b = export::btcpp(&spec, &syn.tree, &options).map_err(fail)?;
+            let sidecar = opts
+                .sidecar
+                .clone()
+                .or_else(|| out.map(|o| o.with_extension("sidecar.json")));
+            if let Some(file) = sidecar {
+                let json = serde_json::to_string_pretty(&b.sidecar).unwrap_or_default();
+                write_file(&file, &json)?;
+            }
+            b.xml
+        }
+        ExportFormat::Dot => {
+            export::dot(&syn.tree, &spec.symbols, &export::btcpp::tree_id(&spec)).map_err(fail)?
+        }
+    };
     match out {
         Some(file) => {
-            std::fs::write(file, text).map_err(|e| {
-                Failure::from_error(
-                    Error::new(
-                        ErrorKind::Io,
-                        format!("cannot write `{}`: {e}", file.display()),
-                    ),
-                    false,
-                )
-            })?;
+            write_file(file, &text)?;
             Ok(String::new())
         }
         None => Ok(text),
     }
+}
+
+fn write_file(file: &Path, text: &str) -> Result<(), Failure> {
+    std::fs::write(file, text).map_err(|e| {
+        Failure::from_error(
+            Error::new(
+                ErrorKind::Io,
+                format!("cannot write `{}`: {e}", file.display()),
+            ),
+            false,
+        )
+    })
 }
 
 /// Options of `bt-synth check`.
@@ -319,6 +361,109 @@ pub struct CheckOptions {
     pub assume: Vec<String>,
 }
 
+/// The tree `check` verifies (`--tree`, or synthesized), the assumptions it is verified
+/// under (declared, derived or the file's, and `--assume`), the derived ones, and where
+/// the tree came from.
+type Checked = (Tree, Vec<AssumptionPart>, Vec<Derived>, String);
+
+fn checked_tree(spec: &Spec, opts: &CheckOptions, json: bool) -> Result<Checked, Failure> {
+    let fail = |e: Error| Failure::from_error(e, json);
+    let (tree, mut assumptions, derived, origin) = match &opts.tree {
+        Some(file) => {
+            let (tree, derived) = read_tree(file, spec).map_err(fail)?;
+            let mut all: Vec<AssumptionPart> =
+                spec.assumptions.iter().map(|a| a.kind.clone()).collect();
+            all.extend(derived.iter().cloned());
+            (tree, all, Vec::new(), file.display().to_string())
+        }
+        None => {
+            let syn = synthesize(spec).map_err(fail)?;
+            let all = verify::assumptions_of(spec, &syn);
+            (syn.tree, all, syn.derived, "synthesized".to_string())
+        }
+    };
+    for text in &opts.assume {
+        assumptions.extend(parse_formula(text, spec).map_err(fail)?);
+    }
+    Ok((tree, assumptions, derived, origin))
+}
+
+/// What `bt-synth render` draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RenderWhat {
+    /// The world alone.
+    World,
+    /// A simulated run over the world.
+    Run,
+    /// The counterexample `check` finds, over the world.
+    Counterexample,
+    /// The synthesized tree.
+    Tree,
+}
+
+/// Options of `bt-synth render`.
+pub struct RenderOptions {
+    /// What to draw.
+    pub what: RenderWhat,
+    /// `run`: the simulation (its `map` is ignored).
+    pub run: SimulateOptions,
+    /// `counterexample`: the tree and assumptions to check.
+    pub check: CheckOptions,
+}
+
+/// `bt-synth render SPEC`: an SVG picture, to `out` if given (the output is then
+/// empty), else returned.
+pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>) -> Outcome {
+    let spec = load(path, false)?;
+    let fail = |e: Error| Failure::from_error(e, false);
+    let progress = Progress::start(&format!("drawing {}", path.display()), true);
+    let svg = match opts.what {
+        RenderWhat::World => bt_synth::render::world(&spec, None),
+        RenderWhat::Tree => {
+            let syn = synthesize(&spec).map_err(fail)?;
+            bt_synth::render::tree(&syn.tree, &spec.symbols)
+        }
+        RenderWhat::Run => {
+            let syn = synthesize(&spec).map_err(fail)?;
+            let r = &opts.run;
+            let steps = run(
+                &spec,
+                &syn.tree,
+                &all_assumptions(&spec, &syn),
+                r.strategy,
+                r.steps,
+                r.seed,
+            );
+            bt_synth::render::world(&spec, Some(&bt_synth::render::Overlay::run(&steps)))
+        }
+        RenderWhat::Counterexample => {
+            let (tree, assumptions, _, origin) = checked_tree(&spec, &opts.check, false)?;
+            let verdict = verify::verify(&spec, &tree, &assumptions).map_err(fail)?;
+            let Some(c) = verdict.counterexample() else {
+                let why = if verdict.is_verified() {
+                    "is verified"
+                } else {
+                    "holds vacuously"
+                };
+                return Err(fail(Error::new(
+                    ErrorKind::Tree,
+                    format!("the tree ({origin}) {why}: there is no counterexample to draw"),
+                )));
+            };
+            bt_synth::render::world(&spec, Some(&bt_synth::render::Overlay::lasso(c)))
+        }
+    }
+    .map_err(fail)?;
+    drop(progress);
+    match out {
+        Some(file) => {
+            write_file(file, &svg)?;
+            Ok(String::new())
+        }
+        None => Ok(svg),
+    }
+}
+
 /// `bt-synth check SPEC`: synthesize (or read `--tree`), verify under the declared,
 /// derived and `--assume` assumptions, and print the verdict and the product size.
 /// A counterexample or a vacuity is a [`Failure`] with code 3 whose `stdout` holds the
@@ -326,24 +471,10 @@ pub struct CheckOptions {
 pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
     let spec = load(path, json)?;
     let fail = |e: Error| Failure::from_error(e, json);
-    let (tree, mut assumptions, derived, origin) = match &opts.tree {
-        Some(file) => {
-            let (tree, derived) = read_tree(file, &spec).map_err(fail)?;
-            let mut all: Vec<AssumptionPart> =
-                spec.assumptions.iter().map(|a| a.kind.clone()).collect();
-            all.extend(derived.iter().cloned());
-            (tree, all, Vec::new(), file.display().to_string())
-        }
-        None => {
-            let syn = synthesize(&spec).map_err(fail)?;
-            let all = verify::assumptions_of(&spec, &syn);
-            (syn.tree, all, syn.derived, "synthesized".to_string())
-        }
-    };
-    for text in &opts.assume {
-        assumptions.extend(parse_formula(text, &spec).map_err(fail)?);
-    }
+    let progress = Progress::start(&format!("checking {}", path.display()), !json);
+    let (tree, assumptions, derived, origin) = checked_tree(&spec, opts, json)?;
     let verdict = verify::verify(&spec, &tree, &assumptions).map_err(fail)?;
+    drop(progress);
     let texts: Vec<String> = assumptions
         .iter()
         .map(|a| assumption_text(a, &spec.symbols))
@@ -356,10 +487,7 @@ pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
             "derived_assumptions": derived,
             "verdict": verdict,
         });
-        format!(
-            "{}\n",
-            serde_json::to_string_pretty(&out).unwrap_or_default()
-        )
+        json_text(out)
     } else {
         check_text(&spec, &verdict, &origin, &texts)
     };
@@ -404,6 +532,19 @@ pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>)
         .with_help("give the output of `bt-synth synth --format json`, or its `tree` field")
     };
     let value: serde_json::Value = serde_json::from_str(&text).map_err(bad)?;
+    match value.get("schema") {
+        None => {}
+        Some(v) if v.as_u64() == Some(u64::from(export::json::SCHEMA)) => {}
+        Some(v) => {
+            return Err(Error::new(
+                ErrorKind::Tree,
+                format!(
+                    "`{name}` has schema {v}; this bt-synth reads schema {}",
+                    export::json::SCHEMA
+                ),
+            ))
+        }
+    }
     let (tree_value, derived) = match value {
         serde_json::Value::Object(mut obj) if obj.contains_key("tree") => {
             let mut derived = Vec::new();
@@ -433,7 +574,7 @@ pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>)
         }
         other => (other, Vec::new()),
     };
-    let tree: Tree = serde_json::from_value(tree_value).map_err(bad)?;
+    let tree: Tree = export::json::tree_from_json(tree_value).map_err(bad)?;
     tree.validate(&spec.world, &spec.symbols)
         .map_err(|e| Error::new(ErrorKind::Tree, format!("`{name}`: {}", e.message)))?;
     Ok((tree, derived))

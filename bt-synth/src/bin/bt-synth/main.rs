@@ -3,7 +3,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-use std::io::{self, Write};
+use std::io::{self, IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -15,6 +15,10 @@ mod cli;
 #[derive(Parser)]
 #[command(name = "bt-synth", version, about)]
 struct Cli {
+    /// No progress line on standard error (one shows on a terminal for work that takes
+    /// over a second).
+    #[arg(long, short, global = true)]
+    quiet: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -81,9 +85,46 @@ enum Command {
     Export {
         /// The spec file (TOML).
         spec: PathBuf,
-        /// What to write: `promela`, the closed loop with its LTL claim, for SPIN.
+        /// What to write: `promela`, the closed loop with its LTL claim, for SPIN;
+        /// `btcpp`, BehaviorTree.CPP v4 XML (Groot2 opens it) and its sidecar JSON;
+        /// `dot`, the tree for Graphviz (py_trees' conventions).
         #[arg(long, value_enum)]
         format: ExportFormat,
+        /// Write to this file instead of standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// `btcpp`: write the sidecar JSON here (default: beside `-o FILE`, as
+        /// `FILE`'s stem + `.sidecar.json`).
+        #[arg(long)]
+        sidecar: Option<PathBuf>,
+        /// `btcpp`: also write each leaf's parameters as input ports (for C++ leaves
+        /// that declare them).
+        #[arg(long)]
+        ports: bool,
+    },
+    /// Draw an SVG picture: the world, a simulated run over it (time order, environment
+    /// ticks marked), the counterexample `check` finds, or the tree.
+    Render {
+        /// The spec file (TOML).
+        spec: PathBuf,
+        /// What to draw.
+        #[arg(long, value_enum, default_value_t = RenderWhat::Run)]
+        what: RenderWhat,
+        /// `run`: number of ticks.
+        #[arg(long, default_value_t = 60)]
+        steps: usize,
+        /// `run`: how the environment behaves.
+        #[arg(long, value_enum, default_value_t = Env::Random)]
+        env: Env,
+        /// `run`: seed of the environment's choices.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// `counterexample`: check this tree (JSON, as for `check --tree`).
+        #[arg(long)]
+        tree: Option<PathBuf>,
+        /// `counterexample`: a further assumption (repeatable).
+        #[arg(long)]
+        assume: Vec<String>,
         /// Write to this file instead of standard output.
         #[arg(short, long)]
         output: Option<PathBuf>,
@@ -107,6 +148,16 @@ enum Format {
 #[derive(Clone, Copy, ValueEnum)]
 enum ExportFormat {
     Promela,
+    Btcpp,
+    Dot,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum RenderWhat {
+    World,
+    Run,
+    Counterexample,
+    Tree,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -122,6 +173,14 @@ enum Env {
     Cooperative,
 }
 
+fn strategy(env: Env) -> bt_synth::simulate::Strategy {
+    match env {
+        Env::Random => bt_synth::simulate::Strategy::Random,
+        Env::Adversarial => bt_synth::simulate::Strategy::Adversarial,
+        Env::Cooperative => bt_synth::simulate::Strategy::Cooperative,
+    }
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -132,6 +191,7 @@ fn main() -> ExitCode {
             return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
+    bt_synth::progress::enable(!cli.quiet && std::io::stderr().is_terminal());
     let outcome = match cli.command {
         Command::Parse { spec, format } => cli::parse(&spec, matches!(format, Format::Json)),
         Command::Synth { spec, mode, format } => cli::synth(
@@ -163,11 +223,7 @@ fn main() -> ExitCode {
             &spec,
             cli::SimulateOptions {
                 steps,
-                strategy: match env {
-                    Env::Random => bt_synth::simulate::Strategy::Random,
-                    Env::Adversarial => bt_synth::simulate::Strategy::Adversarial,
-                    Env::Cooperative => bt_synth::simulate::Strategy::Cooperative,
-                },
+                strategy: strategy(env),
                 seed,
                 map,
             },
@@ -177,10 +233,43 @@ fn main() -> ExitCode {
             spec,
             format,
             output,
-        } => cli::export(
+            sidecar,
+            ports,
+        } => cli::export_with(
             &spec,
             match format {
                 ExportFormat::Promela => bt_synth::export::Format::Promela,
+                ExportFormat::Btcpp => bt_synth::export::Format::Btcpp,
+                ExportFormat::Dot => bt_synth::export::Format::Dot,
+            },
+            output.as_deref(),
+            &cli::ExportOptions { sidecar, ports },
+        ),
+        Command::Render {
+            spec,
+            what,
+            steps,
+            env,
+            seed,
+            tree,
+            assume,
+            output,
+        } => cli::render(
+            &spec,
+            &cli::RenderOptions {
+                what: match what {
+                    RenderWhat::World => cli::RenderWhat::World,
+                    RenderWhat::Run => cli::RenderWhat::Run,
+                    RenderWhat::Counterexample => cli::RenderWhat::Counterexample,
+                    RenderWhat::Tree => cli::RenderWhat::Tree,
+                },
+                run: cli::SimulateOptions {
+                    steps,
+                    strategy: strategy(env),
+                    seed,
+                    map: false,
+                },
+                check: cli::CheckOptions { tree, assume },
             },
             output.as_deref(),
         ),
