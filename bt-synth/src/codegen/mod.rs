@@ -3,8 +3,8 @@
 //! [`generate`] turns a spec and its [`Synthesis`] into the tokens of one module item;
 //! [`generate_module`] also loads and synthesizes the spec, and is what both the
 //! `synthesize!` macro and the build-script [`Builder`](crate::build::Builder) call, so
-//! the two produce the same module. [`format()`] writes tokens as a source file (pretty-printed with the `format`
-//! feature, on by default).
+//! the two produce the same module. [`format()`] writes tokens as a source file
+//! (pretty-printed with the `format` feature, on by default).
 //!
 //! The generated module (see [`module`]) holds `State`, `Action`, `Env`, `tau`, the
 //! label queries, and `Tree`, whose `tick` is one private function per control node of
@@ -12,8 +12,8 @@
 //! semantics (so it ticks the same as [`Machine`](crate::tree::Machine)). Per-state data
 //! (labels, transitions, move choices, regions) lives in `static` tables, so the code
 //! grows with the formula and only the tables with the map. Generated code names only
-//! `core::` items and the runtime crate (default `::bt_synth_runtime`), never allocates, has no
-//! `unsafe`, and is deterministic: the same spec gives byte-identical output.
+//! `core::` items and the runtime crate (default `::bt_synth_runtime`), never allocates,
+//! has no `unsafe`, and is deterministic: the same spec gives byte-identical output.
 
 mod model;
 pub mod module;
