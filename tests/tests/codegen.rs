@@ -170,17 +170,16 @@ fn builder_errors_display_the_macro_messages() {
             .unwrap_err()
             .to_string();
         let stderr = std::fs::read_to_string(path.with_extension("stderr")).unwrap();
-        // rustc indents the continuation lines of a message by seven columns.
+        // rustc indents the continuation lines of a message by seven columns, and
+        // trybuild's normalization re-indents the ones that look like rustc's own
+        // (`--> file:line:col`, the `|` gutter) once a message has `= note:` lines: compare
+        // line by line without the indentation.
         let mut lines = err.lines();
         let expected: String = std::iter::once(format!("error: {}", lines.next().unwrap()))
-            .chain(lines.map(|l| format!("       {l}").trim_end().to_string()))
+            .chain(lines.map(|l| l.trim().to_string()))
             .collect::<Vec<_>>()
             .join("\n");
-        let stderr: String = stderr
-            .lines()
-            .map(str::trim_end)
-            .collect::<Vec<_>>()
-            .join("\n");
+        let stderr: String = stderr.lines().map(str::trim).collect::<Vec<_>>().join("\n");
         assert!(
             stderr.starts_with(&expected),
             "{}:\nbuilder says:\n{expected}\nstderr has:\n{stderr}",
