@@ -17,6 +17,9 @@ pub mod codegen;
 pub mod error;
 pub mod export;
 pub mod game;
+
+pub mod fsio;
+pub mod limits;
 pub mod ltl;
 pub mod progress;
 pub mod render;

@@ -48,6 +48,11 @@ pub struct Options {
     pub track: Option<PathBuf>,
     /// The spec's name as the user wrote it, for the docs.
     pub spec_name: String,
+    /// Whether [`generate_module`] sets `track` for a spec file (default `true`: the
+    /// macro's only way to make Cargo rebuild). Off for output that is a file of its
+    /// own (build scripts use `cargo:rerun-if-changed`; `bt-synth codegen` prints), so
+    /// that no absolute path of the build machine lands in it.
+    pub include_spec: bool,
 }
 
 impl Options {
@@ -60,6 +65,7 @@ impl Options {
             runtime: quote!(::bt_synth_runtime),
             track: None,
             spec_name: String::new(),
+            include_spec: true,
         }
     }
 }
@@ -101,8 +107,17 @@ pub fn generate_module(input: &SpecInput, opts: &Options) -> Result<TokenStream>
     let spec = match input {
         SpecInput::File { path, display } => {
             let spec = Spec::load_named(path, display)?;
-            opts.track = Some(absolute(path));
-            opts.spec_name = display.clone();
+            opts.track = opts.include_spec.then(|| absolute(path));
+            // The docs are generated text: an absolute path (a spec given as one, outside
+            // the current directory) would be this machine's, so only its file name.
+            let shown = Path::new(display);
+            opts.spec_name = if shown.is_absolute() {
+                shown
+                    .file_name()
+                    .map_or_else(String::new, |n| n.to_string_lossy().into_owned())
+            } else {
+                display.clone()
+            };
             spec
         }
         SpecInput::Inline { text, name } => {

@@ -4,7 +4,9 @@
 
 use super::{Action, Condition, Machine, Node, Tree};
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_TREE_NODES;
 use crate::ltl::{BoolExpr, Prop, Symbols};
+use crate::spec::Spec;
 use crate::world::World;
 
 /// The deepest tree accepted: the interpreter and the runtime's check recurse once per
@@ -125,6 +127,33 @@ impl Tree {
         Ok(())
     }
 
+    /// Check that every id of the tree fits its `u16`: at most [`MAX_TREE_NODES`] nodes,
+    /// and as many flags, move tables, regions and guards. Synthesis calls it last, so a
+    /// task too large for the ids is an error with the figure (located at the spec's
+    /// task) rather than a tree whose ids wrapped.
+    pub fn check_size(&self, spec: &Spec) -> Result<()> {
+        let counts = [
+            ("nodes", self.nodes.len()),
+            ("memory flags", self.flags.len()),
+            ("move tables", self.moves.len()),
+            ("regions", self.regions.len()),
+            ("guards", self.guards.len()),
+        ];
+        match counts.iter().find(|(_, n)| *n > MAX_TREE_NODES) {
+            None => Ok(()),
+            Some((what, n)) => Err(spec
+                .source
+                .error(
+                    ErrorKind::Limit,
+                    spec.task_span.clone(),
+                    format!(
+                        "the task needs a tree with {n} {what}; at most {MAX_TREE_NODES} are supported (ids are 16-bit)"
+                    ),
+                )
+                .with_help("split the task, or merge conjuncts that repeat the same goal")),
+        }
+    }
+
     /// The root's subtree is a tree no deeper than [`MAX_TREE_DEPTH`], walked without
     /// recursion (the runtime's own check recurses, so it must not see a deep chain).
     fn check_shape(&self) -> Result<()> {
@@ -180,4 +209,36 @@ pub(crate) fn check_formula(f: &BoolExpr, symbols: &Symbols) -> Result<(), Prop>
         !ok
     });
     bad.map_or(Ok(()), Err)
+}
+
+#[cfg(test)]
+mod size_tests {
+    use crate::limits::MAX_TREE_NODES;
+    use crate::tree::{Condition, Node, Tree};
+    use crate::{ErrorKind, Source, Spec};
+
+    #[test]
+    fn a_tree_too_large_for_16_bit_ids_is_refused_with_the_figure() {
+        let spec = Spec::parse(Source::new(
+            "spec.toml",
+            "task = \"F goal\"\n[world]\nkind = \"grid\"\nstart = [0, 0]\nmap = \"\"\"\n.g\n\"\"\"\n[world.legend]\n\".\" = []\n\"g\" = [\"goal\"]\n",
+        ))
+        .expect("loads");
+        let leaf = Node::Condition(Condition::Formula(crate::ltl::BoolExpr::Const(true)));
+        let mut tree = Tree {
+            nodes: vec![leaf; MAX_TREE_NODES],
+            ..Tree::default()
+        };
+        tree.check_size(&spec)
+            .expect("exactly at the limit is fine");
+        tree.nodes.push(tree.nodes[0].clone());
+        let e = tree.check_size(&spec).expect_err("one more is refused");
+        assert_eq!(e.kind, ErrorKind::Limit);
+        assert!(
+            e.message.contains(&format!("{} nodes", MAX_TREE_NODES + 1)),
+            "{}",
+            e.message
+        );
+        assert_eq!(e.position().as_deref(), Some("spec.toml:1:8"));
+    }
 }

@@ -90,7 +90,8 @@ enum Command {
         /// `dot`, the tree for Graphviz (py_trees' conventions).
         #[arg(long, value_enum)]
         format: ExportFormat,
-        /// Write to this file instead of standard output.
+        /// Write to this file instead of standard output (never the spec; an existing
+        /// file only with `--force`).
         #[arg(short, long)]
         output: Option<PathBuf>,
         /// `btcpp`: write the sidecar JSON here (default: beside `-o FILE`, as
@@ -101,6 +102,9 @@ enum Command {
         /// that declare them).
         #[arg(long)]
         ports: bool,
+        /// Replace existing output files (or symbolic links, not their targets).
+        #[arg(long)]
+        force: bool,
     },
     /// Draw an SVG picture: the world, a simulated run over it (time order, environment
     /// ticks marked), the counterexample `check` finds, or the tree.
@@ -125,9 +129,13 @@ enum Command {
         /// `counterexample`: a further assumption (repeatable).
         #[arg(long)]
         assume: Vec<String>,
-        /// Write to this file instead of standard output.
+        /// Write to this file instead of standard output (never the spec; an existing
+        /// file only with `--force`).
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// Replace an existing output file (or a symbolic link, not its target).
+        #[arg(long)]
+        force: bool,
     },
     /// Synthesize and print the generated Rust module (what `synthesize!` expands to).
     Codegen {
@@ -219,7 +227,7 @@ fn main() -> ExitCode {
             seed,
             map,
             format,
-        } => cli::simulate(
+        } => cli::simulate_to(
             &spec,
             cli::SimulateOptions {
                 steps,
@@ -228,13 +236,16 @@ fn main() -> ExitCode {
                 map,
             },
             matches!(format, Format::Json),
-        ),
+            &mut std::io::BufWriter::new(std::io::stdout().lock()),
+        )
+        .map(|()| String::new()),
         Command::Export {
             spec,
             format,
             output,
             sidecar,
             ports,
+            force,
         } => cli::export_with(
             &spec,
             match format {
@@ -243,7 +254,11 @@ fn main() -> ExitCode {
                 ExportFormat::Dot => bt_synth::export::Format::Dot,
             },
             output.as_deref(),
-            &cli::ExportOptions { sidecar, ports },
+            &cli::ExportOptions {
+                sidecar,
+                ports,
+                force,
+            },
         ),
         Command::Render {
             spec,
@@ -254,6 +269,7 @@ fn main() -> ExitCode {
             tree,
             assume,
             output,
+            force,
         } => cli::render(
             &spec,
             &cli::RenderOptions {
@@ -272,6 +288,7 @@ fn main() -> ExitCode {
                 check: cli::CheckOptions { tree, assume },
             },
             output.as_deref(),
+            force,
         ),
         Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };
