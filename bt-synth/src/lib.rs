@@ -13,7 +13,6 @@
 #![warn(missing_docs)]
 
 pub mod build;
-pub mod cli;
 pub mod codegen;
 pub mod error;
 pub mod export;
@@ -31,6 +30,14 @@ pub mod synth;
 pub mod tree;
 pub mod verify;
 pub mod world;
+
+// The command's module (`src/bin/bt-synth/cli.rs`) names the library `bt_synth::`; it is
+// compiled here too for the unit tests of the export and render commands.
+extern crate self as bt_synth;
+#[cfg(test)]
+#[allow(dead_code)]
+#[path = "bin/bt-synth/cli.rs"]
+mod cli;
 
 pub use error::{Error, ErrorKind, Result};
 pub use source::Source;

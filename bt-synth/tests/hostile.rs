@@ -187,7 +187,7 @@ fn the_streamed_simulation_is_the_collected_run() {
     let streamed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let spec = bt_synth::Spec::load(&path).unwrap();
     let syn = bt_synth::synth::synthesize(&spec).unwrap();
-    let assumptions = bt_synth::cli::all_assumptions(&spec, &syn);
+    let assumptions = bt_synth::verify::assumptions_of(&spec, &syn);
     let trace = bt_synth::simulate::simulate(
         &spec,
         &syn.tree,

@@ -5,10 +5,15 @@
 
 use std::sync::OnceLock;
 
-use bt_synth::cli::parse_tree;
 use bt_synth::tree::Machine;
 use bt_synth::{Source, Spec};
 use libfuzzer_sys::fuzz_target;
+
+// The command's module (the binary's, not the library's): the loader `check --tree` uses.
+#[allow(dead_code)]
+#[path = "../../bt-synth/src/bin/bt-synth/cli.rs"]
+mod cli;
+use cli::parse_tree;
 
 const SPEC: &str = r##"
 task = "G !obstacle & F A & GF B & G(alarm -> !B)"

@@ -9,9 +9,9 @@ use bt_synth::build::Builder;
 use bt_synth::codegen::{self, Options, SpecInput};
 use proc_macro2::{TokenStream, TokenTree};
 
-bt_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
+bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
 // 7,000 operands in one `|`: this crate's build is the test that rustc copes.
-bt_runtime::synthesize!(mod wide_or from "specs/wide-or.toml");
+bt_synth_runtime::synthesize!(mod wide_or from "specs/wide-or.toml");
 
 /// The paper's examples: module name, path as written (relative to this crate).
 const PAPER: [(&str, &str); 3] = [
@@ -119,7 +119,7 @@ fn generated_code_uses_only_core_and_the_runtime() {
                 continue; // a relative path such as `Status :: Success`
             }
             assert!(
-                rest.starts_with("bt_runtime"),
+                rest.starts_with("bt_synth_runtime"),
                 "{module}: absolute path `::{}`",
                 &rest[..20.min(rest.len())]
             );
@@ -187,17 +187,16 @@ fn builder_errors_display_the_macro_messages() {
             .unwrap_err()
             .to_string();
         let stderr = std::fs::read_to_string(path.with_extension("stderr")).unwrap();
-        // rustc indents the continuation lines of a message by seven columns.
+        // rustc indents the continuation lines of a message by seven columns, and
+        // trybuild's normalization re-indents the ones that look like rustc's own
+        // (`--> file:line:col`, the `|` gutter) once a message has `= note:` lines: compare
+        // line by line without the indentation.
         let mut lines = err.lines();
         let expected: String = std::iter::once(format!("error: {}", lines.next().unwrap()))
-            .chain(lines.map(|l| format!("       {l}").trim_end().to_string()))
+            .chain(lines.map(|l| l.trim().to_string()))
             .collect::<Vec<_>>()
             .join("\n");
-        let stderr: String = stderr
-            .lines()
-            .map(str::trim_end)
-            .collect::<Vec<_>>()
-            .join("\n");
+        let stderr: String = stderr.lines().map(str::trim).collect::<Vec<_>>().join("\n");
         assert!(
             stderr.starts_with(&expected),
             "{}:\nbuilder says:\n{expected}\nstderr has:\n{stderr}",

@@ -9,8 +9,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use bt_synth::cli::{self, CheckOptions, SimulateOptions};
 use bt_synth::simulate::Strategy;
+use bt_tests::cli::{self, CheckOptions, SimulateOptions};
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")

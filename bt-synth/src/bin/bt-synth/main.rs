@@ -3,12 +3,13 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-use std::io::IsTerminal;
+use std::io::{self, IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use bt_synth::cli;
 use clap::{Parser, Subcommand, ValueEnum};
+
+mod cli;
 
 /// Synthesize correct-by-construction behavior trees from LTL specs.
 #[derive(Parser)]
@@ -189,7 +190,15 @@ fn strategy(env: Env) -> bt_synth::simulate::Strategy {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // `--help` and `--version` are "errors" printed to stdout; a closed pipe there
+            // is not worth a panic either.
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
     bt_synth::progress::enable(!cli.quiet && std::io::stderr().is_terminal());
     let outcome = match cli.command {
         Command::Parse { spec, format } => cli::parse(&spec, matches!(format, Format::Json)),
@@ -283,17 +292,38 @@ fn main() -> ExitCode {
         ),
         Command::Codegen { spec, module } => cli::codegen(&spec, module.as_deref()),
     };
-    match outcome {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
-        }
-        Err(failure) => {
-            if let Some(out) = &failure.stdout {
-                print!("{out}");
+    let (stdout, stderr, code) = match outcome {
+        Ok(text) => (text, None, 0),
+        Err(failure) => (
+            failure.stdout.unwrap_or_default(),
+            Some(format!("error: {}\n", failure.error)),
+            failure.code,
+        ),
+    };
+    let code = match emit(&mut io::stdout().lock(), &stdout) {
+        Ok(()) => code,
+        // The reader went away (`bt-synth synth x.toml | head -1`): nothing more to say to
+        // it, and nothing went wrong on our side.
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => code,
+        Err(e) => {
+            let _ = writeln!(io::stderr(), "error: cannot write to standard output: {e}");
+            if code == 0 {
+                2
+            } else {
+                code
             }
-            eprintln!("error: {}", failure.error);
-            ExitCode::from(failure.code)
         }
+    };
+    if let Some(message) = stderr {
+        // Best effort: with standard error closed too there is no one left to tell.
+        let _ = io::stderr().lock().write_all(message.as_bytes());
     }
+    ExitCode::from(code)
+}
+
+/// Write all of `text` and flush, returning the first I/O error instead of panicking
+/// as `print!` does.
+fn emit(out: &mut impl Write, text: &str) -> io::Result<()> {
+    out.write_all(text.as_bytes())?;
+    out.flush()
 }

@@ -6,18 +6,18 @@ use std::path::{Path, PathBuf};
 
 use serde_json::json;
 
-use crate::error::{Error, ErrorKind};
-use crate::export::{self, Format as ExportFormat};
-use crate::fsio;
-use crate::limits::{MAX_SIM_STEPS, MAX_TREE_BYTES};
-use crate::ltl::{parse_assumptions, AssumptionPart};
-use crate::progress::Progress;
-use crate::simulate::{simulate as run, Run, Strategy};
-use crate::spec::{Mode, Spec};
-use crate::synth::{synthesize, Derived, Synthesis};
-use crate::tree::Tree;
-use crate::verify::{self, assumption_text, Step, Verdict};
-use crate::world::Layout;
+use bt_synth::error::{Error, ErrorKind};
+use bt_synth::export::{self, Format as ExportFormat};
+use bt_synth::fsio;
+use bt_synth::limits::{MAX_SIM_STEPS, MAX_TREE_BYTES};
+use bt_synth::ltl::{parse_assumptions, AssumptionPart};
+use bt_synth::progress::Progress;
+use bt_synth::simulate::{simulate as run, Run, Strategy};
+use bt_synth::spec::{Mode, Spec};
+use bt_synth::synth::{synthesize, Derived, Synthesis};
+use bt_synth::tree::Tree;
+use bt_synth::verify::{self, assumption_text, Step, Verdict};
+use bt_synth::world::Layout;
 
 /// A failed command: the error, the exit code, and anything for standard output.
 pub struct Failure {
@@ -198,7 +198,7 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
 /// this machine's absolute path into the printed file). The path is read relative to
 /// the current directory and named by [`fsio::display_name`].
 pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
-    use crate::codegen::{self, Options, SpecInput};
+    use bt_synth::codegen::{self, Options, SpecInput};
     let written = fsio::display_name(path);
     let module = module.map_or_else(
         || codegen::snake_name(&path.file_stem().unwrap_or_default().to_string_lossy()),
@@ -233,6 +233,8 @@ pub fn all_assumptions(spec: &Spec, syn: &Synthesis) -> Vec<AssumptionPart> {
 }
 
 /// `bt-synth simulate SPEC`, its output collected (see [`simulate_to`]).
+// The command itself calls the streaming/`_with` form; the tests call this.
+#[allow(dead_code)]
 pub fn simulate(path: &Path, opts: SimulateOptions, json: bool) -> Outcome {
     let mut out = Vec::new();
     simulate_to(path, opts, json, &mut out)?;
@@ -281,7 +283,7 @@ pub fn simulate_to(
 /// as `serde_json` would print it whole, one step at a time.
 fn simulate_json(
     syn: &Synthesis,
-    trace: impl Iterator<Item = crate::simulate::Step>,
+    trace: impl Iterator<Item = bt_synth::simulate::Step>,
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
     let head = serde_json::to_string_pretty(&export::json::document(
@@ -313,7 +315,7 @@ fn simulate_json(
 fn simulate_text(
     spec: &Spec,
     syn: &Synthesis,
-    trace: impl Iterator<Item = crate::simulate::Step>,
+    trace: impl Iterator<Item = bt_synth::simulate::Step>,
     map: bool,
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
@@ -360,6 +362,8 @@ pub fn draw(spec: &Spec, at: u32) -> String {
 /// the result in `format`, to `out` if given (the output is then empty), else to the
 /// returned text. Files are written as [`fsio::write_file`] does: never the spec, an
 /// existing file only if `force`.
+// The command itself calls the streaming/`_with` form; the tests call this.
+#[allow(dead_code)]
 pub fn export(path: &Path, format: ExportFormat, out: Option<&Path>, force: bool) -> Outcome {
     export_with(
         path,
@@ -496,10 +500,10 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
     let fail = |e: Error| Failure::from_error(e, false);
     let progress = Progress::start(&format!("drawing {}", path.display()), true);
     let svg = match opts.what {
-        RenderWhat::World => crate::render::world(&spec, None),
+        RenderWhat::World => bt_synth::render::world(&spec, None),
         RenderWhat::Tree => {
             let syn = synthesize(&spec).map_err(fail)?;
-            crate::render::tree(&syn.tree, &spec.symbols)
+            bt_synth::render::tree(&syn.tree, &spec.symbols)
         }
         RenderWhat::Run => {
             let syn = synthesize(&spec).map_err(fail)?;
@@ -512,7 +516,7 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
                 r.steps,
                 r.seed,
             );
-            crate::render::world(&spec, Some(&crate::render::Overlay::run(&steps)))
+            bt_synth::render::world(&spec, Some(&bt_synth::render::Overlay::run(&steps)))
         }
         RenderWhat::Counterexample => {
             let (tree, assumptions, _, origin) = checked_tree(&spec, &opts.check, false)?;
@@ -528,7 +532,7 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
                     format!("the tree ({origin}) {why}: there is no counterexample to draw"),
                 )));
             };
-            crate::render::world(&spec, Some(&crate::render::Overlay::lasso(c)))
+            bt_synth::render::world(&spec, Some(&bt_synth::render::Overlay::lasso(c)))
         }
     }
     .map_err(fail)?;
@@ -785,7 +789,7 @@ fn write_steps(s: &mut String, steps: &[Step], mark: Option<usize>, first: usize
     }
 }
 
-/// The grid with a run drawn on it (see [`crate::world::draw_path`]).
+/// The grid with a run drawn on it (see [`bt_synth::world::draw_path`]).
 pub fn draw_path(spec: &Spec, prefix: &[u32], cycle: &[u32], mark: Option<u32>) -> String {
-    crate::world::draw_path(&spec.world, prefix, cycle, mark)
+    bt_synth::world::draw_path(&spec.world, prefix, cycle, mark)
 }
