@@ -34,12 +34,6 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         .as_ref()
         .map(|h| h.alternatives.clone())
         .unwrap_or_default();
-    if std::env::var_os("BT_DEBUG_MINE").is_some() {
-        eprintln!(
-            "pool: {:?}",
-            pool.iter().map(|d| &d.formula).collect::<Vec<_>>()
-        );
-    }
     if !wins_under(spec, declared, &pool)? {
         for d in literal_fairness(spec, declared)? {
             if !pool.iter().any(|p| p.kind == d.kind) {
