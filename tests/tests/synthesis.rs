@@ -1,7 +1,7 @@
 //! Properties of synthesis itself: values the agent can guarantee, the weakest derived
 //! assumptions, nothing derived when the declared ones suffice.
 
-use bt_tests::{cell, example, inline, run, solve, STRATEGIES};
+use bt_tests::{cell, example, has, inline, run, solve, STRATEGIES};
 
 /// Two ways from S to G: a short one through the cell `B`, which the agent may not be
 /// in right after `alarm`, and a long one around the wall.
@@ -88,4 +88,31 @@ fn declared_assumptions_that_discharge_the_race_and_the_fairness_derive_nothing(
 #[test]
 fn example_2_derives_true() {
     assert_eq!(solve(&example("paper-example-2")).derived_formula(), "true");
+}
+
+#[test]
+fn a_race_assumption_is_not_leaned_on_by_parking_in_c() {
+    // Issue 8: with `G(!alarm -> X(C -> !alarm))` derived, a tree that parks in C forever
+    // turns it into "the alarm never rises again". The tree steps out and back instead.
+    let text = example("paper-example-1").source.text.replace(
+        "task = \"G !obstacle & F A & F B & GF C & GF E & GF F & G(alarm -> !B) & G(alarm -> !C)\"",
+        "task = \"G !obstacle & GF C & G(alarm -> !C)\"",
+    );
+    let spec = inline("lean.toml", &text);
+    assert_eq!(spec.task.len(), 3, "the task is the issue's");
+    let syn = solve(&spec);
+    assert!(
+        syn.derived_formula().contains("X(C -> !alarm)"),
+        "{}",
+        syn.derived_formula()
+    );
+    for strategy in STRATEGIES {
+        let trace = run(&spec, &syn, strategy, 120, 2);
+        let in_c: Vec<bool> = trace.iter().map(|t| has(&spec, t.state, "C")).collect();
+        let first = in_c.iter().position(|&c| c).expect("reaches C");
+        assert!(
+            in_c[first..].iter().any(|&c| !c),
+            "{strategy:?}: parks in C from tick {first}"
+        );
+    }
 }
