@@ -401,3 +401,29 @@ fn generated_modules_take_a_few_bytes_per_cell() {
     let per_cell = code.len() / (n * n);
     assert!(per_cell < 32, "{per_cell} bytes per cell");
 }
+
+#[test]
+fn simulate_draws_one_summary_map_and_per_tick_maps_only_when_asked() {
+    let dir = scratch("summary-map");
+    spec(&dir, "G !obstacle & F dock & GF lab & G(alarm -> !lab)");
+    let text = |args: &[&str]| {
+        let out = run(&dir, args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let summary = text(&["simulate", "spec.toml", "--steps", "30", "--map"]);
+    assert_eq!(summary.matches("map of the run").count(), 1, "{summary}");
+    assert!(!summary.contains('@'), "no per-tick map: {summary}");
+    // The map ends the output and marks where the run ended.
+    let map = &summary[summary.find("map of the run").unwrap()..];
+    let grid = &map[map.find('\n').unwrap()..];
+    assert_eq!(grid.matches('X').count(), 1, "{map}");
+    assert!(map.contains('*'), "{map}");
+    let every = text(&["simulate", "spec.toml", "--steps", "30", "--map-every-tick"]);
+    assert_eq!(every.matches('@').count(), 30, "one map per tick");
+    assert!(!every.contains("map of the run"));
+}

@@ -159,6 +159,7 @@ fn every_document_validates_against_the_schema() {
                     strategy: Strategy::Adversarial,
                     seed: 1,
                     map: false,
+                    map_every_tick: false,
                 },
                 true,
             )),

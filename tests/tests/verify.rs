@@ -366,6 +366,7 @@ fn synthesis_can_verify_itself() {
             strategy: bt_synth::simulate::Strategy::Random,
             seed: 1,
             map: false,
+            map_every_tick: false,
         },
         false,
     )

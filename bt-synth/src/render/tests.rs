@@ -321,6 +321,7 @@ fn the_render_command_writes_or_prints_and_refuses_what_it_cannot_draw() {
             strategy: Strategy::Cooperative,
             seed: 0,
             map: false,
+            map_every_tick: false,
         },
         check: CheckOptions::default(),
     };

@@ -223,8 +223,10 @@ pub struct SimulateOptions {
     pub strategy: Strategy,
     /// The seed.
     pub seed: u64,
-    /// Redraw the map each tick.
+    /// Draw one map of the whole run at the end (grid worlds).
     pub map: bool,
+    /// Redraw the map at every tick (grid worlds).
+    pub map_every_tick: bool,
 }
 
 /// All assumptions a run must keep: the declared ones and the derived ones.
@@ -267,7 +269,7 @@ pub fn simulate_to(
     let written = if json {
         simulate_json(&syn, trace, out)
     } else {
-        simulate_text(&spec, &syn, trace, opts.map, out)
+        simulate_text(&spec, &syn, trace, &opts, out)
     };
     match written {
         // A closed pipe (`| head`) ends the run; it is not an error.
@@ -311,19 +313,27 @@ fn simulate_json(
     writeln!(out, "{}]\n}}", if any { "\n  " } else { "" })
 }
 
-/// The run as text, a line per tick (after the map, with `--map`).
+/// The run as text, a line per tick (each after a map of that tick with
+/// `map_every_tick`), then with `map` one map of the whole run: the cells visited and
+/// the last one. Memory stays one flag per state whatever the number of ticks.
 fn simulate_text(
     spec: &Spec,
     syn: &Synthesis,
     trace: impl Iterator<Item = bt_synth::simulate::Step>,
-    map: bool,
+    opts: &SimulateOptions,
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
     writeln!(out, "derived assumptions: {}", syn.derived_formula())?;
+    let mut visited = vec![false; if opts.map { spec.world.num_states() } else { 0 }];
+    let mut last = None;
     for step in trace {
-        if map {
+        if opts.map_every_tick {
             out.write_all(draw(spec, step.state).as_bytes())?;
         }
+        if let Some(v) = visited.get_mut(step.state as usize) {
+            *v = true;
+        }
+        last = Some(step.state);
         let labels: Vec<&str> = (0..spec.symbols.agent.len())
             .filter(|&i| spec.world.label(step.state) >> i & 1 == 1)
             .map(|i| spec.symbols.agent[i].as_str())
@@ -338,6 +348,16 @@ fn simulate_text(
             step.action,
             step.status
         )?;
+    }
+    if opts.map {
+        let cells: Vec<u32> = (0..visited.len() as u32)
+            .filter(|&s| visited[s as usize])
+            .collect();
+        let map = bt_synth::world::draw_path(&spec.world, &cells, &[], last);
+        if !map.is_empty() {
+            writeln!(out, "map of the run (* visited, X where it ended):")?;
+            out.write_all(map.as_bytes())?;
+        }
     }
     Ok(())
 }

@@ -74,9 +74,13 @@ enum Command {
         /// Seed of the environment's choices.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// Redraw the map at every tick (grid worlds).
+        /// Draw one map of the whole run at the end: the cells visited and the last one
+        /// (grid worlds).
         #[arg(long)]
         map: bool,
+        /// Redraw the map at every tick (grid worlds), before that tick's line.
+        #[arg(long)]
+        map_every_tick: bool,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
@@ -226,6 +230,7 @@ fn main() -> ExitCode {
             env,
             seed,
             map,
+            map_every_tick,
             format,
         } => cli::simulate_to(
             &spec,
@@ -234,6 +239,7 @@ fn main() -> ExitCode {
                 strategy: strategy(env),
                 seed,
                 map,
+                map_every_tick,
             },
             matches!(format, Format::Json),
             &mut std::io::BufWriter::new(std::io::stdout().lock()),
@@ -284,6 +290,7 @@ fn main() -> ExitCode {
                     strategy: strategy(env),
                     seed,
                     map: false,
+                    map_every_tick: false,
                 },
                 check: cli::CheckOptions { tree, assume },
             },
