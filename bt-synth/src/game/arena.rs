@@ -695,10 +695,7 @@ impl<'a> Arena<'a> {
     /// The positions the environment may answer with at node `n`.
     #[inline]
     pub fn answers(&self, n: usize, mut f: impl FnMut(usize)) {
-        let tr = n % self.ntrig;
-        let rest = n / self.ntrig;
-        let t = (rest % self.ns) as u32;
-        let m = (rest / self.ns) as u32;
+        let (m, t, tr) = self.node_parts(n);
         let ct = self.class(t);
         let mut ok = self.allowed[ct * self.ntrig + tr];
         while ok != 0 {
@@ -719,13 +716,22 @@ impl<'a> Arena<'a> {
 
     /// Every `(p, a)` whose action `a` at position `p` leads to node `n`.
     #[inline]
-    pub fn node_preds(&self, n: usize, mut f: impl FnMut(usize, u8)) {
-        let tr = n % self.ntrig;
-        let rest = n / self.ntrig;
-        let t = (rest % self.ns) as u32;
-        let m = (rest / self.ns) as u32;
+    pub fn node_preds(&self, n: usize, f: impl FnMut(usize, u8)) {
+        self.preds_of(n, true, f);
+    }
+
+    /// The moves into node `n`: those [`Arena::actions`] offers when `legal`, those
+    /// [`Arena::any_actions`] offers otherwise.
+    #[inline]
+    fn preds_of(&self, n: usize, legal: bool, mut f: impl FnMut(usize, u8)) {
+        let (m, t, tr) = self.node_parts(n);
         let ct = self.class(t);
-        if !self.open[ct * self.ntrig + tr] || !self.invite[t as usize * self.ntrig + tr] {
+        let enterable = if legal {
+            self.open[ct * self.ntrig + tr] && self.invite[t as usize * self.ntrig + tr]
+        } else {
+            self.allowed[ct * self.ntrig + tr] != 0
+        };
+        if !enterable {
             return;
         }
         let lo = self.inc_start[t as usize] as usize;
@@ -734,12 +740,20 @@ impl<'a> Arena<'a> {
             let cs = self.class(s);
             for e in 0..self.nv {
                 if self.trig_of[cs * self.nv + e] as usize == tr
-                    && self.nr_trig[cs * self.nv + e] & self.nr_fail[ct] == 0
+                    && (!legal || self.nr_trig[cs * self.nv + e] & self.nr_fail[ct] == 0)
                 {
                     f(self.pos(m, s, e), a);
                 }
             }
         }
+    }
+
+    /// `(m, t, tr)` of node `n`.
+    #[inline]
+    fn node_parts(&self, n: usize) -> (u32, u32, usize) {
+        let tr = n % self.ntrig;
+        let rest = n / self.ntrig;
+        ((rest / self.ns) as u32, (rest % self.ns) as u32, tr)
     }
 
     /// Like [`Arena::actions`] and [`Arena::node_preds`] together, for every move of the
@@ -758,24 +772,8 @@ impl<'a> Arena<'a> {
 
     /// Every `(p, a)` whose action leads to node `n`, as [`Arena::any_actions`] counts them.
     #[inline]
-    pub fn any_node_preds(&self, n: usize, mut f: impl FnMut(usize, u8)) {
-        let tr = n % self.ntrig;
-        let rest = n / self.ntrig;
-        let t = (rest % self.ns) as u32;
-        let m = (rest / self.ns) as u32;
-        if self.allowed[self.class(t) * self.ntrig + tr] == 0 {
-            return;
-        }
-        let lo = self.inc_start[t as usize] as usize;
-        let hi = self.inc_start[t as usize + 1] as usize;
-        for &(s, a) in &self.inc[lo..hi] {
-            let cs = self.class(s);
-            for e in 0..self.nv {
-                if self.trig_of[cs * self.nv + e] as usize == tr {
-                    f(self.pos(m, s, e), a);
-                }
-            }
-        }
+    pub fn any_node_preds(&self, n: usize, f: impl FnMut(usize, u8)) {
+        self.preds_of(n, false, f);
     }
 
     /// Every node at which the environment may answer with position `q`.
