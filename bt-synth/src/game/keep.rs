@@ -11,15 +11,111 @@
 
 use super::arena::Arena;
 
+/// The game as the environment's side sees it. Moves, answers and the liveness
+/// assumptions do not depend on the monitor bits unless an `FG` assumption keeps its
+/// broken steps in them; then one monitor value stands for all of them (`folded`) and
+/// every pass is `2^bits` times smaller.
+struct View<'g, 'a> {
+    g: &'g Arena<'a>,
+    folded: bool,
+    /// Against every move of the world, not only the legal ones.
+    any: bool,
+}
+
+impl<'g, 'a> View<'g, 'a> {
+    fn new(g: &'g Arena<'a>, any: bool) -> Self {
+        View {
+            g,
+            folded: g.persist.is_none(),
+            any,
+        }
+    }
+
+    fn num_positions(&self) -> usize {
+        if self.folded {
+            self.g.ns * self.g.nv
+        } else {
+            self.g.num_positions()
+        }
+    }
+
+    fn fold(&self, q: usize) -> usize {
+        if self.folded {
+            q % (self.g.ns * self.g.nv)
+        } else {
+            q
+        }
+    }
+
+    /// The whole game's positions, from the view's.
+    fn lift(&self, w: Vec<bool>) -> Vec<bool> {
+        if self.folded {
+            (0..self.g.num_positions())
+                .map(|p| w[self.fold(p)])
+                .collect()
+        } else {
+            w
+        }
+    }
+
+    fn answers(&self, n: usize, mut f: impl FnMut(usize)) {
+        self.g.answers(n, |q| f(self.fold(q)));
+    }
+
+    fn actions(&self, p: usize, f: impl FnMut(u8, usize)) {
+        if self.any {
+            self.g.any_actions(p, f);
+        } else {
+            self.g.actions(p, f);
+        }
+    }
+
+    fn node_preds(&self, n: usize, f: impl FnMut(usize, u8)) {
+        if self.any {
+            self.g.any_node_preds(n, f);
+        } else {
+            self.g.node_preds(n, f);
+        }
+    }
+
+    fn position_preds(&self, q: usize, mut f: impl FnMut(usize)) {
+        let g = self.g;
+        if !self.folded {
+            return g.position_preds(q, f);
+        }
+        let (t, e) = (q / g.nv, q % g.nv);
+        let ct = g.class(t as u32);
+        for tr in 0..g.ntrig {
+            if g.allowed[ct * g.ntrig + tr] >> e & 1 == 1 {
+                f(t * g.ntrig + tr);
+            }
+        }
+    }
+
+    /// Whether every action at `p` lets the environment answer inside `x`.
+    fn pre(&self, p: usize, x: &[bool]) -> bool {
+        let mut all = true;
+        self.actions(p, |_, n| {
+            let mut some = false;
+            self.answers(n, |q| some |= x[q]);
+            all &= some;
+        });
+        all
+    }
+}
+
 /// The positions from which the environment can keep its liveness assumptions against
 /// every strategy the game allows the agent.
 pub fn env_wins(g: &Arena<'_>) -> Vec<bool> {
-    env_wins_against(g, false)
+    let v = View::new(g, false);
+    let w = env_wins_in(&v);
+    v.lift(w)
 }
 
-/// [`env_wins`] against the agent's legal moves, or (`any`) against every move.
-fn env_wins_against(g: &Arena<'_>, any: bool) -> Vec<bool> {
-    let np = g.num_positions();
+/// [`env_wins`] in the view's positions.
+fn env_wins_in(v: &View<'_, '_>) -> Vec<bool> {
+    let g = v.g;
+    let np = v.num_positions();
     let inside_c: Vec<bool> = match &g.persist {
         None => vec![true; np],
         Some((ce, broke)) => (0..np)
@@ -30,7 +126,7 @@ fn env_wins_against(g: &Arena<'_>, any: bool) -> Vec<bool> {
             .collect(),
     };
     let stay = if g.persist.is_some() {
-        env_safe(g, &inside_c, any)
+        env_safe(v, &inside_c)
     } else {
         inside_c
     };
@@ -42,10 +138,10 @@ fn env_wins_against(g: &Arena<'_>, any: bool) -> Vec<bool> {
             let target: Vec<bool> = (0..np)
                 .map(|p| {
                     let (_, s, e) = g.decode(p);
-                    z[p] && ce[g.class(s)] >> e & 1 == 1 && env_pre(g, p, &z, any)
+                    z[p] && ce[g.class(s)] >> e & 1 == 1 && v.pre(p, &z)
                 })
                 .collect();
-            let a = env_attr(g, &target, &z, any);
+            let a = env_attr(v, &target, &z);
             for p in 0..np {
                 next[p] &= a[p];
             }
@@ -56,7 +152,7 @@ fn env_wins_against(g: &Arena<'_>, any: bool) -> Vec<bool> {
         z = next;
     }
     let all = vec![true; np];
-    env_attr(g, &z, &all, any)
+    env_attr(v, &z, &all)
 }
 
 /// Whether the assumptions of `g` can be kept by the environment from every position
@@ -65,10 +161,10 @@ pub fn keepable(g: &Arena<'_>) -> bool {
     if g.initial.is_empty() {
         return false;
     }
-    let win = env_wins_against(g, true);
-    let np = g.num_positions();
-    let mut reach = vec![false; np];
-    let mut stack = g.initial.clone();
+    let v = View::new(g, true);
+    let win = env_wins_in(&v);
+    let mut reach = vec![false; v.num_positions()];
+    let mut stack: Vec<usize> = g.initial.iter().map(|&p| v.fold(p)).collect();
     for &p in &stack {
         reach[p] = true;
     }
@@ -85,8 +181,8 @@ pub fn keepable(g: &Arena<'_>) -> bool {
         {
             return false;
         }
-        g.any_actions(p, |_, n| {
-            g.answers(n, |q| {
+        v.actions(p, |_, n| {
+            v.answers(n, |q| {
                 if !reach[q] {
                     reach[q] = true;
                     stack.push(q);
@@ -97,49 +193,29 @@ pub fn keepable(g: &Arena<'_>) -> bool {
     true
 }
 
-/// Whether every legal action at `p` lets the environment answer inside `x`.
-fn env_pre(g: &Arena<'_>, p: usize, x: &[bool], any: bool) -> bool {
-    let mut all = true;
-    let mut each = |_: u8, n: usize| {
-        let mut some = false;
-        g.answers(n, |q| some |= x[q]);
-        all &= some;
-    };
-    if any {
-        g.any_actions(p, &mut each);
-    } else {
-        g.actions(p, &mut each);
-    }
-    all
-}
-
 /// The positions of `within` from which the environment can force a visit to `target`.
-fn env_attr(g: &Arena<'_>, target: &[bool], within: &[bool], any: bool) -> Vec<bool> {
-    let np = g.num_positions();
+fn env_attr(v: &View<'_, '_>, target: &[bool], within: &[bool]) -> Vec<bool> {
+    let np = v.num_positions();
     let mut left = vec![0u32; np];
     for (p, l) in left.iter_mut().enumerate() {
-        if any {
-            g.any_actions(p, |_, _| *l += 1);
-        } else {
-            g.actions(p, |_, _| *l += 1);
-        }
+        v.actions(p, |_, _| *l += 1);
     }
-    let mut node_in = vec![false; g.num_nodes()];
+    let mut node_in = vec![false; v.g.num_nodes()];
     // With no legal action the play ends there: nothing more is asked of the environment.
     let mut inside: Vec<bool> = (0..np)
         .map(|p| target[p] || (within[p] && left[p] == 0))
         .collect();
     let mut queue: Vec<usize> = (0..np).filter(|&p| inside[p]).collect();
+    let mut nodes = Vec::new();
     while let Some(q) = queue.pop() {
-        let mut nodes = Vec::new();
-        g.position_preds(q, |n| {
+        v.position_preds(q, |n| {
             if !node_in[n] {
                 node_in[n] = true;
                 nodes.push(n);
             }
         });
-        for n in nodes {
-            let mut each = |p: usize, _: u8| {
+        for n in nodes.drain(..) {
+            v.node_preds(n, |p, _| {
                 if !inside[p] && within[p] {
                     left[p] -= 1;
                     if left[p] == 0 {
@@ -147,24 +223,17 @@ fn env_attr(g: &Arena<'_>, target: &[bool], within: &[bool], any: bool) -> Vec<b
                         queue.push(p);
                     }
                 }
-            };
-            if any {
-                g.any_node_preds(n, &mut each);
-            } else {
-                g.node_preds(n, &mut each);
-            }
+            });
         }
     }
     inside
 }
 
 /// `nu X. cand & pre(X)`: where the environment can stay inside `cand` for ever.
-fn env_safe(g: &Arena<'_>, cand: &[bool], any: bool) -> Vec<bool> {
+fn env_safe(v: &View<'_, '_>, cand: &[bool]) -> Vec<bool> {
     let mut x = cand.to_vec();
     loop {
-        let next: Vec<bool> = (0..x.len())
-            .map(|p| x[p] && env_pre(g, p, &x, any))
-            .collect();
+        let next: Vec<bool> = (0..x.len()).map(|p| x[p] && v.pre(p, &x)).collect();
         if next == x {
             return x;
         }

@@ -58,6 +58,16 @@ struct Solver<'a, 'b> {
     strat: Strategy,
     clock: u32,
     h: Option<Vec<bool>>,
+    /// The monitor values the current computation ranges over (all of them, or one
+    /// layer's): every pass touches only their blocks of positions and nodes.
+    blocks: Vec<u32>,
+    /// `active[m]`: whether `m` is in [`Solver::blocks`].
+    active: Vec<bool>,
+    /// Per strategy table: the highest rank among won positions outside the blocks.
+    base_rank: Vec<u32>,
+    /// Per label class: whether entering such a state may change monitor bits (only
+    /// then can a position outside the blocks be an answer at a node inside them).
+    rewrites: Vec<bool>,
 }
 
 /// Solve the game.
@@ -95,12 +105,24 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
         },
         clock: 0,
         h,
+        blocks: (0..g.nm as u32).collect(),
+        active: vec![true; g.nm],
+        base_rank: vec![0; goals],
+        rewrites: (0..g.class_label.len())
+            .map(|c| {
+                let all = (g.nm - 1) as u32;
+                let per = g.ntrig * g.nv;
+                g.upd[c * per..(c + 1) * per]
+                    .iter()
+                    .any(|&(keep, set)| keep & all != all || set != 0)
+            })
+            .collect(),
     };
+    let doomed: Vec<bool> = (0..np).map(|p| g.is_doomed(p)).collect();
     let universe: Vec<bool> = (0..np)
-        .map(|p| g.is_doomed(p) || (!g.is_bad(p) && env_ok.as_ref().is_none_or(|w| w[p])))
+        .map(|p| doomed[p] || (!g.is_bad(p) && env_ok.as_ref().is_none_or(|w| w[p])))
         .collect();
     // Doomed positions are won whatever the agent does there.
-    let doomed: Vec<bool> = (0..np).map(|p| g.is_doomed(p)).collect();
     for p in (0..np).filter(|&p| doomed[p]) {
         solver.record_all(p, crate::world::STAY);
     }
@@ -114,6 +136,52 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
 }
 
 impl Solver<'_, '_> {
+    /// The positions of the active blocks, in order.
+    fn positions(&self) -> impl Iterator<Item = usize> + '_ {
+        let block = self.g.ns * self.g.nv;
+        self.blocks
+            .iter()
+            .flat_map(move |&m| m as usize * block..(m as usize + 1) * block)
+    }
+
+    /// The positions of `y` whose predecessors may lie in the active blocks: those
+    /// inside them, and those outside that a move into their state can lead to.
+    fn seeds(&self, y: &[bool]) -> Vec<usize> {
+        let block = self.g.ns * self.g.nv;
+        (0..y.len())
+            .filter(|&p| {
+                y[p] && (self.active[p / block] || {
+                    let s = (p % block / self.g.nv) as u32;
+                    self.rewrites[self.g.class(s)]
+                })
+            })
+            .collect()
+    }
+
+    /// Whether node `n` lies in an active block.
+    #[inline]
+    fn node_active(&self, n: usize) -> bool {
+        self.active[n / (self.g.ns * self.g.ntrig)]
+    }
+
+    /// Restrict the passes to the monitor values `blocks`; `won` is what is won outside.
+    fn focus(&mut self, blocks: Vec<u32>, won: &[bool]) {
+        self.active = vec![false; self.g.nm];
+        for &m in &blocks {
+            self.active[m as usize] = true;
+        }
+        self.blocks = blocks;
+        let block = self.g.ns * self.g.nv;
+        self.base_rank.iter_mut().for_each(|r| *r = 0);
+        for p in (0..won.len()).filter(|&p| won[p] && !self.active[p / block]) {
+            for (k, rank) in self.strat.rank.iter().enumerate() {
+                if rank[p] != u32::MAX {
+                    self.base_rank[k] = self.base_rank[k].max(rank[p]);
+                }
+            }
+        }
+    }
+
     /// `F p` bits only ever get set: solve the layers of equal `F` bits from the one
     /// with all of them set down, each lower layer a reachability game toward the
     /// winning positions above it. Much smaller games than the whole product; used
@@ -145,19 +213,27 @@ impl Solver<'_, '_> {
                 .enumerate()
                 .filter(|(i, _)| code >> i & 1 == 1)
                 .fold(0u32, |m, (_, &b)| m | 1 << b);
-            let inside: Vec<bool> = (0..np)
-                .map(|p| universe[p] && g.decode(p).0 & done_mask == layer)
+            let blocks: Vec<u32> = (0..g.nm as u32)
+                .filter(|m| m & done_mask == layer)
                 .collect();
+            self.focus(blocks, &win);
+            let mut inside = vec![false; np];
+            for p in self.positions() {
+                inside[p] = universe[p];
+            }
             let z = if layer == done_mask {
                 let here: Vec<bool> = (0..np).map(|p| base[p] && inside[p]).collect();
                 self.gr1_goals(&here, &inside, None, &others)
             } else {
                 self.reach(&win, &inside, None)
             };
-            for p in 0..np {
+            let layer_positions: Vec<usize> = self.positions().collect();
+            for p in layer_positions {
                 win[p] |= z[p] && inside[p];
             }
         }
+        let all: Vec<u32> = (0..g.nm as u32).collect();
+        self.focus(all, &win);
         Some(win)
     }
 
@@ -224,16 +300,16 @@ impl Solver<'_, '_> {
             let mut grew = false;
             for i in 0..g.fair.len() {
                 let a_ce = &g.fair[i].1;
-                let mut cand: Vec<bool> = (0..y.len())
-                    .map(|p| {
-                        if !universe[p] || y[p] {
-                            return false;
-                        }
+                let mut cand = vec![false; y.len()];
+                let mut any = false;
+                for p in self.positions() {
+                    if universe[p] && !y[p] {
                         let (_, s, e) = g.decode(p);
-                        a_ce[g.class(s)] >> e & 1 == 0
-                    })
-                    .collect();
-                if !cand.iter().any(|&c| c) {
+                        cand[p] = a_ce[g.class(s)] >> e & 1 == 0;
+                        any |= cand[p];
+                    }
+                }
+                if !any {
                     continue;
                 }
                 // Wait only where the environment can still lead the play on to `y`:
@@ -254,21 +330,21 @@ impl Solver<'_, '_> {
                 };
                 // A wait ranks above everything it waits to reach.
                 let table = goal.unwrap_or(0);
-                self.clock = (0..y.len())
-                    .filter(|&p| y[p] && self.strat.rank[table][p] != u32::MAX)
-                    .map(|p| self.strat.rank[table][p])
+                let rank = &self.strat.rank[table];
+                self.clock = self
+                    .positions()
+                    .filter(|&p| y[p] && rank[p] != u32::MAX)
+                    .map(|p| rank[p])
                     .max()
                     .unwrap_or(0)
+                    .max(self.base_rank[table])
                     + 1;
-                for p in 0..x.len() {
-                    if x[p] && !y[p] {
-                        self.record(goal, p, wait[p]);
-                        new.push(p);
-                        grew = true;
-                    }
-                }
-                for p in 0..x.len() {
-                    y[p] |= x[p];
+                let joined: Vec<usize> = self.positions().filter(|&p| x[p] && !y[p]).collect();
+                for p in joined {
+                    self.record(goal, p, wait[p]);
+                    new.push(p);
+                    grew = true;
+                    y[p] = true;
                 }
             }
             if !grew {
@@ -299,10 +375,11 @@ impl Solver<'_, '_> {
             let mut changed = false;
             for &k in goals {
                 let mut y = r.to_vec();
-                for p in 0..z.len() {
-                    if !z[p] || r[p] || h.is_some_and(|h| !h[p]) {
-                        continue;
-                    }
+                let here: Vec<usize> = self
+                    .positions()
+                    .filter(|&p| z[p] && !r[p] && h.is_none_or(|h| h[p]))
+                    .collect();
+                for p in here {
                     let (m, s, e) = g.decode(p);
                     let met = g
                         .goals
@@ -367,6 +444,7 @@ impl Solver<'_, '_> {
 
     /// Grow `y` by the positions of `within` that can force a visit to `y`.
     /// `fresh`: continue the previous call, whose `y` has since grown by these.
+    #[inline(never)]
     fn attr(
         &mut self,
         y: &mut [bool],
@@ -378,8 +456,12 @@ impl Solver<'_, '_> {
         let mut queue: VecDeque<usize> = match fresh {
             Some(new) => new.into(),
             None => {
-                self.left.copy_from_slice(&self.answers);
-                (0..y.len()).filter(|&p| y[p]).collect()
+                let per = g.ns * g.ntrig;
+                for &m in &self.blocks {
+                    let r = m as usize * per..(m as usize + 1) * per;
+                    self.left[r.clone()].copy_from_slice(&self.answers[r]);
+                }
+                self.seeds(y).into()
             }
         };
         while let Some(q) = queue.pop_front() {
@@ -390,9 +472,11 @@ impl Solver<'_, '_> {
             self.clock = if below == u32::MAX { 0 } else { below } + 1;
             let mut won = Vec::new();
             g.position_preds(q, |n| {
-                self.left[n] -= 1;
-                if self.left[n] == 0 {
-                    won.push(n);
+                if self.node_active(n) {
+                    self.left[n] -= 1;
+                    if self.left[n] == 0 {
+                        won.push(n);
+                    }
                 }
             });
             for n in won {
@@ -414,18 +498,19 @@ impl Solver<'_, '_> {
     /// For each position of `x` outside `y`: an action that keeps the play in `x` and
     /// after which the environment can answer toward `y` (following such actions), or
     /// [`NO_ACTION`]. Relies on `self.cnt` as [`Solver::safety`] left it for `x`.
+    #[inline(never)]
     fn cooperative(&mut self, y: &[bool], x: &[bool]) -> Vec<u8> {
         let g = self.g;
         let mut wait = vec![NO_ACTION; x.len()];
         let mut done = vec![false; x.len()];
-        let mut queue: VecDeque<usize> = (0..x.len()).filter(|&p| y[p]).collect();
-        for &p in &queue {
+        for p in (0..x.len()).filter(|&p| y[p]) {
             done[p] = true;
         }
+        let mut queue: VecDeque<usize> = self.seeds(y).into();
         while let Some(q) = queue.pop_front() {
             let mut nodes = Vec::new();
             g.position_preds(q, |n| {
-                if self.cnt[n] == 0 {
+                if self.node_active(n) && self.cnt[n] == 0 {
                     nodes.push(n);
                 }
             });
@@ -443,17 +528,22 @@ impl Solver<'_, '_> {
     }
 
     /// `nu X. fixed | (cand & CPre(X))`.
+    #[inline(never)]
     fn safety(&mut self, fixed: &[bool], cand: &[bool]) -> Vec<bool> {
         let g = self.g;
         let mut x: Vec<bool> = fixed.iter().zip(cand).map(|(a, b)| *a || *b).collect();
-        for n in 0..self.cnt.len() {
-            let mut c = 0;
-            g.answers(n, |q| c += u32::from(!x[q]));
-            self.cnt[n] = c;
+        let per = g.ns * g.ntrig;
+        for &m in &self.blocks {
+            for n in m as usize * per..(m as usize + 1) * per {
+                let mut c = 0;
+                g.answers(n, |q| c += u32::from(!x[q]));
+                self.cnt[n] = c;
+            }
         }
         let mut queue = Vec::new();
-        for p in 0..x.len() {
-            if cand[p] && !fixed[p] {
+        let cands: Vec<usize> = self.positions().filter(|&p| cand[p] && !fixed[p]).collect();
+        for p in cands {
+            {
                 let mut good = 0u8;
                 g.actions(p, |_, n| good += u8::from(self.cnt[n] == 0));
                 self.good[p] = good;
@@ -466,9 +556,11 @@ impl Solver<'_, '_> {
         while let Some(q) = queue.pop() {
             let mut lost = Vec::new();
             g.position_preds(q, |n| {
-                self.cnt[n] += 1;
-                if self.cnt[n] == 1 {
-                    lost.push(n);
+                if self.node_active(n) {
+                    self.cnt[n] += 1;
+                    if self.cnt[n] == 1 {
+                        lost.push(n);
+                    }
                 }
             });
             for n in lost {

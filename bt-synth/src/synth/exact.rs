@@ -6,7 +6,7 @@ use std::time::Instant;
 use crate::error::Result;
 use crate::game::keep::env_wins;
 use crate::game::solve::solve_within;
-use crate::game::{arena::Arena, extract::extract, solve::solve};
+use crate::game::{arena::Arena, extract::extract, solve::solve, Solution};
 use crate::ltl::{AssumptionPart, Conjunct, TaskPart};
 use crate::spec::Spec;
 use crate::tree::Tree;
@@ -37,10 +37,23 @@ pub struct Solved {
 /// replaced by one that keeps to where the environment can keep them whatever the
 /// agent does. A tree that fails verification otherwise is an internal error.
 pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved> {
+    solve_spec_from(spec, assumptions, None)
+}
+
+/// [`solve_spec`], starting from `known`, the game already solved under exactly these
+/// assumptions (derive mode's last winning check), when there is one.
+pub fn solve_spec_from(
+    spec: &Spec,
+    assumptions: &[AssumptionPart],
+    known: Option<Solution>,
+) -> Result<Solved> {
     let arena = Arena::new(spec, assumptions)?;
     let size = size(&arena);
     let mut verify_micros = 0;
-    let mut sol = solve(&arena);
+    let mut sol = match known {
+        Some(sol) => sol,
+        None => solve(&arena),
+    };
     let mut strong = false;
     let none = |verify_micros| Solved {
         tree: None,
@@ -89,10 +102,11 @@ pub fn wins_with(spec: &Spec, keep: &[usize], assumptions: &[AssumptionPart]) ->
     Ok(solve(&arena).wins)
 }
 
-/// Whether the agent wins `spec` under `assumptions`.
-pub fn wins(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
+/// The solved game of `spec` under `assumptions`, when the agent wins it.
+pub fn winning(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<Solution>> {
     let arena = Arena::new(spec, assumptions)?;
-    Ok(solve(&arena).wins)
+    let sol = solve(&arena);
+    Ok(sol.wins.then_some(sol))
 }
 
 /// `spec` with only the task conjuncts `keep`.
@@ -107,13 +121,17 @@ fn restrict(spec: &Spec, keep: &[usize]) -> Spec {
 
 fn size(arena: &Arena<'_>) -> GameSize {
     let positions = arena.num_positions();
+    // Moves and answers do not depend on the monitor bits: count them for one monitor
+    // value and multiply.
     let mut edges = 0usize;
-    // Counting every edge is one pass over the game, cheap next to solving it.
-    for p in 0..positions {
+    for p in 0..arena.ns * arena.nv {
         arena.actions(p, |_, _| edges += 1);
     }
-    for n in 0..arena.num_nodes() {
+    for n in 0..arena.ns * arena.ntrig {
         edges += arena.num_answers(n) as usize;
     }
-    GameSize { positions, edges }
+    GameSize {
+        positions,
+        edges: edges * arena.nm,
+    }
 }

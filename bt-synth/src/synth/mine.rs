@@ -8,9 +8,10 @@
 //! conjunct is needed (dropping it loses), and the environment can keep the whole set
 //! whatever the agent does ([`crate::game::keep`]).
 
-use super::exact::wins;
+use super::exact::winning;
 use super::{heuristic, Derived};
 use crate::error::Result;
+use crate::game::Solution;
 use crate::game::{arena::Arena, keep::keepable};
 use crate::ltl::{AssumptionPart, BoolExpr, Prop};
 use crate::spec::Spec;
@@ -21,6 +22,8 @@ pub struct Mined {
     pub derived: Vec<Derived>,
     /// Other conjuncts that would have served instead.
     pub alternatives: Vec<String>,
+    /// The game solved under the declared and the derived assumptions.
+    pub solution: Solution,
 }
 
 /// The assumptions to add to `declared` so that the agent wins, or `None`.
@@ -34,16 +37,18 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         .as_ref()
         .map(|h| h.alternatives.clone())
         .unwrap_or_default();
-    if !wins_under(spec, declared, &pool)? {
+    let mut solution = winning_under(spec, declared, &pool)?;
+    if solution.is_none() {
         for d in literal_fairness(spec, declared)? {
             if !pool.iter().any(|p| p.kind == d.kind) {
                 pool.push(d);
             }
         }
-        if !wins_under(spec, declared, &pool)? {
-            return Ok(None);
-        }
+        solution = winning_under(spec, declared, &pool)?;
     }
+    let Some(mut solution) = solution else {
+        return Ok(None);
+    };
     // Safety assumptions are the stronger demands: try dropping them first, then
     // fairness, each while the agent still wins.
     let mut order: Vec<usize> = (0..pool.len()).collect();
@@ -57,8 +62,9 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
             .filter(|(_, &k)| k)
             .map(|(d, _)| d.clone())
             .collect();
-        if !wins_under(spec, declared, &rest)? {
-            keep[i] = true;
+        match winning_under(spec, declared, &rest)? {
+            Some(sol) => solution = sol,
+            None => keep[i] = true,
         }
     }
     let derived: Vec<Derived> = pool
@@ -103,6 +109,7 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
     Ok(Some(Mined {
         derived,
         alternatives,
+        solution,
     }))
 }
 
@@ -113,13 +120,18 @@ fn is_safety(kind: &AssumptionPart) -> bool {
     )
 }
 
-fn wins_under(spec: &Spec, declared: &[AssumptionPart], extra: &[Derived]) -> Result<bool> {
+/// The solved game under `declared` and `extra`, when the agent wins it.
+fn winning_under(
+    spec: &Spec,
+    declared: &[AssumptionPart],
+    extra: &[Derived],
+) -> Result<Option<Solution>> {
     let all: Vec<AssumptionPart> = declared
         .iter()
         .cloned()
         .chain(extra.iter().map(|d| d.kind.clone()))
         .collect();
-    wins(spec, &all)
+    winning(spec, &all)
 }
 
 /// `GF e` and `GF !e` for every environment proposition the formulas mention.

@@ -118,7 +118,8 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
                 .cloned()
                 .chain(m.derived.iter().map(|d| d.kind.clone()))
                 .collect();
-            let again = exact::solve_spec(spec, &all)?;
+            // The last winning check of the pruning was under exactly `all`.
+            let again = exact::solve_spec_from(spec, &all, Some(m.solution))?;
             size = again.size;
             verify_micros += again.verify_micros;
             // The game wins under them, but only vacuously: no tree to give.
