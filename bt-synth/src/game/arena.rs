@@ -137,6 +137,44 @@ pub struct Arena<'a> {
     /// doomed. The agent may only move where it is (it must leave the environment a way
     /// to keep its assumptions).
     invite: Vec<bool>,
+    /// `log2 V` (`V` is a power of two).
+    nv_shift: u32,
+    by_ns: Divisor,
+    by_ntrig: Divisor,
+}
+
+/// Division by a divisor fixed when the game is built, by a multiplication (Lemire,
+/// Kaser and Kurz, "Faster remainder by direct computation", 2019): position and node
+/// indices are decoded in every step of every fixpoint, and a hardware divide costs
+/// more than the rest of the step.
+#[derive(Clone, Copy, Debug)]
+struct Divisor {
+    d: u64,
+    /// `2^64 / d + 1`, exact for every dividend below `2^32` (0 when `d` is 1).
+    magic: u64,
+}
+
+impl Divisor {
+    fn new(d: usize) -> Divisor {
+        let d = d.max(1) as u64;
+        Divisor {
+            d,
+            magic: if d == 1 { 0 } else { u64::MAX / d + 1 },
+        }
+    }
+
+    /// `(x / d, x % d)`.
+    #[inline]
+    fn divmod(self, x: usize) -> (usize, usize) {
+        let q = if self.d == 1 {
+            x as u64
+        } else if (x as u64) < 1 << 32 {
+            ((u128::from(self.magic) * x as u128) >> 64) as u64
+        } else {
+            x as u64 / self.d
+        };
+        (q as usize, x - (q * self.d) as usize)
+    }
 }
 
 /// Valuations (as a mask over `space`) at which `f` holds for label `label`.
@@ -598,6 +636,9 @@ impl<'a> Arena<'a> {
             initial: Vec::new(),
             doomed: Vec::new(),
             invite: Vec::new(),
+            nv_shift: nv.trailing_zeros(),
+            by_ns: Divisor::new(ns),
+            by_ntrig: Divisor::new(ntrig),
         };
         arena.doomed = super::keep::doomed(&arena);
         arena.invite = (0..ns * arena.ntrig)
@@ -640,9 +681,21 @@ impl<'a> Arena<'a> {
     /// `(m, s, e)` of position `p`.
     #[inline]
     pub fn decode(&self, p: usize) -> (u32, u32, usize) {
-        let e = p % self.nv;
-        let rest = p / self.nv;
-        ((rest / self.ns) as u32, (rest % self.ns) as u32, e)
+        let e = p & (self.nv - 1);
+        let (m, s) = self.by_ns.divmod(p >> self.nv_shift);
+        (m as u32, s as u32, e)
+    }
+
+    /// The monitor value of position `p`.
+    #[inline]
+    pub fn monitor_of(&self, p: usize) -> usize {
+        self.by_ns.divmod(p >> self.nv_shift).0
+    }
+
+    /// The monitor value of environment node `n`.
+    #[inline]
+    pub fn node_monitor(&self, n: usize) -> usize {
+        self.by_ns.divmod(self.by_ntrig.divmod(n).0).0
     }
 
     /// The label class of position `p`'s state.
@@ -709,9 +762,8 @@ impl<'a> Arena<'a> {
     /// Number of answers at node `n`.
     #[inline]
     pub fn num_answers(&self, n: usize) -> u32 {
-        let tr = n % self.ntrig;
-        let t = (n / self.ntrig) % self.ns;
-        self.allowed[self.class_of[t] as usize * self.ntrig + tr].count_ones()
+        let (_, t, tr) = self.node_parts(n);
+        self.allowed[self.class(t) * self.ntrig + tr].count_ones()
     }
 
     /// Every `(p, a)` whose action `a` at position `p` leads to node `n`.
@@ -751,9 +803,9 @@ impl<'a> Arena<'a> {
     /// `(m, t, tr)` of node `n`.
     #[inline]
     fn node_parts(&self, n: usize) -> (u32, u32, usize) {
-        let tr = n % self.ntrig;
-        let rest = n / self.ntrig;
-        ((rest / self.ns) as u32, (rest % self.ns) as u32, tr)
+        let (rest, tr) = self.by_ntrig.divmod(n);
+        let (m, t) = self.by_ns.divmod(rest);
+        (m as u32, t as u32, tr)
     }
 
     /// Like [`Arena::actions`] and [`Arena::node_preds`] together, for every move of the

@@ -65,9 +65,11 @@ struct Solver<'a, 'b> {
     active: Vec<bool>,
     /// Per strategy table: the highest rank among won positions outside the blocks.
     base_rank: Vec<u32>,
-    /// Per label class: whether entering such a state may change monitor bits (only
-    /// then can a position outside the blocks be an answer at a node inside them).
-    rewrites: Vec<bool>,
+    /// The states whose entry may change monitor bits: only at those can a position
+    /// outside the blocks be an answer at a node inside them.
+    rewriting: Vec<u32>,
+    /// A reused buffer of nodes.
+    scratch: Vec<usize>,
 }
 
 /// Solve the game.
@@ -108,15 +110,19 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
         blocks: (0..g.nm as u32).collect(),
         active: vec![true; g.nm],
         base_rank: vec![0; goals],
-        rewrites: (0..g.class_label.len())
-            .map(|c| {
-                let all = (g.nm - 1) as u32;
-                let per = g.ntrig * g.nv;
-                g.upd[c * per..(c + 1) * per]
-                    .iter()
-                    .any(|&(keep, set)| keep & all != all || set != 0)
-            })
-            .collect(),
+        rewriting: {
+            let all = (g.nm - 1) as u32;
+            let per = g.ntrig * g.nv;
+            let rewrites: Vec<bool> = (0..g.class_label.len())
+                .map(|c| {
+                    g.upd[c * per..(c + 1) * per]
+                        .iter()
+                        .any(|&(keep, set)| keep & all != all || set != 0)
+                })
+                .collect();
+            (0..g.ns as u32).filter(|&s| rewrites[g.class(s)]).collect()
+        },
+        scratch: Vec::new(),
     };
     let doomed: Vec<bool> = (0..np).map(|p| g.is_doomed(p)).collect();
     let universe: Vec<bool> = (0..np)
@@ -147,21 +153,27 @@ impl Solver<'_, '_> {
     /// The positions of `y` whose predecessors may lie in the active blocks: those
     /// inside them, and those outside that a move into their state can lead to.
     fn seeds(&self, y: &[bool]) -> Vec<usize> {
-        let block = self.g.ns * self.g.nv;
-        (0..y.len())
-            .filter(|&p| {
-                y[p] && (self.active[p / block] || {
-                    let s = (p % block / self.g.nv) as u32;
-                    self.rewrites[self.g.class(s)]
-                })
-            })
-            .collect()
+        let g = self.g;
+        let block = g.ns * g.nv;
+        let mut out = Vec::new();
+        for m in 0..g.nm {
+            let base = m * block;
+            if self.active[m] {
+                out.extend((base..base + block).filter(|&p| y[p]));
+            } else {
+                for &s in &self.rewriting {
+                    let p = base + s as usize * g.nv;
+                    out.extend((p..p + g.nv).filter(|&p| y[p]));
+                }
+            }
+        }
+        out
     }
 
     /// Whether node `n` lies in an active block.
     #[inline]
     fn node_active(&self, n: usize) -> bool {
-        self.active[n / (self.g.ns * self.g.ntrig)]
+        self.active[self.g.node_monitor(n)]
     }
 
     /// Restrict the passes to the monitor values `blocks`; `won` is what is won outside.
@@ -173,7 +185,11 @@ impl Solver<'_, '_> {
         self.blocks = blocks;
         let block = self.g.ns * self.g.nv;
         self.base_rank.iter_mut().for_each(|r| *r = 0);
-        for p in (0..won.len()).filter(|&p| won[p] && !self.active[p / block]) {
+        let outside = (0..self.g.nm).filter(|&m| !self.active[m]);
+        for p in outside
+            .flat_map(|m| m * block..(m + 1) * block)
+            .filter(|&p| won[p])
+        {
             for (k, rank) in self.strat.rank.iter().enumerate() {
                 if rank[p] != u32::MAX {
                     self.base_rank[k] = self.base_rank[k].max(rank[p]);
@@ -470,7 +486,8 @@ impl Solver<'_, '_> {
             let table = goal.unwrap_or(0);
             let below = self.strat.rank[table][q];
             self.clock = if below == u32::MAX { 0 } else { below } + 1;
-            let mut won = Vec::new();
+            let mut won = std::mem::take(&mut self.scratch);
+            won.clear();
             g.position_preds(q, |n| {
                 if self.node_active(n) {
                     self.left[n] -= 1;
@@ -479,19 +496,16 @@ impl Solver<'_, '_> {
                     }
                 }
             });
-            for n in won {
-                let mut joined = Vec::new();
+            for &n in &won {
                 g.node_preds(n, |p, a| {
                     if within[p] && !y[p] {
                         y[p] = true;
-                        joined.push((p, a));
+                        self.record(goal, p, a);
+                        queue.push_back(p);
                     }
                 });
-                for (p, a) in joined {
-                    self.record(goal, p, a);
-                    queue.push_back(p);
-                }
             }
+            self.scratch = won;
         }
     }
 
@@ -507,14 +521,15 @@ impl Solver<'_, '_> {
             done[p] = true;
         }
         let mut queue: VecDeque<usize> = self.seeds(y).into();
+        let mut nodes = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop_front() {
-            let mut nodes = Vec::new();
+            nodes.clear();
             g.position_preds(q, |n| {
                 if self.node_active(n) && self.cnt[n] == 0 {
                     nodes.push(n);
                 }
             });
-            for n in nodes {
+            for &n in &nodes {
                 g.node_preds(n, |p, a| {
                     if x[p] && !done[p] {
                         done[p] = true;
@@ -524,6 +539,7 @@ impl Solver<'_, '_> {
                 });
             }
         }
+        self.scratch = nodes;
         wait
     }
 
@@ -553,8 +569,9 @@ impl Solver<'_, '_> {
                 }
             }
         }
+        let mut lost = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop() {
-            let mut lost = Vec::new();
+            lost.clear();
             g.position_preds(q, |n| {
                 if self.node_active(n) {
                     self.cnt[n] += 1;
@@ -563,7 +580,7 @@ impl Solver<'_, '_> {
                     }
                 }
             });
-            for n in lost {
+            for &n in &lost {
                 g.node_preds(n, |p, _| {
                     if x[p] && cand[p] && !fixed[p] {
                         self.good[p] -= 1;
@@ -575,6 +592,7 @@ impl Solver<'_, '_> {
                 });
             }
         }
+        self.scratch = lost;
         x
     }
 }
