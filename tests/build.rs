@@ -129,7 +129,7 @@ fn main() {
         };
         let _ = writeln!(
             index,
-            "    crate::Case {{ module: {module:?}, spec: {:?}, tree: {tree}, run: crate::runner!({module}) }},",
+            "    crate::Case {{ module: {module:?}, spec: {:?}, tree: {tree}, run: crate::runner!({module}), traced: crate::traced_runner!({module}) }},",
             path.display().to_string()
         );
     }

@@ -36,6 +36,8 @@ pub struct Case {
     pub tree: Option<&'static str>,
     /// Runs the generated tree.
     pub run: fn(&[u64]) -> Trace,
+    /// Runs it with `tick_traced`: each tick's step and node reports.
+    pub traced: fn(&[u64]) -> Vec<(Step, Vec<TraceEvent>)>,
 }
 
 /// A runner for generated module `$m` (any module `synthesize!` or the builder made).
@@ -61,6 +63,94 @@ macro_rules! runner {
         }
     };
 }
+
+/// A runner for generated module `$m` that ticks with `Tree::tick_traced` (the runtime's
+/// `trace` feature) and keeps each tick's reports.
+#[macro_export]
+macro_rules! traced_runner {
+    ($m:ident) => {
+        |envs: &[u64]| -> ::std::vec::Vec<($crate::Step, ::std::vec::Vec<$crate::TraceEvent>)> {
+            let mut tree = $m::Tree::new();
+            let mut state = $m::State::INITIAL;
+            let mut out = ::std::vec::Vec::with_capacity(envs.len());
+            for &bits in envs {
+                let env = $m::Env::from_bits(bits as _);
+                let mut events = ::std::vec::Vec::new();
+                let (status, action) = tree.tick_traced(state, &env, &mut |node, status| {
+                    events.push($crate::TraceEvent { node, status })
+                });
+                let step = $crate::Step {
+                    state: state.index() as u32,
+                    status,
+                    action: action.index() as u8,
+                };
+                out.push((step, events));
+                state = $m::tau(state, action);
+            }
+            out
+        }
+    };
+}
+
+/// Checks one tick's trace against `tree` and the runtime's node semantics: the reports
+/// are the nodes a tick visits, in post-order, each control node's status what
+/// `try_tick_children` makes of its children's reported statuses (with memory `slots`,
+/// one per node, kept across ticks). A leaf's own status is taken from its report.
+/// Returns the root's status.
+pub fn replay_trace(
+    tree: &Tree,
+    slots: &mut [u16],
+    events: &[TraceEvent],
+) -> Result<Status, String> {
+    use bt_synth::tree::Node;
+    use bt_synth_runtime::{try_tick_children, Control};
+    fn visit(
+        tree: &Tree,
+        id: u16,
+        slots: &mut [u16],
+        events: &[TraceEvent],
+        next: &mut usize,
+    ) -> Result<Status, String> {
+        let (control, children, memory) = match &tree.nodes[id as usize] {
+            Node::Sequence {
+                children, memory, ..
+            } => (Some(Control::Sequence), &children[..], *memory),
+            Node::Fallback {
+                children, memory, ..
+            } => (Some(Control::Fallback), &children[..], *memory),
+            _ => (None, &[][..], false),
+        };
+        let status = match control {
+            Some(control) => {
+                let mut slot = slots[id as usize];
+                let status =
+                    try_tick_children(control, memory.then_some(&mut slot), children.len(), |i| {
+                        visit(tree, children[i], slots, events, next)
+                    })?;
+                slots[id as usize] = slot;
+                status
+            }
+            None => events.get(*next).ok_or("the trace ends early")?.status,
+        };
+        match events.get(*next) {
+            Some(e) if e.node == id && e.status == status => {
+                *next += 1;
+                Ok(status)
+            }
+            other => Err(format!(
+                "report {next}: expected node {id} returning {status:?}, got {other:?}"
+            )),
+        }
+    }
+    let mut next = 0;
+    let status = visit(tree, tree.root, slots, events, &mut next)?;
+    if next != events.len() {
+        return Err(format!("{} reports after the root's", events.len() - next));
+    }
+    Ok(status)
+}
+
+pub use bt_synth_runtime::TraceEvent;
 
 /// The modules `build.rs` generated, and [`generated::CASES`] listing them.
 pub mod generated {

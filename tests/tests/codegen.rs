@@ -10,6 +10,7 @@ use bt_synth::codegen::{self, Options, SpecInput};
 use proc_macro2::{TokenStream, TokenTree};
 
 bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
+bt_synth_runtime::synthesize!(mod explicit from "specs/explicit.toml");
 // 7,000 operands in one `|`: this crate's build is the test that rustc copes.
 bt_synth_runtime::synthesize!(mod wide_or from "specs/wide-or.toml");
 
@@ -209,7 +210,7 @@ fn builder_errors_display_the_macro_messages() {
 
 #[test]
 fn state_action_env_api() {
-    use example_1::{tau, Action, Env, State, Tree};
+    use example_1::{tau, Action, Env, Label, State, Tree};
     assert_eq!(State::COUNT, 390);
     assert_eq!(State::COUNT, State::ROWS * State::COLS);
     assert_eq!(State::at(7, 1), Some(State::INITIAL));
@@ -254,14 +255,165 @@ fn state_action_env_api() {
     let snapshot = tree;
     let mut state = State::INITIAL;
     let mut seen = HashSet::new();
+    let mut visited = Vec::new();
     for _ in 0..200 {
         seen.insert(tree);
+        visited.extend(state.labels());
         let (_, a) = tree.tick(state, &Env::from_bits(0));
         state = tau(state, a);
     }
     assert_ne!(tree, snapshot);
-    assert!(tree.a_star && tree.b_star, "reached A and B: {tree:?}");
+    for goal in [Label::A, Label::B, Label::C, Label::E, Label::F] {
+        assert!(visited.contains(&goal), "the run visits {goal}");
+    }
+    assert!(!visited.contains(&Label::Obstacle));
     assert!(seen.len() >= 3);
+    // `reset` forgets the run: the same inputs give the same run again.
+    let run = |tree: &mut Tree| {
+        let mut state = State::INITIAL;
+        (0..100)
+            .map(|_| {
+                let (status, a) = tree.tick(state, &Env::from_bits(0));
+                state = tau(state, a);
+                (status, a)
+            })
+            .collect::<Vec<_>>()
+    };
+    tree.reset();
+    assert_eq!(tree, Tree::new());
+    let first = run(&mut tree);
+    tree.reset();
+    assert_eq!(run(&mut tree), first);
+}
+
+/// Every public name of a module comes from the spec: labels, propositions, states and
+/// conjuncts, in the spec's order.
+#[test]
+fn names_and_conjuncts_come_from_the_spec() {
+    use bt_synth_runtime::{ConjunctKind as K, Origin};
+    use example_1::{Env, Label, State, ASSUMPTIONS, CONJUNCTS, TASK};
+    let spec = bt_tests::example("paper-example-1");
+    assert_eq!(Label::ALL.map(Label::name).to_vec(), spec.symbols.agent);
+    assert_eq!(Label::COUNT, 9);
+    assert_eq!(Label::ALL[3].index(), 3);
+    assert_eq!(Env::NAMES, ["alarm"]);
+    assert_eq!(Env::NAMES.len(), Env::BITS as usize);
+
+    let in_a = State::at(1, 1).unwrap();
+    assert!(in_a.has(Label::A) && !in_a.has(Label::B));
+    assert_eq!(in_a.labels().collect::<Vec<_>>(), [Label::A]);
+    assert_eq!(
+        State::at(0, 0).unwrap().labels().collect::<Vec<_>>(),
+        [Label::Obstacle]
+    );
+    assert_eq!(State::INITIAL.labels().count(), 0);
+    assert_eq!(Label::Obstacle.to_string(), "obstacle");
+
+    // A grid state's name is its cell.
+    assert_eq!(State::INITIAL.to_string(), "(7, 1)");
+    assert_eq!(format!("{:>9}|", State::at(0, 25).unwrap()), "  (0, 25)|");
+    assert_eq!(format!("{:<5}|", explicit::State::INITIAL), "home |");
+    let name = State::at(14, 25).unwrap().name();
+    assert_eq!(
+        (name.row(), name.col(), name.to_string()),
+        (14, 25, "(14, 25)".into())
+    );
+    assert_eq!(State::from(name), State::at(14, 25).unwrap());
+
+    let task: Vec<&str> = CONJUNCTS
+        .iter()
+        .filter(|c| c.origin == Origin::Task)
+        .map(|c| c.text)
+        .collect();
+    assert_eq!(task.join(" & "), TASK);
+    let kinds: Vec<K> = CONJUNCTS.iter().take(task.len()).map(|c| c.kind).collect();
+    use K::{ConditionalSafety as Cs, Reach, Recurrence as Rec, Safety};
+    assert_eq!(kinds, [Safety, Reach, Reach, Rec, Rec, Rec, Cs, Cs]);
+    // The task is on line 9 of the spec file.
+    assert!(CONJUNCTS[..task.len()].iter().all(|c| c.line == Some(9)));
+    let assumed = &CONJUNCTS[task.len()..];
+    assert_eq!(
+        assumed.iter().map(|c| c.text).collect::<Vec<_>>(),
+        ASSUMPTIONS
+    );
+    for c in assumed {
+        assert_eq!((c.origin, c.line), (Origin::Derived, None), "{c:?}");
+        assert!(c.kind.is_assumption(), "{c:?}");
+    }
+    let fairness = assumed.iter().find(|c| c.text == "GF !alarm").unwrap();
+    assert_eq!(fairness.kind, K::Recurrent);
+}
+
+#[test]
+fn explicit_states_are_named_as_the_spec_names_them() {
+    use bt_synth_runtime::{ConjunctKind, Origin};
+    use explicit::{tau, Action, Env, Label, State, StateName, CONJUNCTS};
+    assert_eq!(State::INITIAL.to_string(), "home");
+    assert_eq!(State::INITIAL.name(), StateName::Home);
+    let lab = tau(tau(State::INITIAL, Action::Forward), Action::Forward);
+    assert_eq!(
+        (lab.to_string(), lab.name().to_string()),
+        ("lab".into(), "lab".into())
+    );
+    assert_eq!(
+        StateName::ALL.map(|n| n.state().to_string()),
+        ["home", "hall", "lab"]
+    );
+    assert_eq!(Label::ALL.map(Label::name), ["home", "goal"]);
+    assert_eq!(lab.labels().collect::<Vec<_>>(), [Label::Goal]);
+    assert!(State::INITIAL.has(Label::Home) && State::INITIAL.is_home());
+    assert_eq!(Env::NAMES, ["busy"]);
+    let declared: Vec<_> = CONJUNCTS
+        .iter()
+        .filter(|c| c.origin == Origin::Declared)
+        .collect();
+    assert_eq!(declared.len(), 1);
+    assert_eq!(
+        (declared[0].text, declared[0].kind, declared[0].line),
+        ("GF !busy", ConjunctKind::Recurrent, Some(5))
+    );
+}
+
+/// `tick_traced` (the runtime's `trace` feature, on for these tests) on the first tick
+/// of Example 1: the same result as `tick`, and a report of each node the tick visits.
+#[test]
+fn a_traced_tick_reports_which_node_returned_what() {
+    use bt_synth_runtime::{Status, TraceBuffer};
+    use example_1::{Action, Env, State, Tree};
+    let (mut traced, mut plain) = (Tree::new(), Tree::new());
+    let mut buffer = TraceBuffer::<512>::new();
+    let env = Env::from_bits(0);
+    let result = traced.tick_traced(State::INITIAL, &env, &mut buffer);
+    assert_eq!(result, plain.tick(State::INITIAL, &env));
+    assert_eq!(traced, plain, "tracing does not change the memory");
+    // The agent starts by going north (the Cortex-M agent's first line).
+    assert_eq!(result, (Status::Running, Action::North));
+    assert_eq!(buffer.dropped(), 0);
+    let events: Vec<(&str, Status)> = buffer
+        .iter()
+        .map(|e| (Tree::NODE_NAMES[e.node as usize], e.status))
+        .collect();
+    // The root is reported last, with the tick's status; exactly one action leaf ran
+    // the chosen move (`Running`); conditions only succeed or fail.
+    assert_eq!(events.last(), Some(&("→ root", Status::Running)));
+    let moves: Vec<_> = events
+        .iter()
+        .filter(|(n, s)| n.starts_with("[step") && *s == Status::Running)
+        .collect();
+    assert_eq!(moves.len(), 1, "{events:#?}");
+    assert!(events
+        .iter()
+        .filter(|(n, _)| n.starts_with('('))
+        .all(|(_, s)| *s != Status::Running));
+    // Every node reported exists, and no node is reported twice in one tick.
+    let mut nodes: Vec<u16> = buffer.iter().map(|e| e.node).collect();
+    nodes.sort_unstable();
+    nodes.dedup();
+    assert_eq!(nodes.len(), events.len());
+    assert!(
+        events.len() < Tree::NODE_NAMES.len(),
+        "a tick skips some nodes"
+    );
 }
 
 #[test]

@@ -10,7 +10,9 @@ use std::path::Path;
 use bt_synth::synth::synthesize;
 use bt_synth::tree::Tree;
 use bt_synth::Spec;
-use bt_tests::{env_inputs, first_difference, generated::CASES, machine_trace, runner, Trace};
+use bt_tests::{
+    env_inputs, first_difference, generated::CASES, machine_trace, replay_trace, runner, Trace,
+};
 
 bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
 bt_synth_runtime::synthesize!(mod example_2 from "../examples/specs/paper-example-2.toml");
@@ -18,9 +20,9 @@ bt_synth_runtime::synthesize!(mod example_3 from "../examples/specs/paper-exampl
 
 const TICKS: usize = 10_000;
 
-/// Run `generated` and the interpreter on the spec at `path` (and the tree synthesis
-/// gives, or the one in the JSON file `tree`) with a few seeds.
-fn compare(name: &str, path: &Path, tree: Option<&str>, generated: fn(&[u64]) -> Trace) {
+/// The spec at `path` and the tree synthesis gives for it, or the one in the JSON file
+/// `tree`.
+fn load(name: &str, path: &Path, tree: Option<&str>) -> (Spec, Tree) {
     let spec = Spec::load(path).unwrap_or_else(|e| panic!("{name}: {e}"));
     let tree: Tree = match tree {
         Some(json) => serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap(),
@@ -30,6 +32,13 @@ fn compare(name: &str, path: &Path, tree: Option<&str>, generated: fn(&[u64]) ->
                 .tree
         }
     };
+    (spec, tree)
+}
+
+/// Run `generated` and the interpreter on the spec at `path` (and the tree synthesis
+/// gives, or the one in the JSON file `tree`) with a few seeds.
+fn compare(name: &str, path: &Path, tree: Option<&str>, generated: fn(&[u64]) -> Trace) {
+    let (spec, tree) = load(name, path, tree);
     for seed in [1, 2, 3] {
         let envs = env_inputs(seed, TICKS, spec.symbols.env.len());
         let want = machine_trace(&spec, &tree, &envs);
@@ -73,6 +82,31 @@ fn builder_modules_tick_like_the_interpreter() {
     assert!(CASES.len() >= 3 + 24 + 24, "{} cases", CASES.len());
     for case in CASES {
         compare(case.module, Path::new(case.spec), case.tree, case.run);
+    }
+}
+
+/// `tick_traced` ticks as `tick` does, and what it reports is each tick's visit of the
+/// IR under the runtime's node semantics, ending at the root with the tick's status.
+#[test]
+fn traces_are_the_ticks_under_the_runtime_semantics() {
+    for case in CASES {
+        let (spec, tree) = load(case.module, Path::new(case.spec), case.tree);
+        let envs = env_inputs(7, 500, spec.symbols.env.len());
+        let traced = (case.traced)(&envs);
+        let steps: Trace = traced.iter().map(|(step, _)| *step).collect();
+        assert_eq!(
+            first_difference(&steps, &(case.run)(&envs)),
+            None,
+            "{}",
+            case.module
+        );
+        let mut slots = vec![0u16; tree.nodes.len()];
+        for (t, (step, events)) in traced.iter().enumerate() {
+            let root = replay_trace(&tree, &mut slots, events)
+                .unwrap_or_else(|e| panic!("{}, tick {t}: {e}", case.module));
+            assert_eq!(root, step.status, "{}, tick {t}", case.module);
+            assert_eq!(events.last().map(|e| e.node), Some(tree.root));
+        }
     }
 }
 

@@ -28,7 +28,10 @@ fn main() {
     let (mut a, mut b) = (expanded::Tree::new(), built::Tree::new());
     let (mut sa, mut sb) = (expanded::State::INITIAL, built::State::INITIAL);
     let mut seed = 7u32;
+    let (mut in_a, mut in_b) = (false, false);
     for _ in 0..2000 {
+        in_a |= sa.has(expanded::Label::A);
+        in_b |= sa.has(expanded::Label::B);
         seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
         let bits = u8::from(seed >> 30 == 0);
         let (status_a, act_a) = a.tick(sa, &expanded::Env::from_bits(bits));
@@ -37,7 +40,7 @@ fn main() {
         sa = expanded::tau(sa, act_a);
         sb = built::tau(sb, act_b);
     }
-    assert!(a.a_star && a.b_star, "the run reaches A and B");
+    assert!(in_a && in_b, "the run reaches A and B");
     println!("ok: both modules agree over 2000 ticks; derived {:?}", built::DERIVED_ASSUMPTIONS);
 }
 "#;

@@ -10,6 +10,10 @@
 //! ([`Control`], [`start_index`], [`resume_index`], [`tick_children`]) for generated
 //! code. It has no dependencies, never allocates and never panics on its own.
 //!
+//! It also holds what generated modules share: [`Conjunct`] (the spec's conjuncts as
+//! data) and, with the `trace` feature, `Trace` and `TraceBuffer` for tick traces
+//! (`Tree::tick_traced` in a generated module).
+//!
 //! # Node semantics
 //!
 //! One *tick* of a node returns a [`Status`].
@@ -93,10 +97,35 @@ extern crate std;
 mod control;
 mod interpreter;
 mod node;
+mod spec;
+#[cfg(feature = "trace")]
+mod trace;
 
 pub use control::{resume_index, start_index, tick_children, try_tick_children, Control};
 pub use interpreter::tick;
 pub use node::{Node, Tree, TreeError, MAX_NODES};
+pub use spec::{fmt_cell, Conjunct, ConjunctKind, Origin};
+#[cfg(feature = "trace")]
+pub use trace::{Trace, TraceBuffer, TraceEvent};
+
+/// Expands to its items with the `trace` feature, to nothing without it. Generated
+/// modules wrap their tracing items in it: a `cfg` in generated code would test the
+/// user's crate's features, and the switch belongs to this crate.
+#[cfg(feature = "trace")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __if_trace {
+    ($($item:item)*) => { $($item)* };
+}
+
+/// Expands to its items with the `trace` feature, to nothing without it (see the
+/// other definition).
+#[cfg(not(feature = "trace"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __if_trace {
+    ($($item:item)*) => {};
+}
 
 /// The result of ticking a node.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

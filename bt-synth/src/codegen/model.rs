@@ -56,6 +56,8 @@ pub struct Model<'a> {
     pub env_ty: Ident,
     /// `is_<prop>` method names, one per agent proposition.
     pub props: Vec<Ident>,
+    /// `Label` variants, one per agent proposition.
+    pub labels: Vec<Ident>,
     /// `Env` field names, one per environment proposition.
     pub env_fields: Vec<Ident>,
     /// `Action` variants, one per world action (`Stay` first).
@@ -131,12 +133,20 @@ impl<'a> Model<'a> {
             "at",
             "name",
             "labels",
+            "has",
         ]);
         let props = spec
             .symbols
             .agent
             .iter()
             .map(|p| ident(&methods.claim(format!("is_{}", snake(p, "p")), "_")))
+            .collect();
+        let mut label_variants = Namespace::default();
+        let labels = spec
+            .symbols
+            .agent
+            .iter()
+            .map(|p| ident(&label_variants.claim(camel(p, "Label"), "")))
             .collect();
         let mut fields = Namespace::default();
         let env_fields = spec
@@ -199,7 +209,7 @@ impl<'a> Model<'a> {
             .iter()
             .map(|f| ident(&tree_fields.claim(snake(&f.name, "flag"), "_")))
             .collect();
-        let mut fns = Namespace::with_reserved(&["new", "tick", "default"]);
+        let mut fns = Namespace::with_reserved(&["new", "tick", "tick_traced", "reset", "default"]);
         let mut memory = Vec::new();
         let mut node_fns = Vec::new();
         for (i, node) in tree.nodes.iter().enumerate() {
@@ -230,6 +240,7 @@ impl<'a> Model<'a> {
                 .then(|| uint_for(bit_max(spec.symbols.agent.len()))),
             env_ty: uint_for(bit_max(spec.symbols.env.len().max(1))),
             props,
+            labels,
             env_fields,
             actions,
             state_names,

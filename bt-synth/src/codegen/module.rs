@@ -1,13 +1,14 @@
 //! The generated module's skeleton: its documentation (task, assumptions, guarantee),
 //! the spec constants, the rebuild tracking, and the order of its items.
 
+use bt_runtime::{ConjunctKind, Origin};
 use proc_macro2::TokenStream;
-use quote::quote;
+use quote::{format_ident, quote};
 
 use super::model::Model;
-use super::types::doc;
+use super::types::{doc, lit};
 use super::{tables, tick, types};
-use crate::ltl::{Symbols, TaskPart};
+use crate::ltl::{AssumptionPart, Symbols, TaskPart};
 use crate::world::Layout;
 
 /// The whole module item.
@@ -34,6 +35,7 @@ pub fn module(m: &Model) -> TokenStream {
     let declared: Vec<&str> = m.spec.assumptions.iter().map(|a| a.text.as_str()).collect();
     let derived: Vec<&str> = m.syn.derived.iter().map(|d| d.formula.as_str()).collect();
     let all = declared.iter().chain(&derived);
+    let conjuncts = conjuncts(m);
     let state = types::state(m);
     let action = types::action(m);
     let env = types::env(m);
@@ -48,11 +50,17 @@ pub fn module(m: &Model) -> TokenStream {
         #vis mod #name {
             #track
 
-            /// The status a tick returns (the runtime's).
-            pub use #rt::Status;
+            /// The status a tick returns, and the spec's conjuncts as data (the runtime's
+            /// types, shared by every generated module).
+            pub use #rt::{Conjunct, ConjunctKind, Origin, Status};
 
             /// The task, its conjuncts as the spec writes them.
             pub const TASK: &str = #task;
+
+            /// Every conjunct as data: the task's ([`Origin::Task`]), then the
+            /// assumptions as in [`ASSUMPTIONS`] (declared, then derived), each with its
+            /// form in the fragment and its line in the spec.
+            pub const CONJUNCTS: &[Conjunct] = &[#(#conjuncts),*];
 
             /// Every environment assumption the guarantee rests on: the declared ones
             /// ([`DECLARED_ASSUMPTIONS`]), then those synthesis derived
@@ -72,6 +80,76 @@ pub fn module(m: &Model) -> TokenStream {
             #tree
             #tables
         }
+    }
+}
+
+/// The `Conjunct` values of [`module`]'s `CONJUNCTS`.
+fn conjuncts(m: &Model) -> Vec<TokenStream> {
+    let source = &m.spec.source;
+    let one = |text: &str, kind: ConjunctKind, origin: Origin, line: Option<usize>| {
+        // The runtime's variant names, spelled by its own `Debug`, so the two cannot drift.
+        let kind = format_ident!("{kind:?}");
+        let origin = format_ident!("{origin:?}");
+        let line = match line {
+            Some(l) => {
+                let l = lit(l as u64);
+                quote!(Some(#l))
+            }
+            None => quote!(None),
+        };
+        quote! {
+            Conjunct {
+                text: #text,
+                kind: ConjunctKind::#kind,
+                origin: Origin::#origin,
+                line: #line,
+            }
+        }
+    };
+    let line = |span: &std::ops::Range<usize>| Some(source.location(span.clone()).line);
+    let task = m
+        .spec
+        .task
+        .iter()
+        .map(|c| one(&c.text, task_kind(&c.kind), Origin::Task, line(&c.span)));
+    let declared = m.spec.assumptions.iter().map(|a| {
+        one(
+            &a.text,
+            assumption_kind(&a.kind),
+            Origin::Declared,
+            line(&a.span),
+        )
+    });
+    let derived = m
+        .syn
+        .derived
+        .iter()
+        .map(|d| one(&d.formula, assumption_kind(&d.kind), Origin::Derived, None));
+    task.chain(declared).chain(derived).collect()
+}
+
+/// The runtime's name for a task conjunct's form.
+fn task_kind(part: &TaskPart) -> ConjunctKind {
+    match part {
+        TaskPart::Safety { .. } => ConjunctKind::Safety,
+        TaskPart::Reach { .. } => ConjunctKind::Reach,
+        TaskPart::Response { .. } => ConjunctKind::Response,
+        TaskPart::Recurrence { .. } => ConjunctKind::Recurrence,
+        TaskPart::Persistence { .. } => ConjunctKind::Persistence,
+        TaskPart::NextResponse { .. } => ConjunctKind::NextResponse,
+        TaskPart::ConditionalSafety { .. } => ConjunctKind::ConditionalSafety,
+        TaskPart::Invariance { .. } => ConjunctKind::Invariance,
+    }
+}
+
+/// The runtime's name for an assumption's form.
+fn assumption_kind(part: &AssumptionPart) -> ConjunctKind {
+    match part {
+        AssumptionPart::Always { .. } => ConjunctKind::Always,
+        AssumptionPart::Recurrent { .. } => ConjunctKind::Recurrent,
+        AssumptionPart::Persistent { .. } => ConjunctKind::Persistent,
+        AssumptionPart::Transition { .. } => ConjunctKind::Transition,
+        AssumptionPart::EventualTransition { .. } => ConjunctKind::EventualTransition,
     }
 }
 

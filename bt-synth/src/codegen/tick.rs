@@ -10,7 +10,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::model::Model;
-use super::types::{doc, ulit};
+use super::types::{doc, lit, ulit};
 use crate::ltl::{BoolExpr, Prop};
 use crate::tree::{Action, Condition, Node, NodeId};
 
@@ -214,10 +214,12 @@ fn leaf(m: &Model, id: NodeId) -> (TokenStream, Uses) {
 
 /// Node `id` as an expression of type `Status`, and what it reads: a call for control
 /// nodes (which take all three arguments), the leaf itself otherwise.
+/// Every node's status goes through `O::ticked`, which returns it: nothing for `tick`,
+/// a report to the trace for `tick_traced`.
 fn child(m: &Model, id: NodeId) -> (TokenStream, Uses) {
-    match &m.node_fns[id as usize] {
+    let (t, uses) = match &m.node_fns[id as usize] {
         Some(f) => (
-            quote!(self.#f(state, env, action)),
+            quote!(self.#f(state, env, action, obs)),
             Uses {
                 state: true,
                 env: true,
@@ -226,7 +228,10 @@ fn child(m: &Model, id: NodeId) -> (TokenStream, Uses) {
             },
         ),
         None => leaf(m, id),
-    }
+    };
+    let id = lit(u64::from(id));
+    // The status first: it is computed with `obs` before `obs` is borrowed again.
+    (quote!(O::ticked(#t, #id, obs)), uses)
 }
 
 /// The private function of control node `id`.
@@ -313,10 +318,11 @@ fn control(m: &Model, id: NodeId) -> TokenStream {
         let id = quote::format_ident!("{}{}", if used { "" } else { "_" }, name);
         quote!(#id)
     };
-    let (state, env, action) = (
+    let (state, env, action, obs) = (
         arg(uses.state, "state"),
         arg(uses.env, "env"),
         arg(uses.action, "action"),
+        arg(!children.is_empty(), "obs"),
     );
     let symbols = &m.spec.symbols;
     let kids: Vec<String> = children
@@ -344,7 +350,13 @@ fn control(m: &Model, id: NodeId) -> TokenStream {
     quote! {
         #d
         #allow
-        fn #name(&mut self, #state: State, #env: &Env, #action: &mut Action) -> Status {
+        fn #name<O: Observer>(
+            &mut self,
+            #state: State,
+            #env: &Env,
+            #action: &mut Action,
+            #obs: &mut O,
+        ) -> Status {
             #body
         }
     }
@@ -365,7 +377,7 @@ pub fn tree(m: &Model) -> TokenStream {
                  start over.",
                 tree.describe(id as NodeId, symbols)
             ));
-            fields.push(quote!(#d pub #slot: #ty));
+            fields.push(quote!(#d #slot: #ty));
             inits.push(quote!(#slot: 0));
         }
     }
@@ -376,7 +388,7 @@ pub fn tree(m: &Model) -> TokenStream {
             flag.name,
             sentence(&flag.doc)
         ));
-        fields.push(quote!(#d pub #f: bool));
+        fields.push(quote!(#d #f: bool));
         inits.push(quote!(#f: false));
     }
     let fns = (0..tree.nodes.len() as NodeId)
@@ -421,13 +433,18 @@ pub fn tree(m: &Model) -> TokenStream {
         });
     let text = tree.to_text(symbols);
     let d = doc(&format!(
-        "The synthesized behavior tree, with its memory (memory nodes' slots and the \
-         auxiliary flags) as fields.\n\n\
+        "The synthesized behavior tree and its memory (memory nodes' positions and the \
+         auxiliary flags, private: their layout follows synthesis, not the spec).\n\n\
          Tick it once per step with the current state and environment; apply the action it \
-         returns with [`tau`]. `Tree::new()` is the initial memory. It is `Copy`, `Eq` and \
-         `Hash`, so its memory can be snapshot, compared and explored.\n\n\
+         returns with [`tau`]. `Tree::new()` is the initial memory, [`Tree::reset`] returns \
+         to it. It is `Copy`, `Eq` and `Hash`, so its memory can be snapshot, compared and \
+         explored. With the runtime's `trace` feature, `Tree::tick_traced` also reports \
+         which node returned what.\n\n\
          ```text\n{text}```"
     ));
+    let rt = &m.rt;
+    let names = (0..tree.nodes.len() as NodeId).map(|id| tree.describe(id, symbols));
+    let count = ulit(tree.nodes.len());
     quote! {
         #d
         #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -447,15 +464,76 @@ pub fn tree(m: &Model) -> TokenStream {
                 Tree { #(#inits,)* }
             }
 
+            /// Forgets what the tree remembers (which goals it has met, where its memory
+            /// nodes were): back to [`Tree::new`], as at the start of a run.
+            pub fn reset(&mut self) {
+                *self = Tree::new();
+            }
+
             /// Ticks the tree once in `state` with the environment `env`: the root's status
             /// and the action chosen (`Action::Stay` when no action ran). The next state
             /// is `tau(state, action)`.
+            pub fn tick(&mut self, state: State, env: &Env) -> (Status, Action) {
+                self.tick_with(state, env, &mut ())
+            }
+
+            /// [`Tree::tick`], reporting each node to `obs`.
             #allow
-            pub fn tick(&mut self, #state: State, #env: &Env) -> (Status, Action) {
+            fn tick_with<O: Observer>(
+                &mut self,
+                #state: State,
+                #env: &Env,
+                obs: &mut O,
+            ) -> (Status, Action) {
                 #tick_body
             }
 
             #(#fns)*
+        }
+
+        /// Where a tick reports each node's status: nowhere (`()`, for [`Tree::tick`]),
+        /// or to a trace (`Tree::tick_traced`).
+        trait Observer {
+            /// Node `node` returned `status`; returns `status`.
+            fn ticked(status: Status, node: u16, obs: &mut Self) -> Status;
+        }
+
+        impl Observer for () {
+            #[inline(always)]
+            fn ticked(status: Status, _node: u16, _obs: &mut ()) -> Status {
+                status
+            }
+        }
+
+        // With the runtime's `trace` feature only (the runtime decides: see `__if_trace`).
+        #rt::__if_trace! {
+            impl Observer for &mut dyn #rt::Trace {
+                #[inline]
+                fn ticked(status: Status, node: u16, obs: &mut Self) -> Status {
+                    obs.node(node, status);
+                    status
+                }
+            }
+
+            impl Tree {
+                /// Each node's description, indexed by the node numbers a trace reports
+                /// (`→` sequence, `?` fallback, `*` with memory, `(...)` a condition,
+                /// `[...]` an action). For reading traces: the numbering and the texts
+                /// follow synthesis and may change with it.
+                pub const NODE_NAMES: [&'static str; #count] = [#(#names),*];
+
+                /// [`Tree::tick`], reporting to `trace` each node that returns, children
+                /// before parents (the root last), by its number in
+                /// [`Tree::NODE_NAMES`].
+                pub fn tick_traced(
+                    &mut self,
+                    state: State,
+                    env: &Env,
+                    mut trace: &mut dyn #rt::Trace,
+                ) -> (Status, Action) {
+                    self.tick_with(state, env, &mut trace)
+                }
+            }
         }
 
         #set_flag

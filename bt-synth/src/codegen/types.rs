@@ -33,7 +33,7 @@ pub fn ulit(v: usize) -> Literal {
     Literal::usize_unsuffixed(v)
 }
 
-/// `State` and its queries.
+/// `State` and its queries, its name, and `Label`.
 pub fn state(m: &Model) -> TokenStream {
     let world = m.world();
     let ty = &m.state_ty;
@@ -44,7 +44,8 @@ pub fn state(m: &Model) -> TokenStream {
     let struct_doc = doc(&format!(
         "A state of the world: one of [`State::COUNT`], numbered densely from 0.\n\n\
          A newtype over the smallest integer that holds every index, so it is only ever a \
-         valid state: make one with [`State::INITIAL`], [`State::from_index`]{} or [`tau`].",
+         valid state: make one with [`State::INITIAL`], [`State::from_index`]{} or [`tau`]. \
+         It displays as its name ([`State::name`]).",
         match world.layout() {
             Layout::Grid { .. } => ", [`State::at`]",
             Layout::Explicit { .. } => ", [`StateName::state`]",
@@ -53,19 +54,38 @@ pub fn state(m: &Model) -> TokenStream {
 
     let labels = m.label_ty.as_ref().map(|_| {
         let width = ulit(m.label_width());
-        let methods = m.props.iter().enumerate().map(|(i, name)| {
-            let prop = &m.spec.symbols.agent[i];
-            let mask = lit(1u64 << i);
-            let d = doc(&format!("Whether the state is labelled `{prop}`."));
-            quote! {
-                #d
-                #[inline]
-                pub fn #name(self) -> bool {
-                    table_entry(LABELS, self.index(), #width) & #mask != 0
+        let methods = m
+            .props
+            .iter()
+            .zip(&m.labels)
+            .enumerate()
+            .map(|(i, (name, label))| {
+                let prop = &m.spec.symbols.agent[i];
+                let d = doc(&format!("Whether the state is labelled `{prop}`."));
+                quote! {
+                    #d
+                    #[inline]
+                    pub const fn #name(self) -> bool {
+                        self.has(Label::#label)
+                    }
                 }
+            });
+        quote! {
+            /// Whether the state is labelled `label`.
+            #[inline]
+            pub const fn has(self, label: Label) -> bool {
+                table_entry(LABELS, self.index(), #width) >> label.index() & 1 != 0
             }
-        });
-        quote!(#(#methods)*)
+            #(#methods)*
+        }
+    });
+    let labels = labels.unwrap_or_else(|| {
+        quote! {
+            /// Whether the state is labelled `label` (the world has no labels).
+            pub const fn has(self, label: Label) -> bool {
+                match label {}
+            }
+        }
     });
 
     let layout = match world.layout() {
@@ -96,17 +116,23 @@ pub fn state(m: &Model) -> TokenStream {
                 pub const fn col(self) -> usize {
                     self.index() % Self::COLS
                 }
+
+                /// The state's name: its cell, which displays as `(row, col)`.
+                pub const fn name(self) -> StateName {
+                    StateName(self)
+                }
             }
         }
         Layout::Explicit { .. } => quote! {
-            /// The state's name.
+            /// The state's name, which displays as the spec writes it.
             pub const fn name(self) -> StateName {
                 StateName::ALL[self.index()]
             }
         },
     };
 
-    let state_name = state_names(m);
+    let state_name = state_name(m);
+    let label = label(m);
     quote! {
         #struct_doc
         #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
@@ -132,20 +158,71 @@ pub fn state(m: &Model) -> TokenStream {
                 self.0 as usize
             }
 
+            /// The state's labels, in [`Label::ALL`]'s order.
+            pub fn labels(self) -> impl Iterator<Item = Label> {
+                Label::ALL.into_iter().filter(move |&label| self.has(label))
+            }
+
             #layout
             #labels
         }
 
+        impl core::fmt::Display for State {
+            /// The state's name: `(row, col)` on a grid, the spec's name otherwise.
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                core::fmt::Display::fmt(&self.name(), f)
+            }
+        }
+
         #state_name
+        #label
     }
 }
 
-/// `StateName`, for explicit worlds.
-fn state_names(m: &Model) -> Option<TokenStream> {
-    let names = m.state_names.as_ref()?;
+/// `StateName`: what [`State::name`] returns, for both kinds of world.
+fn state_name(m: &Model) -> TokenStream {
+    let rt = &m.rt;
     let Layout::Explicit { names: written } = m.world().layout() else {
-        return None;
+        return quote! {
+            /// A cell's name: its row and column (the spec's `[row, col]`), displayed as
+            /// `(row, col)`.
+            #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+            pub struct StateName(State);
+
+            impl StateName {
+                /// The state.
+                pub const fn state(self) -> State {
+                    self.0
+                }
+
+                /// The row (0 is the top row).
+                pub const fn row(self) -> usize {
+                    self.0.row()
+                }
+
+                /// The column.
+                pub const fn col(self) -> usize {
+                    self.0.col()
+                }
+            }
+
+            impl core::fmt::Display for StateName {
+                fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                    #rt::fmt_cell(self.row(), self.col(), f)
+                }
+            }
+
+            impl From<StateName> for State {
+                fn from(name: StateName) -> State {
+                    name.state()
+                }
+            }
+        };
     };
+    let names = m
+        .state_names
+        .as_ref()
+        .expect("explicit worlds have state names");
     let count = ulit(names.len());
     let variants = names.iter().zip(written).enumerate().map(|(i, (v, w))| {
         let d = doc(&format!("`{w}` (state {i})."));
@@ -154,8 +231,8 @@ fn state_names(m: &Model) -> Option<TokenStream> {
     let all = names.iter();
     let strs = written.iter();
     let ty = &m.state_ty;
-    Some(quote! {
-        /// The states by name, as the spec lists them.
+    quote! {
+        /// The states by name, as the spec lists them; displayed as the spec writes them.
         #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
         pub enum StateName {
             #(#variants,)*
@@ -176,12 +253,66 @@ fn state_names(m: &Model) -> Option<TokenStream> {
             }
         }
 
+        impl core::fmt::Display for StateName {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                f.pad(self.as_str())
+            }
+        }
+
         impl From<StateName> for State {
             fn from(name: StateName) -> State {
                 name.state()
             }
         }
-    })
+    }
+}
+
+/// `Label`: the agent propositions (the world's labels).
+fn label(m: &Model) -> TokenStream {
+    let props = &m.spec.symbols.agent;
+    let count = ulit(props.len());
+    let variants = m.labels.iter().zip(props).enumerate().map(|(i, (v, p))| {
+        let d = doc(&format!("`{p}` (bit {i} of the state's labels)."));
+        quote!(#d #v)
+    });
+    let all = m.labels.iter();
+    // A world without labels has an empty `Label`, which `as` cannot cast.
+    let (index, name) = if props.is_empty() {
+        (quote!(match self {}), quote!(match self {}))
+    } else {
+        (quote!(self as usize), quote!([#(#props),*][self as usize]))
+    };
+    quote! {
+        /// A label of the world's states: one of the spec's agent propositions, in the
+        /// spec's order. [`State::has`] and [`State::labels`] query a state's.
+        #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+        pub enum Label {
+            #(#variants,)*
+        }
+
+        impl Label {
+            /// The number of labels.
+            pub const COUNT: usize = #count;
+            /// Every label, in the spec's order.
+            pub const ALL: [Label; #count] = [#(Label::#all),*];
+
+            /// The label's number, below [`Label::COUNT`].
+            pub const fn index(self) -> usize {
+                #index
+            }
+
+            /// The proposition's name as the spec writes it.
+            pub const fn name(self) -> &'static str {
+                #name
+            }
+        }
+
+        impl core::fmt::Display for Label {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                f.pad(self.name())
+            }
+        }
+    }
 }
 
 /// `Action`.
@@ -349,6 +480,7 @@ pub fn env(m: &Model) -> TokenStream {
         }
     });
     let bits = lit(n as u64);
+    let nlen = ulit(n);
     let list = if names.is_empty() {
         "The spec declares none.".to_string()
     } else {
@@ -375,6 +507,9 @@ pub fn env(m: &Model) -> TokenStream {
         impl Env {
             /// The number of environment propositions.
             pub const BITS: u32 = #bits;
+            /// The environment propositions' names as the spec writes them, in bit order:
+            /// `NAMES[i]` is bit `i` of [`Env::bits`].
+            pub const NAMES: [&'static str; #nlen] = [#(#names),*];
             #count
 
             /// The valuation whose proposition `i` is bit `i` of `bits` (higher bits are

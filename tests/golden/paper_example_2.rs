@@ -1,0 +1,992 @@
+/// Behavior tree synthesized by bt-synth from `examples/specs/paper-example-2.toml`.
+///
+/// World: a 15 x 26 grid of 390 states starting in `(13,12)`; actions `stay`, `north`, `south`, `east`, `west`. Agent propositions: `obstacle`, `p1`, `p2`, `p3`, `p4`. Environment propositions: none.
+///
+/// # Task
+///
+/// `G !obstacle & F p1 & FG p2 & GF p3 & GF p4`
+///
+/// # Guarantee
+///
+/// On every run in which the environment keeps all the assumptions below, starting in `State::INITIAL` with `Tree::new()`, ticking the tree once per step and moving by `tau(state, action)`:
+///
+/// - `G !obstacle`: `!obstacle` holds at every step.
+/// - `F p1`: `p1` holds at some step.
+/// - `FG p2`: from some step on, `p2` holds forever.
+/// - `GF p3`: `p3` holds infinitely often.
+/// - `GF p4`: `p4` holds infinitely often.
+///
+/// # Assumptions
+///
+/// Declared in the spec: none.
+///
+/// Derived by synthesis: none (the declared ones suffice).
+///
+/// All of them, declared first, are `ASSUMPTIONS`.
+///
+/// # Use
+///
+/// ```text
+/// let mut tree = Tree::new();
+/// let mut state = State::INITIAL;
+/// loop {
+///     let env = Env::from_bits(sensors());
+///     let (_status, action) = tree.tick(state, &env);
+///     state = tau(state, action); // or: perform `action`, observe the new state
+/// }
+/// ```
+#[allow(dead_code)]
+pub mod paper_example_2 {
+    /// The status a tick returns, and the spec's conjuncts as data (the runtime's
+    /// types, shared by every generated module).
+    pub use ::bt_synth_runtime::{Conjunct, ConjunctKind, Origin, Status};
+    /// The task, its conjuncts as the spec writes them.
+    pub const TASK: &str = "G !obstacle & F p1 & FG p2 & GF p3 & GF p4";
+    /// Every conjunct as data: the task's ([`Origin::Task`]), then the
+    /// assumptions as in [`ASSUMPTIONS`] (declared, then derived), each with its
+    /// form in the fragment and its line in the spec.
+    pub const CONJUNCTS: &[Conjunct] = &[
+        Conjunct {
+            text: "G !obstacle",
+            kind: ConjunctKind::Safety,
+            origin: Origin::Task,
+            line: Some(9),
+        },
+        Conjunct {
+            text: "F p1",
+            kind: ConjunctKind::Reach,
+            origin: Origin::Task,
+            line: Some(9),
+        },
+        Conjunct {
+            text: "FG p2",
+            kind: ConjunctKind::Persistence,
+            origin: Origin::Task,
+            line: Some(9),
+        },
+        Conjunct {
+            text: "GF p3",
+            kind: ConjunctKind::Recurrence,
+            origin: Origin::Task,
+            line: Some(9),
+        },
+        Conjunct {
+            text: "GF p4",
+            kind: ConjunctKind::Recurrence,
+            origin: Origin::Task,
+            line: Some(9),
+        },
+    ];
+    /// Every environment assumption the guarantee rests on: the declared ones
+    /// ([`DECLARED_ASSUMPTIONS`]), then those synthesis derived
+    /// ([`DERIVED_ASSUMPTIONS`]).
+    pub const ASSUMPTIONS: &[&str] = &[];
+    /// The assumptions the spec declares.
+    pub const DECLARED_ASSUMPTIONS: &[&str] = &[];
+    /// The assumptions synthesis derived: what the environment must also do.
+    pub const DERIVED_ASSUMPTIONS: &[&str] = &[];
+    /// A state of the world: one of [`State::COUNT`], numbered densely from 0.
+    ///
+    /// A newtype over the smallest integer that holds every index, so it is only ever a valid state: make one with [`State::INITIAL`], [`State::from_index`], [`State::at`] or [`tau`]. It displays as its name ([`State::name`]).
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+    pub struct State(u16);
+    impl State {
+        /// The number of states.
+        pub const COUNT: usize = 390;
+        /// The start state, `(13,12)`.
+        pub const INITIAL: State = State(350);
+        /// State number `index`, if `index < State::COUNT`.
+        pub const fn from_index(index: usize) -> Option<State> {
+            if index < Self::COUNT { Some(State(index as u16)) } else { None }
+        }
+        /// The state's number, below [`State::COUNT`].
+        pub const fn index(self) -> usize {
+            self.0 as usize
+        }
+        /// The state's labels, in [`Label::ALL`]'s order.
+        pub fn labels(self) -> impl Iterator<Item = Label> {
+            Label::ALL.into_iter().filter(move |&label| self.has(label))
+        }
+        /// Rows of the grid (row 0 is the top row).
+        pub const ROWS: usize = 15;
+        /// Columns of the grid.
+        pub const COLS: usize = 26;
+        /// The cell in row `row`, column `col`, if on the map (state
+        /// `row * COLS + col`).
+        pub const fn at(row: usize, col: usize) -> Option<State> {
+            if row < Self::ROWS && col < Self::COLS {
+                State::from_index(row * Self::COLS + col)
+            } else {
+                None
+            }
+        }
+        /// The row of the cell (0 is the top row).
+        pub const fn row(self) -> usize {
+            self.index() / Self::COLS
+        }
+        /// The column of the cell.
+        pub const fn col(self) -> usize {
+            self.index() % Self::COLS
+        }
+        /// The state's name: its cell, which displays as `(row, col)`.
+        pub const fn name(self) -> StateName {
+            StateName(self)
+        }
+        /// Whether the state is labelled `label`.
+        #[inline]
+        pub const fn has(self, label: Label) -> bool {
+            table_entry(LABELS, self.index(), 1) >> label.index() & 1 != 0
+        }
+        /// Whether the state is labelled `obstacle`.
+        #[inline]
+        pub const fn is_obstacle(self) -> bool {
+            self.has(Label::Obstacle)
+        }
+        /// Whether the state is labelled `p1`.
+        #[inline]
+        pub const fn is_p1(self) -> bool {
+            self.has(Label::P1)
+        }
+        /// Whether the state is labelled `p2`.
+        #[inline]
+        pub const fn is_p2(self) -> bool {
+            self.has(Label::P2)
+        }
+        /// Whether the state is labelled `p3`.
+        #[inline]
+        pub const fn is_p3(self) -> bool {
+            self.has(Label::P3)
+        }
+        /// Whether the state is labelled `p4`.
+        #[inline]
+        pub const fn is_p4(self) -> bool {
+            self.has(Label::P4)
+        }
+    }
+    impl core::fmt::Display for State {
+        /// The state's name: `(row, col)` on a grid, the spec's name otherwise.
+        fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+            core::fmt::Display::fmt(&self.name(), f)
+        }
+    }
+    /// A cell's name: its row and column (the spec's `[row, col]`), displayed as
+    /// `(row, col)`.
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+    pub struct StateName(State);
+    impl StateName {
+        /// The state.
+        pub const fn state(self) -> State {
+            self.0
+        }
+        /// The row (0 is the top row).
+        pub const fn row(self) -> usize {
+            self.0.row()
+        }
+        /// The column.
+        pub const fn col(self) -> usize {
+            self.0.col()
+        }
+    }
+    impl core::fmt::Display for StateName {
+        fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+            ::bt_synth_runtime::fmt_cell(self.row(), self.col(), f)
+        }
+    }
+    impl From<StateName> for State {
+        fn from(name: StateName) -> State {
+            name.state()
+        }
+    }
+    /// A label of the world's states: one of the spec's agent propositions, in the
+    /// spec's order. [`State::has`] and [`State::labels`] query a state's.
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+    pub enum Label {
+        /// `obstacle` (bit 0 of the state's labels).
+        Obstacle,
+        /// `p1` (bit 1 of the state's labels).
+        P1,
+        /// `p2` (bit 2 of the state's labels).
+        P2,
+        /// `p3` (bit 3 of the state's labels).
+        P3,
+        /// `p4` (bit 4 of the state's labels).
+        P4,
+    }
+    impl Label {
+        /// The number of labels.
+        pub const COUNT: usize = 5;
+        /// Every label, in the spec's order.
+        pub const ALL: [Label; 5] = [
+            Label::Obstacle,
+            Label::P1,
+            Label::P2,
+            Label::P3,
+            Label::P4,
+        ];
+        /// The label's number, below [`Label::COUNT`].
+        pub const fn index(self) -> usize {
+            self as usize
+        }
+        /// The proposition's name as the spec writes it.
+        pub const fn name(self) -> &'static str {
+            ["obstacle", "p1", "p2", "p3", "p4"][self as usize]
+        }
+    }
+    impl core::fmt::Display for Label {
+        fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+            f.pad(self.name())
+        }
+    }
+    /// An action of the world. `tau` says where each leads.
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug, Default)]
+    #[repr(u8)]
+    pub enum Action {
+        /// `stay`: the null action, available in every state (the default).
+        #[default]
+        Stay = 0,
+        /// `north`.
+        North = 1,
+        /// `south`.
+        South = 2,
+        /// `east`.
+        East = 3,
+        /// `west`.
+        West = 4,
+    }
+    impl Action {
+        /// The number of actions, `stay` included.
+        pub const COUNT: usize = 5;
+        /// Every action, in index order.
+        pub const ALL: [Action; 5] = [
+            Action::Stay,
+            Action::North,
+            Action::South,
+            Action::East,
+            Action::West,
+        ];
+        /// Action number `index`, if `index < Action::COUNT`.
+        pub const fn from_index(index: usize) -> Option<Action> {
+            match index {
+                0 => Some(Action::Stay),
+                1 => Some(Action::North),
+                2 => Some(Action::South),
+                3 => Some(Action::East),
+                4 => Some(Action::West),
+                _ => None,
+            }
+        }
+        /// The action's number, below [`Action::COUNT`].
+        pub const fn index(self) -> usize {
+            self as usize
+        }
+        /// The action's name as the spec writes it.
+        pub const fn name(self) -> &'static str {
+            ["stay", "north", "south", "east", "west"][self as usize]
+        }
+    }
+    /// The world's transition function: where `action` leads from `state`.
+    ///
+    /// A move off the map or into a cell that may not be entered that way leaves the agent where it is.
+    #[inline]
+    pub fn tau(state: State, action: Action) -> State {
+        const STEP: [isize; 5] = [0, -26, 26, 1, -1];
+        let (i, a) = (state.index(), action.index());
+        if MOVES[i] >> a & 1 == 0 {
+            return state;
+        }
+        State(i.wrapping_add_signed(STEP[a]) as u16)
+    }
+    /// What the agent observes of the environment at a tick: one `bool` per environment proposition.
+    ///
+    /// The spec declares none.
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug, Default)]
+    pub struct Env {}
+    impl Env {
+        /// The number of environment propositions.
+        pub const BITS: u32 = 0;
+        /// The environment propositions' names as the spec writes them, in bit order:
+        /// `NAMES[i]` is bit `i` of [`Env::bits`].
+        pub const NAMES: [&'static str; 0] = [];
+        /// The number of valuations: `Env::from_bits(b)` for `b` in `0..COUNT` are all
+        /// of them.
+        pub const COUNT: usize = 1;
+        /// The valuation whose proposition `i` is bit `i` of `bits` (higher bits are
+        /// ignored).
+        pub const fn from_bits(_bits: u8) -> Env {
+            Env {}
+        }
+        /// The valuation as bits: proposition `i` is bit `i`.
+        pub const fn bits(self) -> u8 {
+            0
+        }
+    }
+    /// The synthesized behavior tree and its memory (memory nodes' positions and the auxiliary flags, private: their layout follows synthesis, not the spec).
+    ///
+    /// Tick it once per step with the current state and environment; apply the action it returns with [`tau`]. `Tree::new()` is the initial memory, [`Tree::reset`] returns to it. It is `Copy`, `Eq` and `Hash`, so its memory can be snapshot, compared and explored. With the runtime's `trace` feature, `Tree::tick_traced` also reports which node returned what.
+    ///
+    /// ```text
+    /// → root
+    /// ├─ → monitors
+    /// │  └─ ? monitor F p1
+    /// │     ├─ → met
+    /// │     │  ├─ (p1)
+    /// │     │  └─ [set p1*]
+    /// │     └─ (true)
+    /// ├─ → BT2: reach
+    /// │  └─ ? BT2: F p1
+    /// │     ├─ (p1*)
+    /// │     └─ [Move to p1: 1 guarded actions by value]
+    /// ├─ →* BT4: steady cycle
+    /// │  ├─ ? BT4: GF p3
+    /// │  │  ├─ (p3)
+    /// │  │  └─ [Move to p3: 1 guarded actions by value]
+    /// │  └─ ? BT4: GF p4
+    /// │     ├─ (p4)
+    /// │     └─ [Move to p4: 1 guarded actions by value]
+    /// └─ [BT6: Hold safe: 1 guarded actions by value]
+    /// ```
+    #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+    pub struct Tree {
+        /// Memory of `→* BT4: steady cycle` (node 25): the child to start at on its next tick, 0 to start over.
+        mem_bt4_steady_cycle: u8,
+        /// The memory flag `p1*`: `F p1` has been met.
+        p1_star: bool,
+    }
+    impl Default for Tree {
+        fn default() -> Tree {
+            Tree::new()
+        }
+    }
+    impl Tree {
+        /// The initial memory: every memory node at its first child, every flag clear.
+        pub const fn new() -> Tree {
+            Tree {
+                mem_bt4_steady_cycle: 0,
+                p1_star: false,
+            }
+        }
+        /// Forgets what the tree remembers (which goals it has met, where its memory
+        /// nodes were): back to [`Tree::new`], as at the start of a run.
+        pub fn reset(&mut self) {
+            *self = Tree::new();
+        }
+        /// Ticks the tree once in `state` with the environment `env`: the root's status
+        /// and the action chosen (`Action::Stay` when no action ran). The next state
+        /// is `tau(state, action)`.
+        pub fn tick(&mut self, state: State, env: &Env) -> (Status, Action) {
+            self.tick_with(state, env, &mut ())
+        }
+        /// [`Tree::tick`], reporting each node to `obs`.
+        fn tick_with<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            obs: &mut O,
+        ) -> (Status, Action) {
+            let mut chosen = Action::Stay;
+            let action = &mut chosen;
+            let status = O::ticked(
+                self.sequence_30_root(state, env, action, obs),
+                30,
+                obs,
+            );
+            (status, chosen)
+        }
+        /// `→ met` (node 2). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(p1)`, `[set p1*]`.
+        #[allow(
+            clippy::nonminimal_bool,
+            clippy::overly_complex_bool_expr,
+            clippy::eq_op
+        )]
+        fn sequence_2_met<O: Observer>(
+            &mut self,
+            state: State,
+            _env: &Env,
+            _action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(Status::from_bool(state.is_p1()), 0, obs) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(set_flag(&mut self.p1_star, true), 1, obs) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? monitor F p1` (node 4). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ met`, `(true)`.
+        #[allow(
+            clippy::nonminimal_bool,
+            clippy::overly_complex_bool_expr,
+            clippy::eq_op
+        )]
+        fn fallback_4_monitor_f_p1<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(Status::from_bool(true), 3, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→ monitors` (node 5). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `? monitor F p1`.
+        fn sequence_5_monitors<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.fallback_4_monitor_f_p1(state, env, action, obs),
+                4,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `→ guarded action` (node 9). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 0 of Move to p1)`, `[step 0 of Move to p1]`.
+        fn sequence_9_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        MOVE_TO_P1[table_entry(MOVE_TO_P1_ROW, state.index(), 1)
+                            as usize][0],
+                        state,
+                        env,
+                    ),
+                ),
+                7,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    MOVE_TO_P1[table_entry(MOVE_TO_P1_ROW, state.index(), 1)
+                        as usize][0],
+                    action,
+                ),
+                8,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? Move to p1` (node 10). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ guarded action`.
+        fn fallback_10_move_to_p1<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.sequence_9_guarded_action(state, env, action, obs),
+                9,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `? BT2: F p1` (node 11). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `(p1*)`, `? Move to p1`.
+        fn fallback_11_bt2_f_p1<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(Status::from_bool(self.p1_star), 6, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.fallback_10_move_to_p1(state, env, action, obs),
+                10,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→ BT2: reach` (node 12). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `? BT2: F p1`.
+        fn sequence_12_bt2_reach<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.fallback_11_bt2_f_p1(state, env, action, obs),
+                11,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `→ guarded action` (node 16). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 0 of Move to p3)`, `[step 0 of Move to p3]`.
+        fn sequence_16_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        MOVE_TO_P3[table_entry(MOVE_TO_P3_ROW, state.index(), 1)
+                            as usize][0],
+                        state,
+                        env,
+                    ),
+                ),
+                14,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    MOVE_TO_P3[table_entry(MOVE_TO_P3_ROW, state.index(), 1)
+                        as usize][0],
+                    action,
+                ),
+                15,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? Move to p3` (node 17). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ guarded action`.
+        fn fallback_17_move_to_p3<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.sequence_16_guarded_action(state, env, action, obs),
+                16,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `? BT4: GF p3` (node 18). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `(p3)`, `? Move to p3`.
+        #[allow(
+            clippy::nonminimal_bool,
+            clippy::overly_complex_bool_expr,
+            clippy::eq_op
+        )]
+        fn fallback_18_bt4_gf_p3<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(Status::from_bool(state.is_p3()), 13, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.fallback_17_move_to_p3(state, env, action, obs),
+                17,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→ guarded action` (node 22). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 0 of Move to p4)`, `[step 0 of Move to p4]`.
+        fn sequence_22_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        MOVE_TO_P4[table_entry(MOVE_TO_P4_ROW, state.index(), 1)
+                            as usize][0],
+                        state,
+                        env,
+                    ),
+                ),
+                20,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    MOVE_TO_P4[table_entry(MOVE_TO_P4_ROW, state.index(), 1)
+                        as usize][0],
+                    action,
+                ),
+                21,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? Move to p4` (node 23). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ guarded action`.
+        fn fallback_23_move_to_p4<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.sequence_22_guarded_action(state, env, action, obs),
+                22,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `? BT4: GF p4` (node 24). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `(p4)`, `? Move to p4`.
+        #[allow(
+            clippy::nonminimal_bool,
+            clippy::overly_complex_bool_expr,
+            clippy::eq_op
+        )]
+        fn fallback_24_bt4_gf_p4<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(Status::from_bool(state.is_p4()), 19, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.fallback_23_move_to_p4(state, env, action, obs),
+                23,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→* BT4: steady cycle` (node 25). A sequence with memory: like a sequence, but it starts at the child that was running when it last returned, kept in its slot (0 after it returns `Success` or `Failure`).
+        ///
+        /// Children: `? BT4: GF p3`, `? BT4: GF p4`.
+        fn sequence_25_bt4_steady_cycle<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            let from = if self.mem_bt4_steady_cycle < 2 {
+                self.mem_bt4_steady_cycle
+            } else {
+                0
+            };
+            if from == 0 {
+                match O::ticked(
+                    self.fallback_18_bt4_gf_p3(state, env, action, obs),
+                    18,
+                    obs,
+                ) {
+                    Status::Success => {}
+                    status => {
+                        self.mem_bt4_steady_cycle = 0;
+                        return status;
+                    }
+                }
+            }
+            if from <= 1 {
+                match O::ticked(
+                    self.fallback_24_bt4_gf_p4(state, env, action, obs),
+                    24,
+                    obs,
+                ) {
+                    Status::Success => {}
+                    Status::Running => {
+                        self.mem_bt4_steady_cycle = 1;
+                        return Status::Running;
+                    }
+                    status => {
+                        self.mem_bt4_steady_cycle = 0;
+                        return status;
+                    }
+                }
+            }
+            self.mem_bt4_steady_cycle = 0;
+            Status::Success
+        }
+        /// `→ guarded action` (node 28). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 0 of Hold safe)`, `[step 0 of Hold safe]`.
+        fn sequence_28_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
+                            as usize][0],
+                        state,
+                        env,
+                    ),
+                ),
+                26,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][0],
+                    action,
+                ),
+                27,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? BT6: Hold safe` (node 29). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ guarded action`.
+        fn fallback_29_bt6_hold_safe<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.sequence_28_guarded_action(state, env, action, obs),
+                28,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→ root` (node 30). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `→ monitors`, `→ BT2: reach`, `→* BT4: steady cycle`, `? BT6: Hold safe`.
+        fn sequence_30_root<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(self.sequence_5_monitors(state, env, action, obs), 5, obs) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.sequence_12_bt2_reach(state, env, action, obs),
+                12,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.sequence_25_bt4_steady_cycle(state, env, action, obs),
+                25,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.fallback_29_bt6_hold_safe(state, env, action, obs),
+                29,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+    }
+    /// Where a tick reports each node's status: nowhere (`()`, for [`Tree::tick`]),
+    /// or to a trace (`Tree::tick_traced`).
+    trait Observer {
+        /// Node `node` returned `status`; returns `status`.
+        fn ticked(status: Status, node: u16, obs: &mut Self) -> Status;
+    }
+    impl Observer for () {
+        #[inline(always)]
+        fn ticked(status: Status, _node: u16, _obs: &mut ()) -> Status {
+            status
+        }
+    }
+    ::bt_synth_runtime::__if_trace! {
+        impl Observer for & mut dyn ::bt_synth_runtime::Trace { #[inline] fn
+        ticked(status : Status, node : u16, obs : & mut Self) -> Status { obs.node(node,
+        status); status } } impl Tree { #[doc =
+        r" Each node's description, indexed by the node numbers a trace reports"] #[doc =
+        r" (`→` sequence, `?` fallback, `*` with memory, `(...)` a condition,"] #[doc =
+        r" `[...]` an action). For reading traces: the numbering and the texts"] #[doc =
+        r" follow synthesis and may change with it."] pub const NODE_NAMES : [& 'static
+        str; 31] = ["(p1)", "[set p1*]", "→ met", "(true)", "? monitor F p1",
+        "→ monitors", "(p1*)", "(guard 0 of Move to p1)", "[step 0 of Move to p1]",
+        "→ guarded action", "? Move to p1", "? BT2: F p1", "→ BT2: reach", "(p3)",
+        "(guard 0 of Move to p3)", "[step 0 of Move to p3]", "→ guarded action",
+        "? Move to p3", "? BT4: GF p3", "(p4)", "(guard 0 of Move to p4)",
+        "[step 0 of Move to p4]", "→ guarded action", "? Move to p4", "? BT4: GF p4",
+        "→* BT4: steady cycle", "(guard 0 of Hold safe)", "[step 0 of Hold safe]",
+        "→ guarded action", "? BT6: Hold safe", "→ root"]; #[doc =
+        r" [`Tree::tick`], reporting to `trace` each node that returns, children"] #[doc
+        = r" before parents (the root last), by its number in"] #[doc =
+        r" [`Tree::NODE_NAMES`]."] pub fn tick_traced(& mut self, state : State, env : &
+        Env, mut trace : & mut dyn ::bt_synth_runtime::Trace,) -> (Status, Action) { self
+        .tick_with(state, env, & mut trace) } }
+    }
+    /// A flag-setting leaf: set `flag` to `value`; always succeeds.
+    #[inline]
+    fn set_flag(flag: &mut bool, value: bool) -> Status {
+        *flag = value;
+        Status::Success
+    }
+    /// The labels of each state (1-byte `u8`s), bit `i` for agent proposition `i`: bit 0 `obstacle`, bit 1 `p1`, bit 2 `p2`, bit 3 `p3`, bit 4 `p4`.
+    static LABELS: &[u8; 390] = b"\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x0C\x0C\x0C\x0C\x04\x04\x04\x04\x14\x14\x14\x14\x01\x08\x08\x08\x08\0\0\0\x10\x10\x10\x10\x01\x01\x0C\x0C\x0C\x0C\x04\x04\x04\x04\x14\x14\x14\x14\x01\x08\x08\x08\x08\0\0\0\x10\x10\x10\x10\x01\x01\x0C\x0C\x0C\x0C\x04\x04\x04\x04\x14\x14\x14\x14\x01\x01\0\x01\x01\x01\x01\x01\x01\0\x01\x01\x01\x01\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x01\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x04\x04\x01\x01\x01\x01\x01\x01\x01\x01\x04\x04\x01\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x01\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x01\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x01\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x04\x01\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x01\x01\x01\x01\x01\0\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\0\x01\x01\x01\x01\x01\x01\x01\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x01\x01\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x01\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01";
+    /// Per state, bit `a` set when action `a` moves the agent to the neighbouring
+    /// cell (clear: the move is blocked and leaves it where it is).
+    static MOVES: &[u8; 390] = b"\x0C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x1C\x14\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1A\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1A\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x16\x1E\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x1E\x0E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\x0E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x1E\x16\n\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x1A\x12";
+    /// `Move to p1`: the distinct rows of the move, each its 1 guarded actions in the order the move tries them (best value first). An entry is 0 when the slot is empty, else the action's index plus one in the low 3 bits and the guard's number above them.
+    static MOVE_TO_P1: [[u8; 1]; 2] = [[0], [2]];
+    /// `Move to p1`: per state, the index of its row of [`MOVE_TO_P1`] (1-byte integers).
+    static MOVE_TO_P1_ROW: &[u8; 390] = b"\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0";
+    /// `Move to p3`: the distinct rows of the move, each its 1 guarded actions in the order the move tries them (best value first). An entry is 0 when the slot is empty, else the action's index plus one in the low 3 bits and the guard's number above them.
+    static MOVE_TO_P3: [[u8; 1]; 4] = [[0], [1], [5], [2]];
+    /// `Move to p3`: per state, the index of its row of [`MOVE_TO_P3`] (1-byte integers).
+    static MOVE_TO_P3_ROW: &[u8; 390] = b"\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x01\x02\x02\x02\x02\x02\x02\x02\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\x02\x02\x02\x02\x02\x02\x02\x02\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\x02\x02\x02\x02\x02\x02\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0";
+    /// `Move to p4`: the distinct rows of the move, each its 1 guarded actions in the order the move tries them (best value first). An entry is 0 when the slot is empty, else the action's index plus one in the low 3 bits and the guard's number above them.
+    static MOVE_TO_P4: [[u8; 1]; 5] = [[0], [4], [1], [2], [5]];
+    /// `Move to p4`: per state, the index of its row of [`MOVE_TO_P4`] (1-byte integers).
+    static MOVE_TO_P4_ROW: &[u8; 390] = b"\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x01\x01\x01\x01\x01\x02\x02\x02\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\x04\x01\x01\x01\x01\x01\x01\x01\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\x04\x04\x04\x04\x04\x04\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0";
+    /// `Hold safe`: the distinct rows of the move, each its 1 guarded actions in the order the move tries them (best value first). An entry is 0 when the slot is empty, else the action's index plus one in the low 3 bits and the guard's number above them.
+    static HOLD_SAFE: [[u8; 1]; 4] = [[0], [1], [5], [2]];
+    /// `Hold safe`: per state, the index of its row of [`HOLD_SAFE`] (1-byte integers).
+    static HOLD_SAFE_ROW: &[u8; 390] = b"\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x01\x01\x01\x02\x02\x02\x02\x02\x02\x02\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\x02\x02\x02\x02\x02\x02\x02\x02\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\x02\x02\x02\x02\x02\x02\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0";
+    /// Entry `i` of a table of `width`-byte little-endian integers.
+    #[inline]
+    const fn table_entry(table: &[u8], i: usize, width: usize) -> u64 {
+        let mut value = 0;
+        let mut k = 0;
+        while k < width {
+            value |= (table[i * width + k] as u64) << (8 * k);
+            k += 1;
+        }
+        value
+    }
+    /// A move's step leaf: choose the slot's action and return `Running`, or return
+    /// `Failure` for an empty slot.
+    #[inline]
+    fn step(entry: u8, action: &mut Action) -> Status {
+        match Action::from_index(((entry & 7) as usize).wrapping_sub(1)) {
+            Some(chosen) => {
+                *action = chosen;
+                Status::Running
+            }
+            None => Status::Failure,
+        }
+    }
+    /// A move's guard leaf: whether the slot is filled and its guard holds now. Guards: 0: `true`.
+    #[inline]
+    #[allow(
+        clippy::nonminimal_bool,
+        clippy::overly_complex_bool_expr,
+        clippy::eq_op,
+        clippy::match_like_matches_macro
+    )]
+    fn guard(entry: u8, _state: State, _env: &Env) -> bool {
+        if entry & 7 == 0 {
+            return false;
+        }
+        match entry >> 3 {
+            0 => true,
+            _ => false,
+        }
+    }
+}

@@ -1,0 +1,962 @@
+/// Behavior tree synthesized by bt-synth from `examples/specs/readme.toml`.
+///
+/// World: a 4 x 7 grid of 28 states starting in `(1,1)`; actions `stay`, `north`, `south`, `east`, `west`. Agent propositions: `obstacle`, `dock`, `lab`. Environment propositions: `alarm`.
+///
+/// # Task
+///
+/// `G !obstacle & F dock & GF lab & G(alarm -> !lab)`
+///
+/// # Guarantee
+///
+/// On every run in which the environment keeps all the assumptions below, starting in `State::INITIAL` with `Tree::new()`, ticking the tree once per step and moving by `tau(state, action)`:
+///
+/// - `G !obstacle`: `!obstacle` holds at every step.
+/// - `F dock`: `dock` holds at some step.
+/// - `GF lab`: `lab` holds infinitely often.
+/// - `G(alarm -> !lab)`: at every step where `alarm` holds, `!lab` holds.
+///
+/// # Assumptions
+///
+/// Declared in the spec:
+///
+/// - `GF !alarm`
+///
+/// Derived by synthesis (needed beyond the declared ones):
+///
+/// - `G(!alarm -> X(lab -> !alarm))`: `G(alarm -> !lab)` is a race: the agent enters `lab` only while `alarm` does not hold, and the environment must not raise it while the agent is there
+///
+/// All of them, declared first, are `ASSUMPTIONS`.
+///
+/// # Use
+///
+/// ```text
+/// let mut tree = Tree::new();
+/// let mut state = State::INITIAL;
+/// loop {
+///     let env = Env::from_bits(sensors());
+///     let (_status, action) = tree.tick(state, &env);
+///     state = tau(state, action); // or: perform `action`, observe the new state
+/// }
+/// ```
+#[allow(dead_code)]
+pub mod readme {
+    /// The status a tick returns, and the spec's conjuncts as data (the runtime's
+    /// types, shared by every generated module).
+    pub use ::bt_synth_runtime::{Conjunct, ConjunctKind, Origin, Status};
+    /// The task, its conjuncts as the spec writes them.
+    pub const TASK: &str = "G !obstacle & F dock & GF lab & G(alarm -> !lab)";
+    /// Every conjunct as data: the task's ([`Origin::Task`]), then the
+    /// assumptions as in [`ASSUMPTIONS`] (declared, then derived), each with its
+    /// form in the fragment and its line in the spec.
+    pub const CONJUNCTS: &[Conjunct] = &[
+        Conjunct {
+            text: "G !obstacle",
+            kind: ConjunctKind::Safety,
+            origin: Origin::Task,
+            line: Some(3),
+        },
+        Conjunct {
+            text: "F dock",
+            kind: ConjunctKind::Reach,
+            origin: Origin::Task,
+            line: Some(3),
+        },
+        Conjunct {
+            text: "GF lab",
+            kind: ConjunctKind::Recurrence,
+            origin: Origin::Task,
+            line: Some(3),
+        },
+        Conjunct {
+            text: "G(alarm -> !lab)",
+            kind: ConjunctKind::ConditionalSafety,
+            origin: Origin::Task,
+            line: Some(3),
+        },
+        Conjunct {
+            text: "GF !alarm",
+            kind: ConjunctKind::Recurrent,
+            origin: Origin::Declared,
+            line: Some(5),
+        },
+        Conjunct {
+            text: "G(!alarm -> X(lab -> !alarm))",
+            kind: ConjunctKind::Transition,
+            origin: Origin::Derived,
+            line: None,
+        },
+    ];
+    /// Every environment assumption the guarantee rests on: the declared ones
+    /// ([`DECLARED_ASSUMPTIONS`]), then those synthesis derived
+    /// ([`DERIVED_ASSUMPTIONS`]).
+    pub const ASSUMPTIONS: &[&str] = &["GF !alarm", "G(!alarm -> X(lab -> !alarm))"];
+    /// The assumptions the spec declares.
+    pub const DECLARED_ASSUMPTIONS: &[&str] = &["GF !alarm"];
+    /// The assumptions synthesis derived: what the environment must also do.
+    pub const DERIVED_ASSUMPTIONS: &[&str] = &["G(!alarm -> X(lab -> !alarm))"];
+    /// A state of the world: one of [`State::COUNT`], numbered densely from 0.
+    ///
+    /// A newtype over the smallest integer that holds every index, so it is only ever a valid state: make one with [`State::INITIAL`], [`State::from_index`], [`State::at`] or [`tau`]. It displays as its name ([`State::name`]).
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+    pub struct State(u8);
+    impl State {
+        /// The number of states.
+        pub const COUNT: usize = 28;
+        /// The start state, `(1,1)`.
+        pub const INITIAL: State = State(8);
+        /// State number `index`, if `index < State::COUNT`.
+        pub const fn from_index(index: usize) -> Option<State> {
+            if index < Self::COUNT { Some(State(index as u8)) } else { None }
+        }
+        /// The state's number, below [`State::COUNT`].
+        pub const fn index(self) -> usize {
+            self.0 as usize
+        }
+        /// The state's labels, in [`Label::ALL`]'s order.
+        pub fn labels(self) -> impl Iterator<Item = Label> {
+            Label::ALL.into_iter().filter(move |&label| self.has(label))
+        }
+        /// Rows of the grid (row 0 is the top row).
+        pub const ROWS: usize = 4;
+        /// Columns of the grid.
+        pub const COLS: usize = 7;
+        /// The cell in row `row`, column `col`, if on the map (state
+        /// `row * COLS + col`).
+        pub const fn at(row: usize, col: usize) -> Option<State> {
+            if row < Self::ROWS && col < Self::COLS {
+                State::from_index(row * Self::COLS + col)
+            } else {
+                None
+            }
+        }
+        /// The row of the cell (0 is the top row).
+        pub const fn row(self) -> usize {
+            self.index() / Self::COLS
+        }
+        /// The column of the cell.
+        pub const fn col(self) -> usize {
+            self.index() % Self::COLS
+        }
+        /// The state's name: its cell, which displays as `(row, col)`.
+        pub const fn name(self) -> StateName {
+            StateName(self)
+        }
+        /// Whether the state is labelled `label`.
+        #[inline]
+        pub const fn has(self, label: Label) -> bool {
+            table_entry(LABELS, self.index(), 1) >> label.index() & 1 != 0
+        }
+        /// Whether the state is labelled `obstacle`.
+        #[inline]
+        pub const fn is_obstacle(self) -> bool {
+            self.has(Label::Obstacle)
+        }
+        /// Whether the state is labelled `dock`.
+        #[inline]
+        pub const fn is_dock(self) -> bool {
+            self.has(Label::Dock)
+        }
+        /// Whether the state is labelled `lab`.
+        #[inline]
+        pub const fn is_lab(self) -> bool {
+            self.has(Label::Lab)
+        }
+    }
+    impl core::fmt::Display for State {
+        /// The state's name: `(row, col)` on a grid, the spec's name otherwise.
+        fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+            core::fmt::Display::fmt(&self.name(), f)
+        }
+    }
+    /// A cell's name: its row and column (the spec's `[row, col]`), displayed as
+    /// `(row, col)`.
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+    pub struct StateName(State);
+    impl StateName {
+        /// The state.
+        pub const fn state(self) -> State {
+            self.0
+        }
+        /// The row (0 is the top row).
+        pub const fn row(self) -> usize {
+            self.0.row()
+        }
+        /// The column.
+        pub const fn col(self) -> usize {
+            self.0.col()
+        }
+    }
+    impl core::fmt::Display for StateName {
+        fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+            ::bt_synth_runtime::fmt_cell(self.row(), self.col(), f)
+        }
+    }
+    impl From<StateName> for State {
+        fn from(name: StateName) -> State {
+            name.state()
+        }
+    }
+    /// A label of the world's states: one of the spec's agent propositions, in the
+    /// spec's order. [`State::has`] and [`State::labels`] query a state's.
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+    pub enum Label {
+        /// `obstacle` (bit 0 of the state's labels).
+        Obstacle,
+        /// `dock` (bit 1 of the state's labels).
+        Dock,
+        /// `lab` (bit 2 of the state's labels).
+        Lab,
+    }
+    impl Label {
+        /// The number of labels.
+        pub const COUNT: usize = 3;
+        /// Every label, in the spec's order.
+        pub const ALL: [Label; 3] = [Label::Obstacle, Label::Dock, Label::Lab];
+        /// The label's number, below [`Label::COUNT`].
+        pub const fn index(self) -> usize {
+            self as usize
+        }
+        /// The proposition's name as the spec writes it.
+        pub const fn name(self) -> &'static str {
+            ["obstacle", "dock", "lab"][self as usize]
+        }
+    }
+    impl core::fmt::Display for Label {
+        fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+            f.pad(self.name())
+        }
+    }
+    /// An action of the world. `tau` says where each leads.
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug, Default)]
+    #[repr(u8)]
+    pub enum Action {
+        /// `stay`: the null action, available in every state (the default).
+        #[default]
+        Stay = 0,
+        /// `north`.
+        North = 1,
+        /// `south`.
+        South = 2,
+        /// `east`.
+        East = 3,
+        /// `west`.
+        West = 4,
+    }
+    impl Action {
+        /// The number of actions, `stay` included.
+        pub const COUNT: usize = 5;
+        /// Every action, in index order.
+        pub const ALL: [Action; 5] = [
+            Action::Stay,
+            Action::North,
+            Action::South,
+            Action::East,
+            Action::West,
+        ];
+        /// Action number `index`, if `index < Action::COUNT`.
+        pub const fn from_index(index: usize) -> Option<Action> {
+            match index {
+                0 => Some(Action::Stay),
+                1 => Some(Action::North),
+                2 => Some(Action::South),
+                3 => Some(Action::East),
+                4 => Some(Action::West),
+                _ => None,
+            }
+        }
+        /// The action's number, below [`Action::COUNT`].
+        pub const fn index(self) -> usize {
+            self as usize
+        }
+        /// The action's name as the spec writes it.
+        pub const fn name(self) -> &'static str {
+            ["stay", "north", "south", "east", "west"][self as usize]
+        }
+    }
+    /// The world's transition function: where `action` leads from `state`.
+    ///
+    /// A move off the map or into a cell that may not be entered that way leaves the agent where it is.
+    #[inline]
+    pub fn tau(state: State, action: Action) -> State {
+        const STEP: [isize; 5] = [0, -7, 7, 1, -1];
+        let (i, a) = (state.index(), action.index());
+        if MOVES[i] >> a & 1 == 0 {
+            return state;
+        }
+        State(i.wrapping_add_signed(STEP[a]) as u8)
+    }
+    /// What the agent observes of the environment at a tick: one `bool` per environment proposition.
+    ///
+    /// Bit `i` of [`Env::bits`] is the `i`-th, in the spec's order: `alarm`.
+    #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug, Default)]
+    pub struct Env {
+        /// `alarm`: bit 0 of [`Env::bits`].
+        pub alarm: bool,
+    }
+    impl Env {
+        /// The number of environment propositions.
+        pub const BITS: u32 = 1;
+        /// The environment propositions' names as the spec writes them, in bit order:
+        /// `NAMES[i]` is bit `i` of [`Env::bits`].
+        pub const NAMES: [&'static str; 1] = ["alarm"];
+        /// The number of valuations: `Env::from_bits(b)` for `b` in `0..COUNT` are all
+        /// of them.
+        pub const COUNT: usize = 2;
+        /// The valuation whose proposition `i` is bit `i` of `bits` (higher bits are
+        /// ignored).
+        pub const fn from_bits(bits: u8) -> Env {
+            Env { alarm: bits & 1 != 0 }
+        }
+        /// The valuation as bits: proposition `i` is bit `i`.
+        pub const fn bits(self) -> u8 {
+            self.alarm as u8
+        }
+    }
+    /// The synthesized behavior tree and its memory (memory nodes' positions and the auxiliary flags, private: their layout follows synthesis, not the spec).
+    ///
+    /// Tick it once per step with the current state and environment; apply the action it returns with [`tau`]. `Tree::new()` is the initial memory, [`Tree::reset`] returns to it. It is `Copy`, `Eq` and `Hash`, so its memory can be snapshot, compared and explored. With the runtime's `trace` feature, `Tree::tick_traced` also reports which node returned what.
+    ///
+    /// ```text
+    /// → root
+    /// ├─ → monitors
+    /// │  └─ ? monitor F dock
+    /// │     ├─ → met
+    /// │     │  ├─ (dock)
+    /// │     │  └─ [set dock*]
+    /// │     └─ (true)
+    /// ├─ → BT2: reach
+    /// │  └─ ? BT2: F dock
+    /// │     ├─ (dock*)
+    /// │     └─ [Move to dock: 1 guarded actions by value]
+    /// ├─ →* BT4: steady cycle
+    /// │  └─ ? BT4: GF lab
+    /// │     ├─ (lab)
+    /// │     └─ [Move to lab: 2 guarded actions by value]
+    /// └─ [BT6: Hold safe: 2 guarded actions by value]
+    /// ```
+    #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+    pub struct Tree {
+        /// Memory of `→* BT4: steady cycle` (node 22): the child to start at on its next tick, 0 to start over.
+        mem_bt4_steady_cycle: u8,
+        /// The memory flag `dock*`: `F dock` has been met.
+        dock_star: bool,
+    }
+    impl Default for Tree {
+        fn default() -> Tree {
+            Tree::new()
+        }
+    }
+    impl Tree {
+        /// The initial memory: every memory node at its first child, every flag clear.
+        pub const fn new() -> Tree {
+            Tree {
+                mem_bt4_steady_cycle: 0,
+                dock_star: false,
+            }
+        }
+        /// Forgets what the tree remembers (which goals it has met, where its memory
+        /// nodes were): back to [`Tree::new`], as at the start of a run.
+        pub fn reset(&mut self) {
+            *self = Tree::new();
+        }
+        /// Ticks the tree once in `state` with the environment `env`: the root's status
+        /// and the action chosen (`Action::Stay` when no action ran). The next state
+        /// is `tau(state, action)`.
+        pub fn tick(&mut self, state: State, env: &Env) -> (Status, Action) {
+            self.tick_with(state, env, &mut ())
+        }
+        /// [`Tree::tick`], reporting each node to `obs`.
+        fn tick_with<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            obs: &mut O,
+        ) -> (Status, Action) {
+            let mut chosen = Action::Stay;
+            let action = &mut chosen;
+            let status = O::ticked(
+                self.sequence_30_root(state, env, action, obs),
+                30,
+                obs,
+            );
+            (status, chosen)
+        }
+        /// `→ met` (node 2). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(dock)`, `[set dock*]`.
+        #[allow(
+            clippy::nonminimal_bool,
+            clippy::overly_complex_bool_expr,
+            clippy::eq_op
+        )]
+        fn sequence_2_met<O: Observer>(
+            &mut self,
+            state: State,
+            _env: &Env,
+            _action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(Status::from_bool(state.is_dock()), 0, obs) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(set_flag(&mut self.dock_star, true), 1, obs) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? monitor F dock` (node 4). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ met`, `(true)`.
+        #[allow(
+            clippy::nonminimal_bool,
+            clippy::overly_complex_bool_expr,
+            clippy::eq_op
+        )]
+        fn fallback_4_monitor_f_dock<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(Status::from_bool(true), 3, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→ monitors` (node 5). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `? monitor F dock`.
+        fn sequence_5_monitors<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.fallback_4_monitor_f_dock(state, env, action, obs),
+                4,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `→ guarded action` (node 9). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 0 of Move to dock)`, `[step 0 of Move to dock]`.
+        fn sequence_9_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        MOVE_TO_DOCK[table_entry(MOVE_TO_DOCK_ROW, state.index(), 1)
+                            as usize][0],
+                        state,
+                        env,
+                    ),
+                ),
+                7,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    MOVE_TO_DOCK[table_entry(MOVE_TO_DOCK_ROW, state.index(), 1)
+                        as usize][0],
+                    action,
+                ),
+                8,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? Move to dock` (node 10). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ guarded action`.
+        fn fallback_10_move_to_dock<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.sequence_9_guarded_action(state, env, action, obs),
+                9,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `? BT2: F dock` (node 11). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `(dock*)`, `? Move to dock`.
+        fn fallback_11_bt2_f_dock<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(Status::from_bool(self.dock_star), 6, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.fallback_10_move_to_dock(state, env, action, obs),
+                10,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→ BT2: reach` (node 12). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `? BT2: F dock`.
+        fn sequence_12_bt2_reach<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.fallback_11_bt2_f_dock(state, env, action, obs),
+                11,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `→ guarded action` (node 16). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 0 of Move to lab)`, `[step 0 of Move to lab]`.
+        fn sequence_16_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        MOVE_TO_LAB[table_entry(MOVE_TO_LAB_ROW, state.index(), 1)
+                            as usize][0],
+                        state,
+                        env,
+                    ),
+                ),
+                14,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    MOVE_TO_LAB[table_entry(MOVE_TO_LAB_ROW, state.index(), 1)
+                        as usize][0],
+                    action,
+                ),
+                15,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `→ guarded action` (node 19). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 1 of Move to lab)`, `[step 1 of Move to lab]`.
+        fn sequence_19_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        MOVE_TO_LAB[table_entry(MOVE_TO_LAB_ROW, state.index(), 1)
+                            as usize][1],
+                        state,
+                        env,
+                    ),
+                ),
+                17,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    MOVE_TO_LAB[table_entry(MOVE_TO_LAB_ROW, state.index(), 1)
+                        as usize][1],
+                    action,
+                ),
+                18,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? Move to lab` (node 20). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ guarded action`, `→ guarded action`.
+        fn fallback_20_move_to_lab<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.sequence_16_guarded_action(state, env, action, obs),
+                16,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.sequence_19_guarded_action(state, env, action, obs),
+                19,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `? BT4: GF lab` (node 21). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `(lab)`, `? Move to lab`.
+        #[allow(
+            clippy::nonminimal_bool,
+            clippy::overly_complex_bool_expr,
+            clippy::eq_op
+        )]
+        fn fallback_21_bt4_gf_lab<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(Status::from_bool(state.is_lab()), 13, obs) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.fallback_20_move_to_lab(state, env, action, obs),
+                20,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→* BT4: steady cycle` (node 22). A sequence with memory: like a sequence, but it starts at the child that was running when it last returned, kept in its slot (0 after it returns `Success` or `Failure`).
+        ///
+        /// Children: `? BT4: GF lab`.
+        fn sequence_22_bt4_steady_cycle<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.fallback_21_bt4_gf_lab(state, env, action, obs),
+                21,
+                obs,
+            ) {
+                Status::Success => {}
+                status => {
+                    self.mem_bt4_steady_cycle = 0;
+                    return status;
+                }
+            }
+            self.mem_bt4_steady_cycle = 0;
+            Status::Success
+        }
+        /// `→ guarded action` (node 25). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 0 of Hold safe)`, `[step 0 of Hold safe]`.
+        fn sequence_25_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
+                            as usize][0],
+                        state,
+                        env,
+                    ),
+                ),
+                23,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][0],
+                    action,
+                ),
+                24,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `→ guarded action` (node 28). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `(guard 1 of Hold safe)`, `[step 1 of Hold safe]`.
+        fn sequence_28_guarded_action<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                Status::from_bool(
+                    guard(
+                        HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
+                            as usize][1],
+                        state,
+                        env,
+                    ),
+                ),
+                26,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                step(
+                    HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][1],
+                    action,
+                ),
+                27,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+        /// `? BT6: Hold safe` (node 29). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
+        ///
+        /// Children: `→ guarded action`, `→ guarded action`.
+        fn fallback_29_bt6_hold_safe<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(
+                self.sequence_25_guarded_action(state, env, action, obs),
+                25,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.sequence_28_guarded_action(state, env, action, obs),
+                28,
+                obs,
+            ) {
+                Status::Failure => {}
+                status => return status,
+            }
+            Status::Failure
+        }
+        /// `→ root` (node 30). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
+        ///
+        /// Children: `→ monitors`, `→ BT2: reach`, `→* BT4: steady cycle`, `? BT6: Hold safe`.
+        fn sequence_30_root<O: Observer>(
+            &mut self,
+            state: State,
+            env: &Env,
+            action: &mut Action,
+            obs: &mut O,
+        ) -> Status {
+            match O::ticked(self.sequence_5_monitors(state, env, action, obs), 5, obs) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.sequence_12_bt2_reach(state, env, action, obs),
+                12,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.sequence_22_bt4_steady_cycle(state, env, action, obs),
+                22,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            match O::ticked(
+                self.fallback_29_bt6_hold_safe(state, env, action, obs),
+                29,
+                obs,
+            ) {
+                Status::Success => {}
+                status => return status,
+            }
+            Status::Success
+        }
+    }
+    /// Where a tick reports each node's status: nowhere (`()`, for [`Tree::tick`]),
+    /// or to a trace (`Tree::tick_traced`).
+    trait Observer {
+        /// Node `node` returned `status`; returns `status`.
+        fn ticked(status: Status, node: u16, obs: &mut Self) -> Status;
+    }
+    impl Observer for () {
+        #[inline(always)]
+        fn ticked(status: Status, _node: u16, _obs: &mut ()) -> Status {
+            status
+        }
+    }
+    ::bt_synth_runtime::__if_trace! {
+        impl Observer for & mut dyn ::bt_synth_runtime::Trace { #[inline] fn
+        ticked(status : Status, node : u16, obs : & mut Self) -> Status { obs.node(node,
+        status); status } } impl Tree { #[doc =
+        r" Each node's description, indexed by the node numbers a trace reports"] #[doc =
+        r" (`→` sequence, `?` fallback, `*` with memory, `(...)` a condition,"] #[doc =
+        r" `[...]` an action). For reading traces: the numbering and the texts"] #[doc =
+        r" follow synthesis and may change with it."] pub const NODE_NAMES : [& 'static
+        str; 31] = ["(dock)", "[set dock*]", "→ met", "(true)", "? monitor F dock",
+        "→ monitors", "(dock*)", "(guard 0 of Move to dock)",
+        "[step 0 of Move to dock]", "→ guarded action", "? Move to dock",
+        "? BT2: F dock", "→ BT2: reach", "(lab)", "(guard 0 of Move to lab)",
+        "[step 0 of Move to lab]", "→ guarded action", "(guard 1 of Move to lab)",
+        "[step 1 of Move to lab]", "→ guarded action", "? Move to lab",
+        "? BT4: GF lab", "→* BT4: steady cycle", "(guard 0 of Hold safe)",
+        "[step 0 of Hold safe]", "→ guarded action", "(guard 1 of Hold safe)",
+        "[step 1 of Hold safe]", "→ guarded action", "? BT6: Hold safe", "→ root"];
+        #[doc =
+        r" [`Tree::tick`], reporting to `trace` each node that returns, children"] #[doc
+        = r" before parents (the root last), by its number in"] #[doc =
+        r" [`Tree::NODE_NAMES`]."] pub fn tick_traced(& mut self, state : State, env : &
+        Env, mut trace : & mut dyn ::bt_synth_runtime::Trace,) -> (Status, Action) { self
+        .tick_with(state, env, & mut trace) } }
+    }
+    /// A flag-setting leaf: set `flag` to `value`; always succeeds.
+    #[inline]
+    fn set_flag(flag: &mut bool, value: bool) -> Status {
+        *flag = value;
+        Status::Success
+    }
+    /// The labels of each state (1-byte `u8`s), bit `i` for agent proposition `i`: bit 0 `obstacle`, bit 1 `dock`, bit 2 `lab`.
+    static LABELS: &[u8; 28] = b"\x01\x01\x01\x01\x01\x01\x01\x01\0\0\0\0\x04\x01\x01\x02\0\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01";
+    /// Per state, bit `a` set when action `a` moves the agent to the neighbouring
+    /// cell (clear: the move is blocked and leaves it where it is).
+    static MOVES: &[u8; 28] = b"\x0C\x1C\x1C\x1C\x18\x1C\x14\x0E\x1E\x1E\x1E\x1E\x0E\x16\x0E\x1E\x1E\x1E\x1C\x1E\x16\n\x1A\x1A\x1A\x1A\x1A\x12";
+    /// `Move to dock`: the distinct rows of the move, each its 1 guarded actions in the order the move tries them (best value first). An entry is 0 when the slot is empty, else the action's index plus one in the low 3 bits and the guard's number above them.
+    static MOVE_TO_DOCK: [[u8; 1]; 2] = [[0], [3]];
+    /// `Move to dock`: per state, the index of its row of [`MOVE_TO_DOCK`] (1-byte integers).
+    static MOVE_TO_DOCK_ROW: &[u8; 28] = b"\0\0\0\0\0\0\0\0\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0";
+    /// `Move to lab`: the distinct rows of the move, each its 2 guarded actions in the order the move tries them (best value first). An entry is 0 when the slot is empty, else the action's index plus one in the low 3 bits and the guard's number above them.
+    static MOVE_TO_LAB: [[u8; 2]; 5] = [[0, 0], [4, 0], [12, 17], [1, 0], [2, 0]];
+    /// `Move to lab`: per state, the index of its row of [`MOVE_TO_LAB`] (1-byte integers).
+    static MOVE_TO_LAB_ROW: &[u8; 28] = b"\0\0\0\0\0\0\0\0\x01\x01\x01\x02\x03\0\0\x04\0\0\0\0\0\0\0\0\0\0\0\0";
+    /// `Hold safe`: the distinct rows of the move, each its 2 guarded actions in the order the move tries them (best value first). An entry is 0 when the slot is empty, else the action's index plus one in the low 3 bits and the guard's number above them.
+    static HOLD_SAFE: [[u8; 2]; 5] = [[0, 0], [4, 0], [12, 17], [1, 0], [2, 0]];
+    /// `Hold safe`: per state, the index of its row of [`HOLD_SAFE`] (1-byte integers).
+    static HOLD_SAFE_ROW: &[u8; 28] = b"\0\0\0\0\0\0\0\0\x01\x01\x01\x02\x03\0\0\x04\0\0\0\0\0\0\0\0\0\0\0\0";
+    /// Entry `i` of a table of `width`-byte little-endian integers.
+    #[inline]
+    const fn table_entry(table: &[u8], i: usize, width: usize) -> u64 {
+        let mut value = 0;
+        let mut k = 0;
+        while k < width {
+            value |= (table[i * width + k] as u64) << (8 * k);
+            k += 1;
+        }
+        value
+    }
+    /// A move's step leaf: choose the slot's action and return `Running`, or return
+    /// `Failure` for an empty slot.
+    #[inline]
+    fn step(entry: u8, action: &mut Action) -> Status {
+        match Action::from_index(((entry & 7) as usize).wrapping_sub(1)) {
+            Some(chosen) => {
+                *action = chosen;
+                Status::Running
+            }
+            None => Status::Failure,
+        }
+    }
+    /// A move's guard leaf: whether the slot is filled and its guard holds now. Guards: 0: `true`, 1: `!alarm`, 2: `alarm`.
+    #[inline]
+    #[allow(
+        clippy::nonminimal_bool,
+        clippy::overly_complex_bool_expr,
+        clippy::eq_op,
+        clippy::match_like_matches_macro
+    )]
+    fn guard(entry: u8, _state: State, env: &Env) -> bool {
+        if entry & 7 == 0 {
+            return false;
+        }
+        match entry >> 3 {
+            0 => true,
+            1 => !env.alarm,
+            2 => env.alarm,
+            _ => false,
+        }
+    }
+}
