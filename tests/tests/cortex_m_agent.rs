@@ -40,7 +40,8 @@ fn host_replay_matches_the_expected_output() {
         let tick = machine.tick(world, &mut memory, state, u64::from(on));
         let _ = writeln!(
             out,
-            "t={t} cell=({},{}) alarm={} status={:?} action={}",
+            // The agent prints `State`'s `Display`: `(row, col)`.
+            "t={t} cell=({}, {}) alarm={} status={:?} action={}",
             state as usize / cols,
             state as usize % cols,
             u8::from(on),

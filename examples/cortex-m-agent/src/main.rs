@@ -4,7 +4,8 @@
 //!
 //! Run it with `cargo run --release` (QEMU's `lm3s6965evb`). `bt-tests` replays the same
 //! run on the host through the interpreter and checks it against `expected-output.txt`,
-//! which CI compares with what QEMU prints.
+//! which CI compares with what QEMU prints. With `--features trace` the first tick also
+//! prints its trace (not part of the expected output).
 #![no_std]
 #![no_main]
 #![forbid(unsafe_code)]
@@ -51,12 +52,11 @@ fn main() -> ! {
     };
     for t in 0..TICKS {
         let env = environment.next(state);
-        let (status, action) = tree.tick(state, &env);
+        let (status, action) = tick(&mut tree, state, &env, t);
         hprintln!(
-            "t={} cell=({},{}) alarm={} status={:?} action={}",
+            "t={} cell={} alarm={} status={:?} action={}",
             t,
-            state.row(),
-            state.col(),
+            state,
             u8::from(env.alarm),
             status,
             action.name()
@@ -66,6 +66,38 @@ fn main() -> ! {
     debug::exit(debug::EXIT_SUCCESS);
     #[allow(clippy::empty_loop)]
     loop {}
+}
+
+/// One tick of the tree.
+#[cfg(not(feature = "trace"))]
+fn tick(
+    tree: &mut mission::Tree,
+    state: mission::State,
+    env: &mission::Env,
+    _t: u32,
+) -> (mission::Status, mission::Action) {
+    tree.tick(state, env)
+}
+
+/// One tick of the tree; with the `trace` feature, the first tick also prints which node
+/// returned what (a fixed buffer: no allocation on the target).
+#[cfg(feature = "trace")]
+fn tick(
+    tree: &mut mission::Tree,
+    state: mission::State,
+    env: &mission::Env,
+    t: u32,
+) -> (mission::Status, mission::Action) {
+    if t != 0 {
+        return tree.tick(state, env);
+    }
+    let mut trace = bt_synth_runtime::TraceBuffer::<64>::new();
+    let result = tree.tick_traced(state, env, &mut trace);
+    for event in trace.iter() {
+        let name = mission::Tree::NODE_NAMES[usize::from(event.node)];
+        hprintln!("trace node={} {:?} {}", event.node, event.status, name);
+    }
+    result
 }
 
 #[panic_handler]
