@@ -24,6 +24,10 @@
 //!
 //! By default the crate has no dependencies but `bt-synth-runtime-core` (itself dependency
 //! free); `macros` adds host-side ones only (the macro runs in the compiler).
+//!
+//! With the `trace` feature, generated modules also have `Tree::tick_traced`, which
+//! reports which node returned what to a `Trace` (a closure, or a fixed-capacity
+//! `TraceBuffer`): tick traces on a target, without allocation.
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

@@ -29,7 +29,8 @@
 //! Outer attributes (`#[allow(...)]`, doc comments) and any visibility may precede
 //! `mod`. The expansion is exactly the module that
 //! `bt_synth::build::Builder` writes for the same spec (both call
-//! `bt_synth::codegen::generate_module`); see `bt_synth::codegen` for its contents.
+//! `bt_synth::codegen::generate_module`); the README's "The generated module" lists its
+//! public items.
 //! The generated code refers to `::bt_synth_runtime`, so the crate must depend on it.
 //!
 //! # Errors

@@ -37,6 +37,12 @@ fn main() {
         state = example_1::tau(state, action);
     }
     assert!(example_1::State::COUNT == 390);
+    assert_eq!(state.to_string(), state.name().to_string());
+    assert!(example_1::Label::ALL.iter().all(|l| !l.name().is_empty()));
+    assert_eq!(example_1::Env::NAMES, ["alarm"]);
+    assert_eq!(example_1::CONJUNCTS[0].text, "G !obstacle");
+    tree.reset();
+    assert_eq!(tree, example_1::Tree::new());
     let _ = (example_2::Tree::new(), example_3::Tree::default());
 
     let mut tree = errands::Tree::new();
@@ -50,6 +56,7 @@ fn main() {
     assert_ne!(status, Status::Failure);
     assert_eq!(state.name(), errands::StateName::Lab2);
     assert_eq!(state.name().as_str(), "lab 2");
+    assert_eq!(state.to_string(), "lab 2");
     assert!(state.is_goal());
     assert_eq!(errands::Action::ALL[2], errands::Action::Self_);
 }

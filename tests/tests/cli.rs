@@ -94,3 +94,35 @@ fn a_failing_stdout_is_an_error_message() {
     );
     assert_eq!(out.status.code(), Some(2), "{stderr}");
 }
+
+/// `bt-synth codegen` prints, in the repository's root, exactly the golden file; given
+/// an absolute path (or run elsewhere), no path of this machine appears in the output.
+#[test]
+fn codegen_prints_the_golden_file_and_no_absolute_path() {
+    let root = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+        .canonicalize()
+        .unwrap();
+    let run = |spec: &str, dir: &std::path::Path| {
+        let out = bt_synth(&["codegen", spec])
+            .current_dir(dir)
+            .output()
+            .expect("run bt-synth");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let printed = run("examples/specs/paper-example-1.toml", &root);
+    let golden = std::fs::read_to_string(root.join("tests/golden/paper_example_1.rs")).unwrap();
+    assert!(
+        printed == golden,
+        "bt-synth codegen differs from tests/golden/paper_example_1.rs"
+    );
+    let absolute = root.join("examples/specs/paper-example-1.toml");
+    let elsewhere = run(absolute.to_str().unwrap(), &std::env::temp_dir());
+    assert!(!elsewhere.contains(root.to_str().unwrap()));
+    assert!(!elsewhere.contains("include_str"));
+    assert!(elsewhere.contains("from `paper-example-1.toml`"));
+}

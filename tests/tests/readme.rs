@@ -102,7 +102,7 @@ fn readme_dependency_lines_name_publishable_packages() {
         }
     }
     assert_eq!(
-        checked, 3,
-        "the macro's and the build script's dependency lines"
+        checked, 4,
+        "the macro's, the build script's and the tick trace's dependency lines"
     );
 }

@@ -6,10 +6,16 @@
 //! the two produce the same module. [`format()`] writes tokens as a source file
 //! (pretty-printed with the `format` feature, on by default).
 //!
-//! The generated module (see [`module`]) holds `State`, `Action`, `Env`, `tau`, the
-//! label queries, and `Tree`, whose `tick` is one private function per control node of
-//! the IR, each a `match` over its children's statuses with exactly `bt-runtime`'s node
-//! semantics (so it ticks the same as [`Machine`](crate::tree::Machine)). Per-state data
+//! The generated module (see [`module`]; the README's "The generated module" lists its
+//! public items) holds `State` (with `StateName` and `Display`), `Label`, `Action`,
+//! `Env`, `tau`, the spec's conjuncts as text and as `CONJUNCTS`, and `Tree`, whose
+//! memory is private and whose `tick` is one private function per control node of the
+//! IR, each a `match` over its children's statuses with exactly `bt-runtime`'s node
+//! semantics (so it ticks the same as [`Machine`](crate::tree::Machine)). Every public
+//! name comes from the spec, none from the tree's internal labels. The node functions
+//! are generic over an observer: `()` for `tick`, a runtime `Trace` for `tick_traced`,
+//! which exists only with the runtime's `trace` feature (the runtime's `__if_trace!`
+//! decides, since a `cfg` in generated code would test the user's features). Per-state data
 //! (labels, transitions, move choices, regions) lives in `static` tables, so the code
 //! grows with the formula and only the tables with the map. Generated code names only
 //! `core::` items and the runtime crate (default `::bt_synth_runtime`), never allocates,
