@@ -25,6 +25,9 @@ pub struct Step {
 /// A run, one [`Step`] per tick.
 pub type Trace = Vec<Step>;
 
+/// A run through `Tree::tick_traced`: each tick's step and its node reports.
+pub type TracedRun = Vec<(Step, Vec<TraceEvent>)>;
+
 /// A generated module: its name, its spec file, and a function running its `Tree` over
 /// a sequence of environment bit sets from the start state, moving by its `tau`.
 pub struct Case {
@@ -37,7 +40,7 @@ pub struct Case {
     /// Runs the generated tree.
     pub run: fn(&[u64]) -> Trace,
     /// Runs it with `tick_traced`: each tick's step and node reports.
-    pub traced: fn(&[u64]) -> Vec<(Step, Vec<TraceEvent>)>,
+    pub traced: fn(&[u64]) -> TracedRun,
 }
 
 /// A runner for generated module `$m` (any module `synthesize!` or the builder made).
@@ -69,7 +72,7 @@ macro_rules! runner {
 #[macro_export]
 macro_rules! traced_runner {
     ($m:ident) => {
-        |envs: &[u64]| -> ::std::vec::Vec<($crate::Step, ::std::vec::Vec<$crate::TraceEvent>)> {
+        |envs: &[u64]| -> $crate::TracedRun {
             let mut tree = $m::Tree::new();
             let mut state = $m::State::INITIAL;
             let mut out = ::std::vec::Vec::with_capacity(envs.len());
