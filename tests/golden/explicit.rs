@@ -155,7 +155,7 @@ pub mod explicit {
     }
     impl core::fmt::Display for StateName {
         fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-            f.pad(self.as_str())
+            f.write_str(self.as_str())
         }
     }
     impl From<StateName> for State {
@@ -188,7 +188,7 @@ pub mod explicit {
     }
     impl core::fmt::Display for Label {
         fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-            f.pad(self.name())
+            f.write_str(self.name())
         }
     }
     /// An action of the world. `tau` says where each leads.

@@ -243,7 +243,7 @@ pub mod paper_example_3 {
     }
     impl core::fmt::Display for Label {
         fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-            f.pad(self.name())
+            f.write_str(self.name())
         }
     }
     /// An action of the world. `tau` says where each leads.

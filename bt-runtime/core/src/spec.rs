@@ -78,8 +78,11 @@ impl ConjunctKind {
     }
 }
 
-/// Writes a grid cell's name, `(row, col)`, honouring the formatter's width, fill and
-/// alignment (`{:>10}` pads the whole name): how generated modules display a grid state.
+/// Writes a grid cell's name, `(row, col)`: how generated modules display a grid state.
+///
+/// Width, fill and alignment are not applied (neither to explicit worlds' names):
+/// padding would link core's padding code, about 1.8 KB of flash on a Cortex-M3, into
+/// every agent that prints a state.
 ///
 /// ```
 /// struct Cell(usize, usize);
@@ -88,31 +91,8 @@ impl ConjunctKind {
 ///         bt_synth_runtime::fmt_cell(self.0, self.1, f)
 ///     }
 /// }
-/// assert_eq!(format!("{:>9}|", Cell(7, 1)), "   (7, 1)|");
+/// assert_eq!(Cell(7, 1).to_string(), "(7, 1)");
 /// ```
 pub fn fmt_cell(row: usize, col: usize, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-    use core::fmt::Write;
-    /// Room for `(`, two 64-bit numbers of 20 digits, `, ` and `)`.
-    struct Buffer {
-        bytes: [u8; 44],
-        len: usize,
-    }
-    impl Write for Buffer {
-        fn write_str(&mut self, s: &str) -> core::fmt::Result {
-            let end = self.len + s.len();
-            self.bytes
-                .get_mut(self.len..end)
-                .ok_or(core::fmt::Error)?
-                .copy_from_slice(s.as_bytes());
-            self.len = end;
-            Ok(())
-        }
-    }
-    let mut buffer = Buffer {
-        bytes: [0; 44],
-        len: 0,
-    };
-    write!(buffer, "({row}, {col})")?;
-    // Only whole `&str`s were copied in, so the bytes are UTF-8.
-    f.pad(core::str::from_utf8(&buffer.bytes[..buffer.len]).map_err(|_| core::fmt::Error)?)
+    f.write_fmt(format_args!("({row}, {col})"))
 }

@@ -255,7 +255,7 @@ fn state_name(m: &Model) -> TokenStream {
 
         impl core::fmt::Display for StateName {
             fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-                f.pad(self.as_str())
+                f.write_str(self.as_str())
             }
         }
 
@@ -309,7 +309,7 @@ fn label(m: &Model) -> TokenStream {
 
         impl core::fmt::Display for Label {
             fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-                f.pad(self.name())
+                f.write_str(self.name())
             }
         }
     }
