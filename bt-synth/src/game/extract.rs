@@ -171,8 +171,8 @@ fn reachable(g: &Arena<'_>, sol: &Solution) -> Vec<bool> {
     }
     while let Some(p) = stack.pop() {
         let (m, s, e) = g.decode(p);
-        for act in &sol.strategy.act {
-            let a = act[p];
+        for k in 0..sol.strategy.goals() {
+            let a = sol.strategy.act(k, p);
             if a == NO_ACTION {
                 continue;
             }
@@ -419,7 +419,7 @@ impl Builder<'_, '_> {
         let mut patterns: Vec<u32> = Vec::new();
         let mut seen = vec![false; g.nm];
         for p in 0..g.num_positions() {
-            if self.reach[p] && self.sol.strategy.act[k][p] != NO_ACTION {
+            if self.reach[p] && self.sol.strategy.act(k, p) != NO_ACTION {
                 let (m, _, _) = g.decode(p);
                 if !seen[m as usize] && keep(m) {
                     seen[m as usize] = true;
@@ -472,27 +472,27 @@ impl Builder<'_, '_> {
     /// takes, each guarded by the valuations it takes it at, by ascending rank.
     fn move_node(&mut self, k: usize, m: u32, name: &str) -> NodeId {
         let g = self.g;
-        let act = &self.sol.strategy.act[k];
-        let rank = &self.sol.strategy.rank[k];
+        let strategy = &self.sol.strategy;
         let mut rows: Vec<Vec<(u8, u64, u32)>> = vec![Vec::new(); g.ns];
         let mut care = vec![0u64; g.ns];
         let mut value = vec![INF; g.ns];
         for s in 0..g.ns as u32 {
             for e in 0..g.nv {
                 let p = g.pos(m, s, e);
-                if !self.reach[p] || act[p] == NO_ACTION {
+                let a = strategy.act(k, p);
+                if !self.reach[p] || a == NO_ACTION {
                     continue;
                 }
                 care[s as usize] |= 1 << e;
                 let row = &mut rows[s as usize];
-                let r = rank[p];
+                let r = strategy.rank(k, p);
                 value[s as usize] = value[s as usize].min(r);
-                match row.iter_mut().find(|o| o.0 == act[p]) {
+                match row.iter_mut().find(|o| o.0 == a) {
                     Some(o) => {
                         o.1 |= 1 << e;
                         o.2 = o.2.min(r);
                     }
-                    None => row.push((act[p], 1 << e, r)),
+                    None => row.push((a, 1 << e, r)),
                 }
             }
             rows[s as usize].sort_by_key(|o| (o.2, o.0));

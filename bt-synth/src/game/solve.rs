@@ -26,12 +26,46 @@ pub const NO_ACTION: u8 = u8::MAX;
 /// A winning strategy: per goal (at least one: safety-only games have a single `true`
 /// goal), an action and a rank (the order in which the position was won: each action
 /// leads to lower ranks, or waits for the environment) in every winning position.
+///
+/// Both tables are stored complemented, so that "nothing recorded" is 0 and a fresh
+/// table is zeroed memory the system hands out lazily: most positions of a large game
+/// are never written.
 #[derive(Clone, Debug, Default)]
 pub struct Strategy {
-    /// `act[k][p]`: the action for goal `k` at position `p`, or [`NO_ACTION`].
-    pub act: Vec<Vec<u8>>,
-    /// `rank[k][p]`: when `p` was won for goal `k`.
-    pub rank: Vec<Vec<u32>>,
+    act: Vec<Vec<u8>>,
+    rank: Vec<Vec<u32>>,
+}
+
+impl Strategy {
+    fn new(goals: usize, np: usize) -> Strategy {
+        Strategy {
+            act: vec![vec![0; np]; goals],
+            rank: vec![vec![0; np]; goals],
+        }
+    }
+
+    /// Number of goal tables.
+    pub fn goals(&self) -> usize {
+        self.act.len()
+    }
+
+    /// The action for goal `k` at position `p`, or [`NO_ACTION`].
+    #[inline]
+    pub fn act(&self, k: usize, p: usize) -> u8 {
+        !self.act[k][p]
+    }
+
+    /// When `p` was won for goal `k` (`u32::MAX`: never).
+    #[inline]
+    pub fn rank(&self, k: usize, p: usize) -> u32 {
+        !self.rank[k][p]
+    }
+
+    #[inline]
+    fn set(&mut self, k: usize, p: usize, a: u8, rank: u32) {
+        self.act[k][p] = !a;
+        self.rank[k][p] = !rank;
+    }
 }
 
 /// The solved game.
@@ -48,11 +82,11 @@ pub struct Solution {
 struct Solver<'a, 'b> {
     g: &'b Arena<'a>,
     /// Per node scratch counters of [`Solver::safety`].
-    cnt: Vec<u32>,
+    cnt: Vec<u8>,
     /// Per node counters of [`Solver::attr`]: answers not yet won.
-    left: Vec<u32>,
+    left: Vec<u8>,
     /// Per node: its number of answers.
-    answers: Vec<u32>,
+    answers: Vec<u8>,
     /// Per position scratch counters.
     good: Vec<u8>,
     strat: Strategy,
@@ -99,12 +133,14 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
         g,
         cnt: vec![0; g.num_nodes()],
         left: vec![0; g.num_nodes()],
-        answers: (0..g.num_nodes()).map(|n| g.num_answers(n)).collect(),
+        // At most 64 valuations: a node's answers fit a byte. They do not depend on
+        // the monitor bits.
+        answers: (0..g.ns * g.ntrig)
+            .map(|n| g.num_answers(n) as u8)
+            .collect::<Vec<u8>>()
+            .repeat(g.nm),
         good: vec![0; np],
-        strat: Strategy {
-            act: vec![vec![NO_ACTION; np]; goals],
-            rank: vec![vec![u32::MAX; np]; goals],
-        },
+        strat: Strategy::new(goals, np),
         clock: 0,
         h,
         blocks: (0..g.nm as u32).collect(),
@@ -124,10 +160,19 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
         },
         scratch: Vec::new(),
     };
-    let doomed: Vec<bool> = (0..np).map(|p| g.is_doomed(p)).collect();
-    let universe: Vec<bool> = (0..np)
-        .map(|p| doomed[p] || (!g.is_bad(p) && env_ok.as_ref().is_none_or(|w| w[p])))
-        .collect();
+    let doomed: Vec<bool> = g.doomed.repeat(g.nm);
+    let mut universe = vec![false; np];
+    for m in 0..g.nm as u32 {
+        for s in 0..g.ns as u32 {
+            let c = g.class(s);
+            let inv = m & g.inv_fail[c] != 0;
+            for e in 0..g.nv {
+                let p = g.pos(m, s, e);
+                universe[p] =
+                    doomed[p] || (!inv && !g.bad_ce[c * g.nv + e] && env_ok.is_none_or(|w| w[p]));
+            }
+        }
+    }
     // Doomed positions are won whatever the agent does there.
     for p in (0..np).filter(|&p| doomed[p]) {
         solver.record_all(p, crate::world::STAY);
@@ -190,9 +235,10 @@ impl Solver<'_, '_> {
             .flat_map(|m| m * block..(m + 1) * block)
             .filter(|&p| won[p])
         {
-            for (k, rank) in self.strat.rank.iter().enumerate() {
-                if rank[p] != u32::MAX {
-                    self.base_rank[k] = self.base_rank[k].max(rank[p]);
+            for k in 0..self.strat.goals() {
+                let r = self.strat.rank(k, p);
+                if r != u32::MAX {
+                    self.base_rank[k] = self.base_rank[k].max(r);
                 }
             }
         }
@@ -346,11 +392,12 @@ impl Solver<'_, '_> {
                 };
                 // A wait ranks above everything it waits to reach.
                 let table = goal.unwrap_or(0);
-                let rank = &self.strat.rank[table];
+                let strat = &self.strat;
                 self.clock = self
                     .positions()
-                    .filter(|&p| y[p] && rank[p] != u32::MAX)
-                    .map(|p| rank[p])
+                    .filter(|&p| y[p])
+                    .map(|p| strat.rank(table, p))
+                    .filter(|&r| r != u32::MAX)
                     .max()
                     .unwrap_or(0)
                     .max(self.base_rank[table])
@@ -404,8 +451,7 @@ impl Solver<'_, '_> {
                     if met {
                         if let Some(a) = self.cpre_action(p, &z) {
                             y[p] = true;
-                            self.strat.act[k][p] = a;
-                            self.strat.rank[k][p] = 0;
+                            self.strat.set(k, p, a, 0);
                         }
                     }
                 }
@@ -427,18 +473,14 @@ impl Solver<'_, '_> {
 
     fn record(&mut self, goal: Option<usize>, p: usize, a: u8) {
         match goal {
-            Some(k) => {
-                self.strat.act[k][p] = a;
-                self.strat.rank[k][p] = self.clock;
-            }
+            Some(k) => self.strat.set(k, p, a, self.clock),
             None => self.record_all(p, a),
         }
     }
 
     fn record_all(&mut self, p: usize, a: u8) {
-        for k in 0..self.strat.act.len() {
-            self.strat.act[k][p] = a;
-            self.strat.rank[k][p] = self.clock;
+        for k in 0..self.strat.goals() {
+            self.strat.set(k, p, a, self.clock);
         }
     }
 
@@ -460,7 +502,6 @@ impl Solver<'_, '_> {
 
     /// Grow `y` by the positions of `within` that can force a visit to `y`.
     /// `fresh`: continue the previous call, whose `y` has since grown by these.
-    #[inline(never)]
     fn attr(
         &mut self,
         y: &mut [bool],
@@ -469,22 +510,27 @@ impl Solver<'_, '_> {
         fresh: Option<Vec<usize>>,
     ) {
         let g = self.g;
-        let mut queue: VecDeque<usize> = match fresh {
-            Some(new) => new.into(),
+        let table = goal.unwrap_or(0);
+        let seeds = match fresh {
+            Some(new) => new,
             None => {
                 let per = g.ns * g.ntrig;
                 for &m in &self.blocks {
                     let r = m as usize * per..(m as usize + 1) * per;
                     self.left[r.clone()].copy_from_slice(&self.answers[r]);
                 }
-                self.seeds(y).into()
+                self.seeds(y)
             }
         };
-        while let Some(q) = queue.pop_front() {
+        // Each entry carries its rank: reading it back from the table would be a cache
+        // miss per step on a large game.
+        let mut queue: VecDeque<(usize, u32)> = seeds
+            .into_iter()
+            .map(|q| (q, self.strat.rank(table, q)))
+            .collect();
+        while let Some((q, below)) = queue.pop_front() {
             // The number of moves the agent can guarantee: one more than the answer
             // that completed the node (answers join in order of rank).
-            let table = goal.unwrap_or(0);
-            let below = self.strat.rank[table][q];
             self.clock = if below == u32::MAX { 0 } else { below } + 1;
             let mut won = std::mem::take(&mut self.scratch);
             won.clear();
@@ -501,7 +547,7 @@ impl Solver<'_, '_> {
                     if within[p] && !y[p] {
                         y[p] = true;
                         self.record(goal, p, a);
-                        queue.push_back(p);
+                        queue.push_back((p, self.clock));
                     }
                 });
             }
@@ -512,7 +558,6 @@ impl Solver<'_, '_> {
     /// For each position of `x` outside `y`: an action that keeps the play in `x` and
     /// after which the environment can answer toward `y` (following such actions), or
     /// [`NO_ACTION`]. Relies on `self.cnt` as [`Solver::safety`] left it for `x`.
-    #[inline(never)]
     fn cooperative(&mut self, y: &[bool], x: &[bool]) -> Vec<u8> {
         let g = self.g;
         let mut wait = vec![NO_ACTION; x.len()];
@@ -544,7 +589,6 @@ impl Solver<'_, '_> {
     }
 
     /// `nu X. fixed | (cand & CPre(X))`.
-    #[inline(never)]
     fn safety(&mut self, fixed: &[bool], cand: &[bool]) -> Vec<bool> {
         let g = self.g;
         let mut x: Vec<bool> = fixed.iter().zip(cand).map(|(a, b)| *a || *b).collect();
@@ -552,7 +596,7 @@ impl Solver<'_, '_> {
         for &m in &self.blocks {
             for n in m as usize * per..(m as usize + 1) * per {
                 let mut c = 0;
-                g.answers(n, |q| c += u32::from(!x[q]));
+                g.answers(n, |q| c += u8::from(!x[q]));
                 self.cnt[n] = c;
             }
         }
