@@ -13,9 +13,9 @@ use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
 use bt_synth::build::Builder;
-use bt_synth::codegen::{self, Options};
-use bt_synth::synth::{Stats, Synthesis};
+use bt_synth::CodegenOptions as Options;
 use bt_synth::{Source, Spec};
+use bt_synth::{Stats, Synthesis};
 
 /// The paper's examples, as module name and spec path (relative to this crate).
 const PAPER: [(&str, &str); 5] = [
@@ -65,7 +65,7 @@ fn main() {
         let Ok(spec) = Spec::parse(Source::new("random.toml", text.clone())) else {
             continue;
         };
-        if bt_synth::synth::synthesize(&spec).is_err() {
+        if bt_synth::synthesize(&spec).is_err() {
             continue;
         }
         let module = format!("random_{kept}");
@@ -87,7 +87,7 @@ fn main() {
     let world = out.join("random").join("ir_world.toml");
     write_if_changed(&world, random_trees::WORLD);
     let spec = Spec::parse(Source::new("ir_world.toml", random_trees::WORLD)).expect("IR world");
-    let mut rng = bt_synth::simulate::Rng::new(0x7EE5);
+    let mut rng = bt_synth::internals::Rng::new(0x7EE5);
     for k in 0..TREES {
         let tree = random_trees::random_tree(&mut rng, &spec);
         let module = format!("ir_{k}");
@@ -107,8 +107,8 @@ fn main() {
         };
         let mut opts = Options::new(&module);
         opts.spec_name = "ir_world.toml".to_string();
-        let tokens = codegen::generate(&spec, &syn, &opts).unwrap_or_else(|e| panic!("{e}"));
-        let source = codegen::format(tokens).unwrap_or_else(|e| panic!("{e}"));
+        let tokens = bt_synth::generate(&spec, &syn, &opts).unwrap_or_else(|e| panic!("{e}"));
+        let source = bt_synth::format_module(tokens).unwrap_or_else(|e| panic!("{e}"));
         write_if_changed(&out.join(format!("{module}.rs")), &source);
         cases.push((module, world.clone(), Some(json)));
     }

@@ -7,8 +7,8 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-use bt_synth::tree::{Machine, Tree};
 use bt_synth::Spec;
+use bt_synth::{Machine, Tree};
 use bt_synth_runtime::Status;
 
 /// One tick of a run: the state ticked in, the root's status, the action's index.
@@ -128,9 +128,9 @@ pub mod cli;
 
 use std::path::Path as StdPath;
 
-use bt_synth::simulate::{simulate, Step as SimStep, Strategy};
-use bt_synth::synth::{synthesize, Synthesis};
 use bt_synth::Source;
+use bt_synth::{simulate, SimStep, Strategy};
+use bt_synth::{synthesize, Synthesis};
 
 /// Load `examples/specs/NAME.toml`.
 pub fn example(name: &str) -> Spec {
@@ -156,7 +156,7 @@ pub fn run(
     steps: usize,
     seed: u64,
 ) -> Vec<SimStep> {
-    let assumptions = bt_synth::verify::assumptions_of(spec, syn);
+    let assumptions = bt_synth::assumptions_of(spec, syn);
     simulate(spec, &syn.tree, &assumptions, strategy, steps, seed)
 }
 
@@ -174,7 +174,7 @@ pub fn has(spec: &Spec, s: u32, prop: &str) -> bool {
 /// The grid cell index of (row, col) in a grid spec.
 pub fn cell(spec: &Spec, row: usize, col: usize) -> u32 {
     match spec.world.layout() {
-        bt_synth::world::Layout::Grid { cols, .. } => (row * cols + col) as u32,
+        bt_synth::Layout::Grid { cols, .. } => (row * cols + col) as u32,
         _ => panic!("not a grid"),
     }
 }
@@ -188,8 +188,8 @@ pub const STRATEGIES: [Strategy; 3] = [
 
 /// A memoryless tree: one move whose single slot, always enabled, takes `entries[s]` in
 /// state `s` (an empty entry means the move fails there and the agent stays).
-pub fn memoryless_tree(entries: Vec<bt_synth::tree::Entry>) -> Tree {
-    use bt_synth::tree::{Action, Condition, MoveTable, Node};
+pub fn memoryless_tree(entries: Vec<bt_synth::Entry>) -> Tree {
+    use bt_synth::{Action, Condition, MoveTable, Node};
     let states = entries.len();
     Tree {
         nodes: vec![
@@ -215,6 +215,6 @@ pub fn memoryless_tree(entries: Vec<bt_synth::tree::Entry>) -> Tree {
             value: vec![0; states],
         }],
         regions: Vec::new(),
-        guards: vec![bt_synth::ltl::BoolExpr::Const(true)],
+        guards: vec![bt_synth::BoolExpr::Const(true)],
     }
 }

@@ -29,7 +29,7 @@
 //! Outer attributes (`#[allow(...)]`, doc comments) and any visibility may precede
 //! `mod`. The expansion is exactly the module that
 //! `bt_synth::build::Builder` writes for the same spec (both call
-//! `bt_synth::codegen::generate_module`); see `bt_synth::codegen` for its contents.
+//! `bt_synth::generate_module`); see `bt_synth::CodegenOptions` and the README for its contents.
 //! The generated code refers to `::bt_synth_runtime`, so the crate must depend on it.
 //!
 //! # Errors
@@ -51,7 +51,7 @@
 
 use std::path::PathBuf;
 
-use bt_synth::codegen::{self, Options, SpecInput};
+use bt_synth::{CodegenOptions as Options, SpecInput};
 use proc_macro::TokenStream;
 use quote::ToTokens;
 use syn::parse::{Parse, ParseStream};
@@ -165,9 +165,9 @@ fn expand(input: &Input) -> bt_synth::Result<proc_macro2::TokenStream> {
             .filter_map(|v| std::env::var_os(v).map(PathBuf::from))
             .collect();
         SpecInput::File {
-            path: codegen::resolve(&written, &bases)?,
+            path: bt_synth::internals::resolve(&written, &bases)?,
             display: written,
         }
     };
-    codegen::generate_module(&spec, &opts)
+    bt_synth::generate_module(&spec, &opts)
 }

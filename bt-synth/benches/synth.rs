@@ -3,7 +3,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
-use bt_synth::synth::synthesize;
+use bt_synth::synthesize;
 use bt_synth::{Source, Spec};
 
 mod common;

@@ -69,9 +69,24 @@ pub struct Error {
     /// Further detail, one line each.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
+    /// Secondary places in the spec that take part, each with what it has to do with the
+    /// error (for `Unsatisfiable`: the conjuncts and assumptions that block).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub labels: Vec<Label>,
     /// For `Unsatisfiable`: which conjunct fails, from where, and the reasoning.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub explanation: Option<Box<Explanation>>,
+}
+
+/// A secondary place an [`Error`] points at, and why.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Label {
+    /// Where (its snippet's carets mark the span).
+    #[serde(flatten)]
+    pub location: Location,
+    /// What this place has to do with the error, e.g. "every state satisfying `hot`
+    /// violates this".
+    pub message: String,
 }
 
 /// Why a task has no solution, as structured data (for compiler messages and JSON).
@@ -115,6 +130,7 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 impl Error {
     /// An error of `kind` with `message` and no location.
+    #[must_use]
     pub fn new(kind: ErrorKind, message: impl Into<String>) -> Self {
         Error {
             kind,
@@ -122,29 +138,44 @@ impl Error {
             location: None,
             help: None,
             notes: Vec::new(),
+            labels: Vec::new(),
             explanation: None,
         }
     }
 
     /// Attach a location.
+    #[must_use]
     pub fn at(mut self, location: Location) -> Self {
         self.location = Some(Box::new(location));
         self
     }
 
     /// Attach a hint.
+    #[must_use]
     pub fn with_help(mut self, help: impl Into<String>) -> Self {
         self.help = Some(help.into());
         self
     }
 
+    /// Attach a secondary label: `location` and what it has to do with the error.
+    #[must_use]
+    pub fn with_label(mut self, location: Location, message: impl Into<String>) -> Self {
+        self.labels.push(Label {
+            location,
+            message: message.into(),
+        });
+        self
+    }
+
     /// Attach a note (one step of structured reasoning).
+    #[must_use]
     pub fn with_note(mut self, note: impl Into<String>) -> Self {
         self.notes.push(note.into());
         self
     }
 
     /// The location's `file:line:column`, when there is one.
+    #[must_use]
     pub fn position(&self) -> Option<String> {
         self.location
             .as_ref()
@@ -152,28 +183,100 @@ impl Error {
     }
 }
 
+/// rustc's layout: the message, `--> file:line:col`, the source lines with `^` under the
+/// primary span and `-` under each secondary label, then the explanation's chain and the
+/// notes as `= note:` lines and the hint as `= help:`.
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.message)?;
-        if let Some(loc) = &self.location {
-            write!(f, "\n  --> {}:{}:{}", loc.file, loc.line, loc.column)?;
-            let width = loc.line.to_string().len();
-            let mut lines = loc.snippet.lines();
-            if let Some(src) = lines.next() {
+        let primary = self.location.as_deref();
+        let mut marks: Vec<Mark> = primary
+            .map(|l| Mark::new(l, '^', None))
+            .into_iter()
+            .chain(
+                self.labels
+                    .iter()
+                    .map(|l| Mark::new(&l.location, '-', Some(&l.message))),
+            )
+            .collect();
+        // Primary first, then by file and line: one snippet per file, one source line per
+        // line (marks on the same line share it), as rustc groups them.
+        if let Some((first, rest)) = marks.split_first_mut() {
+            rest.sort_by(|a, b| {
+                (a.file != first.file, a.file, a.line).cmp(&(b.file != first.file, b.file, b.line))
+            });
+        }
+        let width = marks
+            .iter()
+            .map(|m| m.line.to_string().len())
+            .max()
+            .unwrap_or(0);
+        let mut shown: Vec<(&str, usize, &str)> = Vec::new();
+        for (i, m) in marks.iter().enumerate() {
+            let same_file = i > 0 && marks[i - 1].file == m.file;
+            if !same_file {
+                let arrow = if i == 0 { "-->" } else { ":::" };
+                write!(
+                    f,
+                    "\n{:width$}{arrow} {}:{}:{}",
+                    "", m.file, m.line, m.column
+                )?;
                 write!(f, "\n{:width$} |", "")?;
-                write!(f, "\n{} | {}", loc.line, src)?;
-                for rest in lines {
-                    write!(f, "\n{:width$} | {}", "", rest)?;
+            }
+            // The primary's line may come again among the sorted labels: its marks
+            // go under the line already shown.
+            let key = (m.file, m.line, m.source);
+            if !shown.contains(&key) {
+                let gap = shown
+                    .last()
+                    .is_some_and(|&(file, line, _)| file == m.file && m.line > line + 1);
+                if same_file && gap {
+                    write!(f, "\n{:width$}...", "")?;
                 }
+                write!(f, "\n{:>width$} | {}", m.line, m.source)?;
+                for other in marks.iter().filter(|o| (o.file, o.line, o.source) == key) {
+                    write!(f, "\n{:width$} | {}", "", other.marker)?;
+                }
+                shown.push(key);
             }
         }
-        for note in &self.notes {
-            write!(f, "\n  = note: {note}")?;
+        let chain = self.explanation.iter().flat_map(|e| &e.chain);
+        for note in chain.chain(&self.notes) {
+            write!(f, "\n{:width$}= note: {note}", "")?;
         }
         if let Some(help) = &self.help {
-            write!(f, "\n  = help: {help}")?;
+            write!(f, "\n{:width$}= help: {help}", "")?;
         }
         Ok(())
+    }
+}
+
+/// One span to show under its source line: the line, and the marker line below it
+/// (`^^^` for the primary span, `--- why` for a label).
+struct Mark<'a> {
+    file: &'a str,
+    line: usize,
+    column: usize,
+    source: &'a str,
+    marker: String,
+}
+
+impl<'a> Mark<'a> {
+    fn new(l: &'a Location, under: char, message: Option<&str>) -> Mark<'a> {
+        let mut lines = l.snippet.lines();
+        let source = lines.next().unwrap_or("");
+        let mut marker = lines.next().unwrap_or("").replace('^', &under.to_string());
+        if let Some(message) = message {
+            marker.push(' ');
+            marker.push_str(message);
+        }
+        Mark {
+            file: &l.file,
+            line: l.line,
+            column: l.column,
+            source,
+            marker,
+        }
     }
 }
 

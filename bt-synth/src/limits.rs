@@ -24,8 +24,33 @@ pub use crate::ltl::MAX_DEPTH as MAX_FORMULA_DEPTH;
 /// The most nodes of a tree: node ids are `u16`.
 pub use bt_runtime::MAX_NODES as MAX_TREE_NODES;
 
+/// The deepest nesting of a tree's control nodes.
+pub use crate::tree::MAX_TREE_DEPTH;
+
 /// The most cells of a grid (2048 x 2048).
 pub use crate::world::MAX_GRID_CELLS;
+
+/// The most agent propositions, and separately environment propositions, of a spec.
+pub use crate::spec::MAX_PROPS;
+
+/// The most environment propositions the formulas of one spec may mention (guards are
+/// sets of valuations held in a `u64`).
+pub use crate::synth::envspace::MAX_ENV as MAX_MENTIONED_ENV_PROPS;
+
+/// The most monitor bits of the synthesis game.
+pub use crate::game::arena::MAX_BITS as MAX_MONITOR_BITS;
+
+/// The most positions (states x valuations x 2^bits) of the synthesis game.
+pub use crate::game::arena::MAX_POSITIONS as MAX_GAME_POSITIONS;
+
+/// The most environment propositions the verifier reads.
+pub use crate::verify::env::MAX_ENV_PROPS as MAX_VERIFY_ENV_PROPS;
+
+/// The most monitor bits of the verifier's closed loop.
+pub use crate::verify::monitor::MAX_MONITORS as MAX_VERIFY_MONITORS;
+
+/// The most states, and edges, of the verifier's closed loop.
+pub use crate::verify::product::{MAX_PRODUCT_EDGES, MAX_PRODUCT_STATES};
 
 /// The most ticks of one `bt-synth simulate` run.
 pub const MAX_SIM_STEPS: u64 = 100_000_000;

@@ -2,8 +2,8 @@
 //! and (with `BT_FUZZ_VERIFY=1`) a verdict of verified for every tree synthesized.
 #![no_main]
 
-use bt_synth::synth::synthesize;
-use bt_synth::verify::{verify_synthesis, Verdict};
+use bt_synth::synthesize;
+use bt_synth::{verify_synthesis, Verdict};
 use bt_synth::Spec;
 use libfuzzer_sys::fuzz_target;
 

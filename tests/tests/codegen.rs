@@ -6,7 +6,7 @@ use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use bt_synth::build::Builder;
-use bt_synth::codegen::{self, Options, SpecInput};
+use bt_synth::{CodegenOptions as Options, SpecInput};
 use proc_macro2::{TokenStream, TokenTree};
 
 bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
@@ -31,7 +31,7 @@ fn tokens(written: &str, module: &str) -> TokenStream {
         path,
         display: written.to_string(),
     };
-    codegen::generate_module(&input, &Options::new(module)).unwrap_or_else(|e| panic!("{e}"))
+    bt_synth::generate_module(&input, &Options::new(module)).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -58,9 +58,9 @@ fn builder_file_is_the_macro_expansion_formatted() {
         };
         let mut opts = Options::new(module);
         opts.include_spec = false;
-        let untracked = codegen::generate_module(&input, &opts).unwrap();
-        let expansion = codegen::format(untracked).unwrap();
-        assert!(codegen::format(tokens(written, module))
+        let untracked = bt_synth::generate_module(&input, &opts).unwrap();
+        let expansion = bt_synth::format_module(untracked).unwrap();
+        assert!(bt_synth::format_module(tokens(written, module))
             .unwrap()
             .contains("include_str!"));
         let file = out_file(module);

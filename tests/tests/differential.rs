@@ -7,9 +7,9 @@
 
 use std::path::Path;
 
-use bt_synth::synth::synthesize;
-use bt_synth::tree::Tree;
+use bt_synth::synthesize;
 use bt_synth::Spec;
+use bt_synth::Tree;
 use bt_tests::{env_inputs, first_difference, generated::CASES, machine_trace, runner, Trace};
 
 bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");

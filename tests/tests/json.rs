@@ -9,7 +9,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use bt_synth::simulate::Strategy;
+use bt_synth::Strategy;
 use bt_tests::cli::{self, CheckOptions, SimulateOptions};
 
 fn workspace() -> PathBuf {

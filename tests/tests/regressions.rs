@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use bt_synth::synth::synthesize;
+use bt_synth::synthesize;
 use bt_synth::{ErrorKind, Spec};
 
 fn load(name: &str) -> Spec {
@@ -47,7 +47,7 @@ fn races_assumed_away_together_never_leave_the_environment_nothing() {
 fn a_response_the_steady_region_cannot_serve_is_served_on_the_way_in() {
     let spec = load("response-served-on-entry.toml");
     let syn = synthesize(&spec).expect("solvable: s0 -> s1 -> s3, then stay");
-    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
+    let verdict = bt_synth::verify_synthesis(&spec, &syn).expect("verifiable");
     assert!(verdict.is_verified(), "{verdict:?}");
     assert_eq!(syn.derived_formula(), "true");
 }
@@ -76,7 +76,7 @@ fn waiting_for_a_one_tick_event_then_stepping_in_and_out() {
 fn a_race_guard_is_evaluated_on_the_valuation_it_was_computed_for() {
     let spec = load("race-guard-on-the-target-valuation.toml");
     let syn = synthesize(&spec).expect("solvable with derived assumptions");
-    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
+    let verdict = bt_synth::verify_synthesis(&spec, &syn).expect("verifiable");
     assert!(verdict.is_verified(), "{verdict:?}");
     let mut strict = spec.clone();
     strict.mode = bt_synth::Mode::Strict;

@@ -248,7 +248,7 @@ fn a_start_on_an_obstacle_breaks_g_not_obstacle_only_when_the_task_says_so() {
     // `obstacle` is an ordinary label: the spec loads, and `G !obstacle` fails at the start.
     let text = grid("#####\n#S.A#\n#####", "\"S\" = [\"obstacle\"]\n");
     let spec = Spec::parse(Source::new("spec.toml", text.clone())).expect("loads");
-    let e = bt_synth::synth::synthesize(&spec).expect_err("G !obstacle fails at the start");
+    let e = bt_synth::synthesize(&spec).expect_err("G !obstacle fails at the start");
     assert_eq!(e.kind, ErrorKind::Unsatisfiable, "{e}");
     let explanation = e.explanation.expect("explained");
     assert_eq!(explanation.conjunct, "G !obstacle");
@@ -256,7 +256,7 @@ fn a_start_on_an_obstacle_breaks_g_not_obstacle_only_when_the_task_says_so() {
     assert!(e.message.contains("the start state (1,1)"), "{}", e.message);
     let without = text.replace("G !obstacle & F A", "F A");
     let spec = Spec::parse(Source::new("spec.toml", without)).expect("loads");
-    bt_synth::synth::synthesize(&spec).expect("nothing forbids starting on an obstacle");
+    bt_synth::synthesize(&spec).expect("nothing forbids starting on an obstacle");
 }
 
 #[test]

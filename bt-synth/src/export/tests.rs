@@ -4,6 +4,8 @@
 
 use std::path::PathBuf;
 
+use super::btcpp::btcpp;
+use super::promela::promela;
 use super::promela::MAX_ENV;
 use super::*;
 use crate::error::ErrorKind;
@@ -182,12 +184,15 @@ fn the_export_command_prints_or_writes_the_model() {
         env!("CARGO_MANIFEST_DIR"),
         "/../examples/specs/paper-example-2.toml"
     ));
-    let Ok(printed) = crate::cli::export(&spec, Format::Promela, None, false) else {
+    let Ok(printed) = crate::cli::export(&spec, crate::cli::ExportFormat::Promela, None, false)
+    else {
         panic!("export failed");
     };
     assert!(printed.starts_with("/* bt-synth: the closed loop of"));
     let file = std::env::temp_dir().join(format!("bt-synth-export-{}.pml", std::process::id()));
-    let Ok(nothing) = crate::cli::export(&spec, Format::Promela, Some(&file), true) else {
+    let Ok(nothing) =
+        crate::cli::export(&spec, crate::cli::ExportFormat::Promela, Some(&file), true)
+    else {
         panic!("export -o failed");
     };
     assert_eq!(nothing, "");
@@ -314,7 +319,9 @@ fn the_btcpp_export_writes_its_sidecar_beside_the_xml() {
     std::fs::create_dir_all(&dir).unwrap();
     let xml = dir.join("tree.xml");
     let opts = crate::cli::ExportOptions::default();
-    let Ok(nothing) = crate::cli::export_with(&spec, Format::Btcpp, Some(&xml), &opts) else {
+    let Ok(nothing) =
+        crate::cli::export_with(&spec, crate::cli::ExportFormat::Btcpp, Some(&xml), &opts)
+    else {
         panic!("export failed");
     };
     assert_eq!(nothing, "");
@@ -334,7 +341,7 @@ fn dot_draws_the_tree_in_py_trees_conventions() {
         .join("paper-example-1.toml");
     let spec = Spec::load(&path).unwrap();
     let tree = synthesize(&spec).unwrap().tree;
-    let text = dot(&tree, &spec.symbols, "ex1").unwrap();
+    let text = dot::dot(&tree, &spec.symbols, "ex1").unwrap();
     assert!(text.starts_with("digraph \"ex1\" {"));
     let nodes = text.lines().filter(|l| l.contains("[label=")).count();
     let edges = text.lines().filter(|l| l.contains(" -> ")).count();
@@ -350,5 +357,5 @@ fn dot_draws_the_tree_in_py_trees_conventions() {
     assert!(!text.contains("guard 0 of"));
     let mut bad = tree.clone();
     bad.root = 999;
-    assert!(dot(&bad, &spec.symbols, "x").is_err());
+    assert!(dot::dot(&bad, &spec.symbols, "x").is_err());
 }

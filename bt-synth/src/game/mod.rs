@@ -21,6 +21,3 @@ pub mod arena;
 pub mod extract;
 pub mod keep;
 pub mod solve;
-
-pub use arena::Arena;
-pub use solve::{Solution, Strategy};

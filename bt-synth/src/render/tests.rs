@@ -274,7 +274,7 @@ fn the_tree_draws_every_node_once_top_down() {
     ids.dedup();
     assert_eq!(ids.len(), drawn.len(), "no node drawn twice");
     // Every node outside the moves' slots, i.e. what the DOT export draws.
-    let dot = crate::export::dot(&tree_ir, &spec.symbols, "t").unwrap();
+    let dot = crate::export::dot::dot(&tree_ir, &spec.symbols, "t").unwrap();
     assert_eq!(
         drawn.len(),
         dot.lines().filter(|l| l.contains("[label=")).count()

@@ -60,7 +60,7 @@ use crate::source::Source;
 use crate::world::World;
 
 use names::error_at;
-pub use names::{is_proposition_name, MAX_PROPS};
+pub use names::MAX_PROPS;
 use raw::{RawSpec, RawWorld};
 
 /// How synthesis may treat the environment.

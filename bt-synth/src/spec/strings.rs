@@ -119,6 +119,7 @@ fn escape(after: &str, kind: Kind) -> (usize, usize) {
 /// The file offset of byte `offset` of the decoded value of the string literal at
 /// `span` (quotes included) in `text`. An offset at or past the value's end maps to the
 /// closing delimiter; an offset inside an escape maps to the escape's backslash.
+#[cfg(test)]
 pub fn file_offset(text: &str, span: Range<usize>, offset: usize) -> usize {
     file_range(text, span, offset..offset).start
 }

@@ -3,7 +3,7 @@
 //! Only the environment propositions that the task or the assumptions mention matter;
 //! with at most [`MAX_ENV`] of them, a set of valuations fits in one `u64`.
 
-use crate::ltl::{BoolExpr, Prop, Symbols};
+use crate::ltl::{BoolExpr, Prop};
 
 /// Most environment propositions one spec's formulas may mention together.
 pub const MAX_ENV: usize = 6;
@@ -53,15 +53,6 @@ impl EnvSpace {
             .enumerate()
             .filter(|(i, _)| v >> i & 1 == 1)
             .fold(0, |acc, (_, &p)| acc | 1 << p)
-    }
-
-    /// The valuation number of an environment bitset.
-    pub fn index_of(&self, env: u64) -> usize {
-        self.props
-            .iter()
-            .enumerate()
-            .filter(|(_, &p)| env >> p & 1 == 1)
-            .fold(0, |acc, (i, _)| acc | 1 << i)
     }
 
     /// The valuations at which `f` holds, with the agent's labels fixed to `label`.
@@ -141,14 +132,10 @@ impl EnvSpace {
     }
 }
 
-/// Render a formula for messages, e.g. `!alarm`.
-pub fn show(f: &BoolExpr, symbols: &Symbols) -> String {
-    f.display(symbols)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ltl::Symbols;
 
     fn symbols() -> Symbols {
         Symbols {

@@ -30,8 +30,6 @@ pub struct Plan {
     pub persistence: Vec<usize>,
     /// The steady region `W`.
     pub region: Vec<bool>,
-    /// The largest region in which the agent can stay safe forever.
-    pub safe: Vec<bool>,
     /// The start state's value in the first phase (for choosing between plans).
     pub cost: u32,
 }
@@ -203,7 +201,6 @@ fn plan_with(
                 steady,
                 persistence,
                 region,
-                safe,
                 cost,
             });
         }
@@ -229,7 +226,6 @@ fn plan_with(
                     steady,
                     persistence,
                     region,
-                    safe,
                     cost,
                 });
             }

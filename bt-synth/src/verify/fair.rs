@@ -23,11 +23,6 @@ impl Graph<'_> {
         self.start.len().saturating_sub(1)
     }
 
-    /// Whether the graph has no nodes.
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
     /// The successors of `v`.
     pub fn succ(&self, v: u32) -> &[u32] {
         let v = v as usize;

@@ -18,11 +18,11 @@
 
 mod check;
 mod doomed;
-mod env;
+pub(crate) mod env;
 pub mod fair;
 mod lasso;
-mod monitor;
-mod product;
+pub(crate) mod monitor;
+pub(crate) mod product;
 #[cfg(test)]
 mod tests;
 
@@ -34,10 +34,8 @@ use crate::spec::Spec;
 use crate::synth::{synthesize, Synthesis};
 use crate::tree::Tree;
 
-pub use env::{assumption_text, MAX_ENV_PROPS};
+pub use env::assumption_text;
 pub use lasso::Step;
-pub use monitor::MAX_MONITORS;
-pub use product::{MAX_PRODUCT_EDGES, MAX_PRODUCT_STATES};
 
 /// The environment variable that, in debug builds, makes synthesis verify its output
 /// (`BT_SYNTH_VERIFY=1`), as `verify = true` in a spec does in every build.
@@ -211,9 +209,10 @@ pub struct Vacuity {
 /// Verify `tree` in `spec`'s world against `spec.task` under `assumptions` (declared and
 /// derived). Errors: a tree that does not fit the world ([`ErrorKind::Tree`]), a
 /// formula over undeclared propositions ([`ErrorKind::Spec`]), a closed loop beyond the
-/// verifier's limits ([`ErrorKind::NotImplemented`]: more than [`MAX_ENV_PROPS`]
-/// environment propositions read, [`MAX_MONITORS`] monitor bits, or
-/// [`MAX_PRODUCT_STATES`] states). Never panics.
+/// verifier's limits ([`ErrorKind::NotImplemented`]: more than
+/// [`MAX_VERIFY_ENV_PROPS`](crate::limits::MAX_VERIFY_ENV_PROPS) environment propositions
+/// read, [`MAX_VERIFY_MONITORS`](crate::limits::MAX_VERIFY_MONITORS) monitor bits, or
+/// [`MAX_PRODUCT_STATES`](crate::limits::MAX_PRODUCT_STATES) states). Never panics.
 pub fn verify(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> Result<Verdict> {
     check::run(spec, tree, assumptions)
 }

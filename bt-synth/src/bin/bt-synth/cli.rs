@@ -6,18 +6,24 @@ use std::path::{Path, PathBuf};
 
 use serde_json::json;
 
-use bt_synth::error::{Error, ErrorKind};
-use bt_synth::export::{self, Format as ExportFormat};
-use bt_synth::fsio;
+use bt_synth::internals::{self, Progress};
 use bt_synth::limits::{MAX_SIM_STEPS, MAX_TREE_BYTES};
-use bt_synth::ltl::{parse_assumptions, AssumptionPart};
-use bt_synth::progress::Progress;
-use bt_synth::simulate::{simulate as run, Run, Strategy};
-use bt_synth::spec::{Mode, Spec};
-use bt_synth::synth::{synthesize, Derived, Synthesis};
-use bt_synth::tree::Tree;
-use bt_synth::verify::{self, assumption_text, Step, Verdict};
-use bt_synth::world::Layout;
+use bt_synth::{
+    assumption_text, assumptions_of, parse_assumptions, simulate as run, synthesize, verify,
+    AssumptionPart, Derived, Error, ErrorKind, Layout, Mode, Run, Spec, Strategy, Synthesis,
+    TraceStep as Step, Tree, Verdict,
+};
+
+/// The formats `bt-synth export` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportFormat {
+    /// A Promela model with an `ltl` claim, for SPIN.
+    Promela,
+    /// BehaviorTree.CPP v4 XML (and its sidecar JSON).
+    Btcpp,
+    /// Graphviz DOT of the tree.
+    Dot,
+}
 
 /// A failed command: the error, the exit code, and anything for standard output.
 pub struct Failure {
@@ -48,9 +54,9 @@ impl Failure {
 /// What a command returns: its standard output, or a [`Failure`].
 pub type Outcome = Result<String, Failure>;
 
-/// A JSON document as printed: schema 1 (see [`export::json`]), pretty, one line feed.
+/// A JSON document as printed: schema 1 (see [`bt_synth::JSON_SCHEMA`]), pretty, one line feed.
 fn json_text(fields: serde_json::Value) -> String {
-    let doc = export::json::document(fields);
+    let doc = internals::json_document(fields);
     format!(
         "{}\n",
         serde_json::to_string_pretty(&doc).unwrap_or_default()
@@ -150,8 +156,8 @@ fn synthesized(path: &Path, mode: Option<Mode>, json: bool) -> Result<(Spec, Syn
     let _progress = Progress::start(&format!("synthesizing {}", path.display()), !json);
     // Synthesis checks its own output when the spec or (debug builds) the environment
     // asks, so that a wrong tree never reaches the user silently.
-    let syn = if verify::self_check_requested(&spec) {
-        verify::synthesize_verified(&spec).map(|(syn, _)| syn)
+    let syn = if internals::self_check_requested(&spec) {
+        internals::synthesize_verified(&spec).map(|(syn, _)| syn)
     } else {
         synthesize(&spec)
     }
@@ -165,7 +171,7 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
     if json {
         let out = json!({
             "ok": true,
-            "tree": export::json::tree_to_json(&syn.tree),
+            "tree": bt_synth::tree_to_json(&syn.tree),
             "derived_assumptions": syn.derived,
             "alternatives": syn.alternatives,
             "stats": syn.stats,
@@ -196,12 +202,12 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
 /// `bt-synth codegen SPEC`: the module `synthesize!` would generate, formatted, without
 /// its `include_str!` of the spec (that tracks rebuilds inside a crate and would put
 /// this machine's absolute path into the printed file). The path is read relative to
-/// the current directory and named by [`fsio::display_name`].
+/// the current directory and named by [`internals::display_name`].
 pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
-    use bt_synth::codegen::{self, Options, SpecInput};
-    let written = fsio::display_name(path);
+    use bt_synth::{CodegenOptions as Options, SpecInput};
+    let written = internals::display_name(path);
     let module = module.map_or_else(
-        || codegen::snake_name(&path.file_stem().unwrap_or_default().to_string_lossy()),
+        || internals::snake_name(&path.file_stem().unwrap_or_default().to_string_lossy()),
         str::to_string,
     );
     let input = SpecInput::File {
@@ -210,8 +216,8 @@ pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
     };
     let mut opts = Options::new(module);
     opts.include_spec = false;
-    codegen::generate_module(&input, &opts)
-        .and_then(codegen::format)
+    bt_synth::generate_module(&input, &opts)
+        .and_then(bt_synth::format_module)
         .map_err(|e| Failure::from_error(e, false))
 }
 
@@ -231,7 +237,7 @@ pub struct SimulateOptions {
 
 /// All assumptions a run must keep: the declared ones and the derived ones.
 pub fn all_assumptions(spec: &Spec, syn: &Synthesis) -> Vec<AssumptionPart> {
-    verify::assumptions_of(spec, syn)
+    assumptions_of(spec, syn)
 }
 
 /// `bt-synth simulate SPEC`, its output collected (see [`simulate_to`]).
@@ -285,10 +291,10 @@ pub fn simulate_to(
 /// as `serde_json` would print it whole, one step at a time.
 fn simulate_json(
     syn: &Synthesis,
-    trace: impl Iterator<Item = bt_synth::simulate::Step>,
+    trace: impl Iterator<Item = bt_synth::SimStep>,
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
-    let head = serde_json::to_string_pretty(&export::json::document(
+    let head = serde_json::to_string_pretty(&internals::json_document(
         json!({ "ok": true, "derived_assumptions": syn.derived }),
     ))
     .unwrap_or_default();
@@ -319,7 +325,7 @@ fn simulate_json(
 fn simulate_text(
     spec: &Spec,
     syn: &Synthesis,
-    trace: impl Iterator<Item = bt_synth::simulate::Step>,
+    trace: impl Iterator<Item = bt_synth::SimStep>,
     opts: &SimulateOptions,
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
@@ -353,7 +359,7 @@ fn simulate_text(
         let cells: Vec<u32> = (0..visited.len() as u32)
             .filter(|&s| visited[s as usize])
             .collect();
-        let map = bt_synth::world::draw_path(&spec.world, &cells, &[], last);
+        let map = bt_synth::draw_path(&spec.world, &cells, &[], last);
         if !map.is_empty() {
             writeln!(out, "map of the run (* visited, X where it ended):")?;
             out.write_all(map.as_bytes())?;
@@ -380,7 +386,7 @@ pub fn draw(spec: &Spec, at: u32) -> String {
 
 /// `bt-synth export SPEC --format FORMAT [-o FILE [--force]]`: synthesize, then write
 /// the result in `format`, to `out` if given (the output is then empty), else to the
-/// returned text. Files are written as [`fsio::write_file`] does: never the spec, an
+/// returned text. Files are written as [`internals::write_file`] does: never the spec, an
 /// existing file only if `force`.
 // The command itself calls the streaming/`_with` form; the tests call this.
 #[allow(dead_code)]
@@ -418,13 +424,13 @@ pub fn export_with(
     let (spec, syn) = synthesized(path, None, false)?;
     let fail = |e: Error| Failure::from_error(e, false);
     let text = match format {
-        ExportFormat::Promela => export::promela(&spec, &syn).map_err(fail)?,
+        ExportFormat::Promela => bt_synth::export_promela(&spec, &syn).map_err(fail)?,
         ExportFormat::Btcpp => {
-            let options = export::btcpp::Options {
-                main_tree: export::btcpp::tree_id(&spec),
+            let options = bt_synth::BtcppOptions {
+                main_tree: bt_synth::btcpp_tree_id(&spec),
                 ports: opts.ports,
             };
-            let b = export::btcpp(&spec, &syn.tree, &options).map_err(fail)?;
+            let b = bt_synth::export_btcpp(&spec, &syn.tree, &options).map_err(fail)?;
             let sidecar = opts
                 .sidecar
                 .clone()
@@ -436,7 +442,8 @@ pub fn export_with(
             b.xml
         }
         ExportFormat::Dot => {
-            export::dot(&syn.tree, &spec.symbols, &export::btcpp::tree_id(&spec)).map_err(fail)?
+            bt_synth::export_dot(&syn.tree, &spec.symbols, &bt_synth::btcpp_tree_id(&spec))
+                .map_err(fail)?
         }
     };
     match out {
@@ -449,7 +456,7 @@ pub fn export_with(
 }
 
 fn write_file(file: &Path, text: &str, force: bool, spec: &Path) -> Result<(), Failure> {
-    fsio::write_file(file, text.as_bytes(), force, &[spec])
+    internals::write_file(file, text.as_bytes(), force, &[spec])
         .map_err(|e| Failure::from_error(e, false))
 }
 
@@ -476,11 +483,11 @@ fn checked_tree(spec: &Spec, opts: &CheckOptions, json: bool) -> Result<Checked,
             let mut all: Vec<AssumptionPart> =
                 spec.assumptions.iter().map(|a| a.kind.clone()).collect();
             all.extend(derived.iter().cloned());
-            (tree, all, Vec::new(), fsio::display_name(file))
+            (tree, all, Vec::new(), internals::display_name(file))
         }
         None => {
             let syn = synthesize(spec).map_err(fail)?;
-            let all = verify::assumptions_of(spec, &syn);
+            let all = assumptions_of(spec, &syn);
             (syn.tree, all, syn.derived, "synthesized".to_string())
         }
     };
@@ -520,10 +527,10 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
     let fail = |e: Error| Failure::from_error(e, false);
     let progress = Progress::start(&format!("drawing {}", path.display()), true);
     let svg = match opts.what {
-        RenderWhat::World => bt_synth::render::world(&spec, None),
+        RenderWhat::World => bt_synth::render_world(&spec, None),
         RenderWhat::Tree => {
             let syn = synthesize(&spec).map_err(fail)?;
-            bt_synth::render::tree(&syn.tree, &spec.symbols)
+            bt_synth::render_tree(&syn.tree, &spec.symbols)
         }
         RenderWhat::Run => {
             let syn = synthesize(&spec).map_err(fail)?;
@@ -536,11 +543,11 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
                 r.steps,
                 r.seed,
             );
-            bt_synth::render::world(&spec, Some(&bt_synth::render::Overlay::run(&steps)))
+            bt_synth::render_world(&spec, Some(&bt_synth::Overlay::run(&steps)))
         }
         RenderWhat::Counterexample => {
             let (tree, assumptions, _, origin) = checked_tree(&spec, &opts.check, false)?;
-            let verdict = verify::verify(&spec, &tree, &assumptions).map_err(fail)?;
+            let verdict = verify(&spec, &tree, &assumptions).map_err(fail)?;
             let Some(c) = verdict.counterexample() else {
                 let why = if verdict.is_verified() {
                     "is verified"
@@ -552,7 +559,7 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
                     format!("the tree ({origin}) {why}: there is no counterexample to draw"),
                 )));
             };
-            bt_synth::render::world(&spec, Some(&bt_synth::render::Overlay::lasso(c)))
+            bt_synth::render_world(&spec, Some(&bt_synth::Overlay::lasso(c)))
         }
     }
     .map_err(fail)?;
@@ -575,7 +582,7 @@ pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
     let fail = |e: Error| Failure::from_error(e, json);
     let progress = Progress::start(&format!("checking {}", path.display()), !json);
     let (tree, assumptions, derived, origin) = checked_tree(&spec, opts, json)?;
-    let verdict = verify::verify(&spec, &tree, &assumptions).map_err(fail)?;
+    let verdict = verify(&spec, &tree, &assumptions).map_err(fail)?;
     drop(progress);
     let texts: Vec<String> = assumptions
         .iter()
@@ -596,7 +603,7 @@ pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
     if verdict.is_verified() {
         return Ok(out);
     }
-    let mut error = verify::unverified_error(&verdict, &format!("the tree ({origin})"));
+    let mut error = internals::unverified_error(&verdict, &format!("the tree ({origin})"));
     // The report on standard output already shows the run.
     error.notes.clear();
     Err(Failure {
@@ -623,8 +630,8 @@ fn parse_formula(text: &str, spec: &Spec) -> Result<Vec<AssumptionPart>, Error> 
 /// --format json` (an object with `tree` and `derived_assumptions`), or a bare tree.
 /// Validated against the spec's world.
 pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>), Error> {
-    let name = fsio::display_name(file);
-    let bytes = fsio::read_capped(file, &name, "tree", MAX_TREE_BYTES)?;
+    let name = internals::display_name(file);
+    let bytes = internals::read_capped(file, &name, "tree", MAX_TREE_BYTES)?;
     let text = String::from_utf8(bytes).map_err(|e| {
         Error::new(
             ErrorKind::Tree,
@@ -650,13 +657,13 @@ pub fn parse_tree(
     let value: serde_json::Value = serde_json::from_str(text).map_err(bad)?;
     match value.get("schema") {
         None => {}
-        Some(v) if v.as_u64() == Some(u64::from(export::json::SCHEMA)) => {}
+        Some(v) if v.as_u64() == Some(u64::from(bt_synth::JSON_SCHEMA)) => {}
         Some(v) => {
             return Err(Error::new(
                 ErrorKind::Tree,
                 format!(
                     "`{name}` has schema {v}; this bt-synth reads schema {}",
-                    export::json::SCHEMA
+                    bt_synth::JSON_SCHEMA
                 ),
             ))
         }
@@ -690,7 +697,7 @@ pub fn parse_tree(
         }
         other => (other, Vec::new()),
     };
-    let tree: Tree = export::json::tree_from_json(tree_value).map_err(bad)?;
+    let tree: Tree = bt_synth::tree_from_json(tree_value).map_err(bad)?;
     tree.validate(&spec.world, &spec.symbols)
         .map_err(|e| Error::new(ErrorKind::Tree, format!("`{name}`: {}", e.message)))?;
     Ok((tree, derived))
@@ -809,7 +816,7 @@ fn write_steps(s: &mut String, steps: &[Step], mark: Option<usize>, first: usize
     }
 }
 
-/// The grid with a run drawn on it (see [`bt_synth::world::draw_path`]).
+/// The grid with a run drawn on it (see [`bt_synth::draw_path`]).
 pub fn draw_path(spec: &Spec, prefix: &[u32], cycle: &[u32], mark: Option<u32>) -> String {
-    bt_synth::world::draw_path(&spec.world, prefix, cycle, mark)
+    bt_synth::draw_path(&spec.world, prefix, cycle, mark)
 }

@@ -185,11 +185,11 @@ enum Env {
     Cooperative,
 }
 
-fn strategy(env: Env) -> bt_synth::simulate::Strategy {
+fn strategy(env: Env) -> bt_synth::Strategy {
     match env {
-        Env::Random => bt_synth::simulate::Strategy::Random,
-        Env::Adversarial => bt_synth::simulate::Strategy::Adversarial,
-        Env::Cooperative => bt_synth::simulate::Strategy::Cooperative,
+        Env::Random => bt_synth::Strategy::Random,
+        Env::Adversarial => bt_synth::Strategy::Adversarial,
+        Env::Cooperative => bt_synth::Strategy::Cooperative,
     }
 }
 
@@ -203,7 +203,7 @@ fn main() -> ExitCode {
             return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
-    bt_synth::progress::enable(!cli.quiet && std::io::stderr().is_terminal());
+    bt_synth::internals::enable_progress(!cli.quiet && std::io::stderr().is_terminal());
     let outcome = match cli.command {
         Command::Parse { spec, format } => cli::parse(&spec, matches!(format, Format::Json)),
         Command::Synth { spec, mode, format } => cli::synth(
@@ -255,9 +255,9 @@ fn main() -> ExitCode {
         } => cli::export_with(
             &spec,
             match format {
-                ExportFormat::Promela => bt_synth::export::Format::Promela,
-                ExportFormat::Btcpp => bt_synth::export::Format::Btcpp,
-                ExportFormat::Dot => bt_synth::export::Format::Dot,
+                ExportFormat::Promela => cli::ExportFormat::Promela,
+                ExportFormat::Btcpp => cli::ExportFormat::Btcpp,
+                ExportFormat::Dot => cli::ExportFormat::Dot,
             },
             output.as_deref(),
             &cli::ExportOptions {
