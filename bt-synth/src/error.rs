@@ -189,8 +189,9 @@ impl Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.message)?;
-        let primary = self.location.as_deref();
-        let mut marks: Vec<Mark> = primary
+        let mut marks: Vec<Mark> = self
+            .location
+            .as_deref()
             .map(|l| Mark::new(l, '^', None))
             .into_iter()
             .chain(
@@ -199,53 +200,50 @@ impl fmt::Display for Error {
                     .map(|l| Mark::new(&l.location, '-', Some(&l.message))),
             )
             .collect();
-        // Primary first, then by file and line: one snippet per file, one source line per
-        // line (marks on the same line share it), as rustc groups them.
-        if let Some((first, rest)) = marks.split_first_mut() {
-            rest.sort_by(|a, b| {
-                (a.file != first.file, a.file, a.line).cmp(&(b.file != first.file, b.file, b.line))
-            });
-        }
+        // One snippet per file, the primary's first; in it, each source line once, in
+        // order, with its marks below it: the primary's, then by column.
+        let first = marks.first().map(|m| m.file);
+        marks.sort_by_key(|m| (Some(m.file) != first, m.file, m.line, !m.primary, m.column));
         let width = marks
             .iter()
             .map(|m| m.line.to_string().len())
             .max()
-            .unwrap_or(0);
-        let mut shown: Vec<(&str, usize, &str)> = Vec::new();
+            .unwrap_or(1);
         for (i, m) in marks.iter().enumerate() {
-            let same_file = i > 0 && marks[i - 1].file == m.file;
-            if !same_file {
+            let prev = i.checked_sub(1).map(|p| &marks[p]);
+            if prev.is_none_or(|p| p.file != m.file) {
+                // The header names the primary span, or the file's first label.
+                let at = marks
+                    .iter()
+                    .find(|o| o.file == m.file && o.primary)
+                    .unwrap_or(m);
                 let arrow = if i == 0 { "-->" } else { ":::" };
                 write!(
                     f,
                     "\n{:width$}{arrow} {}:{}:{}",
-                    "", m.file, m.line, m.column
+                    "", at.file, at.line, at.column
                 )?;
                 write!(f, "\n{:width$} |", "")?;
+            } else if prev.is_some_and(|p| (p.line, p.source) == (m.line, m.source)) {
+                write!(f, "\n{:width$} | {}", "", m.marker)?;
+                continue;
+            } else if prev.is_some_and(|p| m.line > p.line + 1) {
+                write!(f, "\n{:width$}...", "")?;
             }
-            // The primary's line may come again among the sorted labels: its marks
-            // go under the line already shown.
-            let key = (m.file, m.line, m.source);
-            if !shown.contains(&key) {
-                let gap = shown
-                    .last()
-                    .is_some_and(|&(file, line, _)| file == m.file && m.line > line + 1);
-                if same_file && gap {
-                    write!(f, "\n{:width$}...", "")?;
-                }
-                write!(f, "\n{:>width$} | {}", m.line, m.source)?;
-                for other in marks.iter().filter(|o| (o.file, o.line, o.source) == key) {
-                    write!(f, "\n{:width$} | {}", "", other.marker)?;
-                }
-                shown.push(key);
-            }
+            write!(f, "\n{:>width$} | {}", m.line, m.source)?;
+            write!(f, "\n{:width$} | {}", "", m.marker)?;
         }
-        let chain = self.explanation.iter().flat_map(|e| &e.chain);
+        // A step the message already ends with is not said twice.
+        let chain = self
+            .explanation
+            .iter()
+            .flat_map(|e| &e.chain)
+            .filter(|step| !self.message.ends_with(step.as_str()));
         for note in chain.chain(&self.notes) {
-            write!(f, "\n{:width$}= note: {note}", "")?;
+            write!(f, "\n{:width$} = note: {note}", "")?;
         }
         if let Some(help) = &self.help {
-            write!(f, "\n{:width$}= help: {help}", "")?;
+            write!(f, "\n{:width$} = help: {help}", "")?;
         }
         Ok(())
     }
@@ -254,6 +252,7 @@ impl fmt::Display for Error {
 /// One span to show under its source line: the line, and the marker line below it
 /// (`^^^` for the primary span, `--- why` for a label).
 struct Mark<'a> {
+    primary: bool,
     file: &'a str,
     line: usize,
     column: usize,
@@ -271,6 +270,7 @@ impl<'a> Mark<'a> {
             marker.push_str(message);
         }
         Mark {
+            primary: message.is_none(),
             file: &l.file,
             line: l.line,
             column: l.column,

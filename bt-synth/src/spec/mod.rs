@@ -93,6 +93,8 @@ pub struct Spec {
     pub verify: bool,
     /// Where the task string is in `source`.
     pub task_span: Range<usize>,
+    /// Where the `mode` value is in `source`, when the spec sets one.
+    pub mode_span: Option<Range<usize>>,
 }
 
 impl Spec {
@@ -188,6 +190,7 @@ impl Spec {
             mode,
             verify: raw.verify,
             task_span: raw.task.span(),
+            mode_span: raw.mode.as_ref().map(|m| m.span()),
             source,
         })
     }

@@ -3,7 +3,7 @@
 //! environment wins from, and what derive mode would add.
 
 use super::exact::wins_with;
-use super::{heuristic, mine};
+use super::{heuristic, labels, mine};
 use std::collections::HashMap;
 
 use crate::error::{Error, ErrorKind, Explanation, PlayStep, Result};
@@ -117,7 +117,7 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             e.counter_play = play;
         }
     }
-    Ok(err)
+    labels::blockers(err, spec, declared, &core, strict)
 }
 
 /// The conjuncts of a smallest unsolvable subset, in task order: each dropped while the
@@ -135,7 +135,7 @@ fn minimal_core(spec: &Spec, declared: &[AssumptionPart]) -> Result<Vec<usize>> 
     Ok(keep)
 }
 
-fn is_safety(kind: &TaskPart) -> bool {
+pub(super) fn is_safety(kind: &TaskPart) -> bool {
     matches!(
         kind,
         TaskPart::Safety { .. }

@@ -2,9 +2,10 @@
 
 use super::attractor::reachable;
 use super::constraints::Constraints;
+use super::labels::label;
 use super::plan::{goal_formula, Stuck};
 use crate::error::{Error, ErrorKind, Explanation};
-use crate::ltl::TaskPart;
+use crate::ltl::{AssumptionPart, TaskPart};
 use crate::spec::Spec;
 
 /// The `Unsatisfiable` error for a plan that got `stuck`.
@@ -15,19 +16,33 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
     let allowed: Vec<bool> = (0..world.num_states() as u32)
         .map(|s| c.allowed(s))
         .collect();
-    let safety: Vec<&str> = spec
-        .task
-        .iter()
-        .filter(|t| {
+    let safety_ids: Vec<usize> = (0..spec.task.len())
+        .filter(|&i| {
             matches!(
-                t.kind,
+                spec.task[i].kind,
                 TaskPart::Safety { .. }
                     | TaskPart::ConditionalSafety { .. }
                     | TaskPart::Invariance { .. }
             )
         })
-        .map(|t| t.text.as_str())
         .collect();
+    let safety: Vec<&str> = safety_ids
+        .iter()
+        .map(|&i| spec.task[i].text.as_str())
+        .collect();
+    // The conjuncts that bound where the agent may go, as labels.
+    let bounded_by = |mut err: Error| {
+        for &i in &safety_ids {
+            let span = spec.task[i].span.clone();
+            err = label(
+                err,
+                spec,
+                span,
+                "the agent moves only through states allowed by this",
+            );
+        }
+        err
+    };
     let through = if safety.is_empty() {
         "through any states".to_string()
     } else {
@@ -78,7 +93,9 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
         if states.is_empty() {
             let reason = format!("no state of the world satisfies `{name}`");
             chain.push(reason.clone());
-            return unsat(spec, Some(i), &start, reason, chain);
+            return unsat(spec, Some(i), &start, reason, chain).with_help(format!(
+                "label a state of the world so that `{name}` holds there, or drop `{text}`"
+            ));
         }
         if let Some(j) = states
             .iter()
@@ -97,7 +114,23 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
             );
             chain.push(format!("{} states satisfy `{name}`", states.len()));
             chain.push(format!("each of them is forbidden by {other}"));
-            return unsat(spec, Some(i), &start, reason, chain);
+            let mut err = unsat(spec, Some(i), &start, reason, chain)
+                .with_help(format!("drop or weaken `{text}` or {other}"));
+            let why = format!("every state satisfying `{name}` violates this");
+            match j {
+                Some(j) if j != usize::MAX => {
+                    err = label(err, spec, spec.task[j].span.clone(), &why);
+                }
+                // The declared assumptions rule the states out: label their `G b`s.
+                _ => {
+                    for a in &spec.assumptions {
+                        if matches!(a.kind, AssumptionPart::Always { .. }) {
+                            err = label(err, spec, a.span.clone(), &why);
+                        }
+                    }
+                }
+            }
+            return err;
         }
         if !states.iter().any(|&s| from_start[s as usize]) {
             let reason = format!(
@@ -108,7 +141,10 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
                 "{} states are reachable from the start {through}, none of them satisfying `{name}`",
                 from_start.iter().filter(|&&b| b).count()
             ));
-            return unsat(spec, Some(i), &start, reason, chain);
+            let err = unsat(spec, Some(i), &start, reason, chain).with_help(format!(
+                "open a way in the world from the start to a state satisfying `{name}`, or drop `{text}`"
+            ));
+            return bounded_by(err);
         }
     }
 
@@ -151,7 +187,14 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
                 chain.push(format!(
                     "after visiting `{ni}` the agent must visit `{nj}` again, and back, forever"
                 ));
-                return unsat(spec, Some(j), &start, reason, chain);
+                let err = unsat(spec, Some(j), &start, reason, chain);
+                let err = label(
+                    err,
+                    spec,
+                    spec.task[i].span.clone(),
+                    "this must be met again and again too",
+                );
+                return bounded_by(err);
             }
         }
     }
@@ -177,7 +220,12 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
                 "`{}` requires staying among `{p}` states from some point on",
                 spec.task[k].text
             ));
-            return unsat(spec, Some(k), &start, reason, chain);
+            let mut err = unsat(spec, Some(k), &start, reason, chain);
+            for &i in &cyclic {
+                let why = format!("this must be met forever among `{p}` states");
+                err = label(err, spec, spec.task[i].span.clone(), &why);
+            }
+            return bounded_by(err);
         }
         let reason = "no region lets the agent meet every recurrence and response goal again and again while staying safe".to_string();
         return unsat(spec, cyclic.first().copied(), &start, reason, chain);

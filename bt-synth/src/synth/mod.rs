@@ -17,6 +17,7 @@ mod core;
 pub mod envspace;
 pub mod exact;
 mod explain;
+mod labels;
 mod mine;
 pub mod plan;
 
