@@ -2,7 +2,7 @@
 
 use super::attractor::reachable;
 use super::constraints::Constraints;
-use super::labels::label;
+use super::labels::{label, label_conjuncts};
 use super::plan::{goal_formula, Stuck};
 use crate::error::{Error, ErrorKind, Explanation};
 use crate::ltl::{AssumptionPart, TaskPart};
@@ -31,17 +31,9 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
         .map(|&i| spec.task[i].text.as_str())
         .collect();
     // The conjuncts that bound where the agent may go, as labels.
-    let bounded_by = |mut err: Error| {
-        for &i in &safety_ids {
-            let span = spec.task[i].span.clone();
-            err = label(
-                err,
-                spec,
-                span,
-                "the agent moves only through states allowed by this",
-            );
-        }
-        err
+    let bounded_by = |err: Error| {
+        let why = "the agent moves only through states allowed by this";
+        label_conjuncts(err, spec, &safety_ids, why)
     };
     let through = if safety.is_empty() {
         "through any states".to_string()
@@ -220,12 +212,9 @@ pub fn explain(spec: &Spec, c: &Constraints, stuck: &Stuck) -> Error {
                 "`{}` requires staying among `{p}` states from some point on",
                 spec.task[k].text
             ));
-            let mut err = unsat(spec, Some(k), &start, reason, chain);
-            for &i in &cyclic {
-                let why = format!("this must be met forever among `{p}` states");
-                err = label(err, spec, spec.task[i].span.clone(), &why);
-            }
-            return bounded_by(err);
+            let err = unsat(spec, Some(k), &start, reason, chain);
+            let why = format!("this must be met forever among `{p}` states");
+            return bounded_by(label_conjuncts(err, spec, &cyclic, &why));
         }
         let reason = "no region lets the agent meet every recurrence and response goal again and again while staying safe".to_string();
         return unsat(spec, cyclic.first().copied(), &start, reason, chain);

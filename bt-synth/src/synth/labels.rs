@@ -25,6 +25,14 @@ pub(super) fn label(mut err: Error, spec: &Spec, span: Range<usize>, message: &s
     err
 }
 
+/// `err` with a label at each of the task conjuncts `ids`.
+pub(super) fn label_conjuncts(mut err: Error, spec: &Spec, ids: &[usize], message: &str) -> Error {
+    for &i in ids {
+        err = label(err, spec, spec.task[i].span.clone(), message);
+    }
+    err
+}
+
 /// `err` with the labels of `core` (the smallest unsolvable set of task conjuncts), of
 /// the declared assumptions that cannot be kept when `core` is empty, of `mode` in
 /// strict mode, and a help line naming a conjunct without which the task is solvable.
@@ -35,15 +43,12 @@ pub(super) fn blockers(
     core: &[usize],
     strict: bool,
 ) -> Result<Error> {
-    for &i in core {
-        let span = spec.task[i].span.clone();
-        err = label(
-            err,
-            spec,
-            span,
-            "in the smallest set of conjuncts with no solution",
-        );
-    }
+    err = label_conjuncts(
+        err,
+        spec,
+        core,
+        "in the smallest set of conjuncts with no solution",
+    );
     // `declared` is the spec's own list, in its order, for the labels to point into.
     if core.is_empty() && declared.len() == spec.assumptions.len() {
         for j in unkeepable(spec, declared)? {
