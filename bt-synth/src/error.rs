@@ -228,7 +228,7 @@ impl fmt::Display for Error {
                 write!(f, "\n{:width$} | {}", "", m.marker)?;
                 continue;
             } else if prev.is_some_and(|p| m.line > p.line + 1) {
-                write!(f, "\n{:width$}...", "")?;
+                write!(f, "\n...")?;
             }
             write!(f, "\n{:>width$} | {}", m.line, m.source)?;
             write!(f, "\n{:width$} | {}", "", m.marker)?;
@@ -281,3 +281,63 @@ impl<'a> Mark<'a> {
 }
 
 impl std::error::Error for Error {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::Source;
+
+    /// rustc's layout: the primary's header, each source line once and in order, `^`
+    /// under the primary span and `-` with a message under each label, a gap as `...`,
+    /// another file under `:::`, the chain then the notes, the help last.
+    #[test]
+    fn labels_chain_and_help_render_as_rustc_does() {
+        let spec = Source::new(
+            "s.toml",
+            "mode = \"strict\"\ntask = \"G a & F b\"\n\n\nx = 1\n",
+        );
+        let other = Source::new("t.toml", "y = 2\n");
+        let mut e = spec
+            .error(ErrorKind::Unsatisfiable, 30..33, "no tree")
+            .with_label(spec.location(24..27), "blocks it")
+            .with_label(other.location(0..1), "elsewhere")
+            .with_label(spec.location(37..38), "later")
+            .with_label(spec.location(7..15), "strict")
+            .with_note("a note")
+            .with_help("drop one");
+        e.explanation = Some(Box::new(Explanation {
+            chain: vec!["step 1".into(), "step 2".into()],
+            ..Default::default()
+        }));
+        let expected = "no tree
+ --> s.toml:2:15
+  |
+1 | mode = \"strict\"
+  |        -------- strict
+2 | task = \"G a & F b\"
+  |               ^^^
+  |         --- blocks it
+...
+5 | x = 1
+  | - later
+ ::: t.toml:1:1
+  |
+1 | y = 2
+  | - elsewhere
+  = note: step 1
+  = note: step 2
+  = note: a note
+  = help: drop one";
+        assert_eq!(e.to_string(), expected);
+    }
+
+    #[test]
+    fn a_chain_step_the_message_ends_with_is_not_repeated() {
+        let mut e = Error::new(ErrorKind::Unsatisfiable, "no tree: the start is bad");
+        e.explanation = Some(Box::new(Explanation {
+            chain: vec!["the start is bad".into(), "more".into()],
+            ..Default::default()
+        }));
+        assert_eq!(e.to_string(), "no tree: the start is bad\n  = note: more");
+    }
+}

@@ -94,3 +94,49 @@ fn a_failing_stdout_is_an_error_message() {
     );
     assert_eq!(out.status.code(), Some(2), "{stderr}");
 }
+
+/// A spec with no solution, run from the tests' directory: stderr is the rustc-like
+/// rendering (primary span, secondary labels, the chain as notes, the help), with the
+/// spec named as given, never by an absolute path; `--format json` carries the labels.
+#[test]
+fn no_solution_is_rendered_with_labels_chain_and_help() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"));
+    let out = bt_synth(&["synth", "specs/contradiction.toml"])
+        .current_dir(dir)
+        .output()
+        .expect("run bt-synth");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    let expected = "\
+error: no behavior tree satisfies `F hot`: `F hot` contradicts `G !hot`: every state satisfying `hot` violates it
+ --> specs/contradiction.toml:2:32
+  |
+2 | task = \"G !obstacle & G !hot & F hot\"
+  |                                ^^^^^
+  |                       ------ every state satisfying `hot` violates this
+  = note: 1 states satisfy `hot`
+  = note: each of them is forbidden by `G !hot`
+  = note: the smallest set of task conjuncts that still has no solution: `G !hot`, `F hot`
+  = help: drop or weaken `F hot` or `G !hot`
+";
+    assert_eq!(stderr, expected);
+    assert!(!stderr.contains(dir), "{stderr}");
+
+    let out = bt_synth(&["synth", "specs/contradiction.toml", "--format", "json"])
+        .current_dir(dir)
+        .output()
+        .expect("run bt-synth");
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    let labels = &doc["error"]["labels"];
+    assert_eq!(labels.as_array().map(Vec::len), Some(1), "{doc}");
+    assert_eq!(labels[0]["file"], "specs/contradiction.toml");
+    assert_eq!(
+        (&labels[0]["line"], &labels[0]["column"]),
+        (&2.into(), &23.into())
+    );
+    assert_eq!(
+        labels[0]["message"],
+        "every state satisfying `hot` violates this"
+    );
+    assert_eq!(doc["error"]["help"], "drop or weaken `F hot` or `G !hot`");
+}

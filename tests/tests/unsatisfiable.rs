@@ -1,9 +1,7 @@
 //! "No solution" is a result: each class of unsatisfiable task names the conjunct, the
 //! state it was checked from and why, and points at the conjunct in the spec.
 
-use bt_synth::synthesize;
-use bt_synth::ErrorKind;
-use bt_synth::Explanation;
+use bt_synth::{synthesize, Error, ErrorKind, Explanation};
 use bt_tests::inline;
 
 /// A one-row grid spec; `legend` adds to `"#" = ["obstacle"]` and `"." = []`.
@@ -145,5 +143,143 @@ fn environment_that_can_block_forever_without_a_derivable_assumption() {
         e.reason
             .contains("the environment can keep the agent from meeting `F D`"),
         "{msg}"
+    );
+}
+
+/// Synthesize, expecting no solution; the whole error.
+fn unsat_error(text: &str) -> Error {
+    let spec = inline("unsat.toml", text);
+    let err = synthesize(&spec).expect_err("no solution");
+    assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
+    err
+}
+
+/// The error's labels as `line:column message`, in order.
+fn labels(err: &Error) -> Vec<String> {
+    err.labels
+        .iter()
+        .map(|l| format!("{}:{} {}", l.location.line, l.location.column, l.message))
+        .collect()
+}
+
+#[test]
+fn a_contradiction_labels_the_conjunct_it_contradicts_and_says_what_to_drop() {
+    let err = unsat_error(&grid(
+        "G A & F !A",
+        "#SA.#",
+        "\"S\" = [\"A\"]\n\"A\" = [\"A\"]",
+    ));
+    assert_eq!(err.position().as_deref(), Some("unsat.toml:1:15"));
+    assert_eq!(
+        labels(&err),
+        ["1:9 every state satisfying `!A` violates this"],
+        "{err}"
+    );
+    assert_eq!(err.help.as_deref(), Some("drop or weaken `F !A` or `G A`"));
+    let chain = &err.explanation.as_ref().expect("an explanation").chain;
+    assert!(
+        chain.contains(&"each of them is forbidden by `G A`".to_string()),
+        "{chain:?}"
+    );
+    // The rendering shows all three, rustc's way.
+    let shown = err.to_string();
+    for line in [
+        "  |         --- every state satisfying `!A` violates this",
+        "  = note: each of them is forbidden by `G A`",
+        "  = help: drop or weaken `F !A` or `G A`",
+    ] {
+        assert!(shown.contains(line), "`{line}` missing from:\n{shown}");
+    }
+}
+
+#[test]
+fn an_unreachable_goal_labels_the_safety_conjuncts_that_bound_the_way() {
+    let err = unsat_error(&grid("G !obstacle & F D", "#S.#D.#", "\"D\" = [\"D\"]"));
+    assert_eq!(
+        labels(&err),
+        ["1:9 the agent moves only through states allowed by this"],
+        "{err}"
+    );
+    assert_eq!(
+        err.help.as_deref(),
+        Some("open a way in the world from the start to a state satisfying `D`, or drop `F D`")
+    );
+}
+
+#[test]
+fn a_declared_assumption_that_blocks_a_derived_one_is_labelled_with_the_way_out() {
+    // As `environment_that_can_block_forever_without_a_derivable_assumption`: derive
+    // mode would assume `GF !door`, which the declared `G door` contradicts.
+    let text = grid(
+        "G !obstacle & F D & G(door -> X !D)",
+        "#S.D#",
+        "\"D\" = [\"D\"]",
+    )
+    .replace(
+        "[world]",
+        "environment = [\"door\"]\nassumptions = \"G door\"\n[world]",
+    );
+    let err = unsat_error(&text);
+    assert_eq!(
+        labels(&err),
+        [
+            "1:29 in the smallest set of conjuncts with no solution",
+            "3:16 what the task needs from the environment contradicts this",
+        ],
+        "{err}"
+    );
+    assert_eq!(
+        err.help.as_deref(),
+        Some("without the declared `G door` derive mode finds a solution (it would assume: GF !door)")
+    );
+    let chain = &err.explanation.as_ref().expect("an explanation").chain;
+    assert_eq!(
+        chain.last().map(String::as_str),
+        Some("the smallest set of task conjuncts that still has no solution: `F D`, `G(door -> X !D)`")
+    );
+}
+
+#[test]
+fn strict_mode_labels_the_mode_and_the_conjuncts_and_helps_with_the_missing_assumption() {
+    let text = grid(
+        "G !obstacle & F D & G(alarm -> !D)",
+        "#S.D#",
+        "\"D\" = [\"D\"]",
+    )
+    .replace(
+        "[world]",
+        "environment = [\"alarm\"]\nmode = \"strict\"\n[world]",
+    );
+    let err = unsat_error(&text);
+    assert_eq!(err.position().as_deref(), Some("unsat.toml:1:23"), "{err}");
+    assert_eq!(
+        labels(&err),
+        [
+            "1:29 in the smallest set of conjuncts with no solution",
+            "3:8 strict mode derives no assumption",
+        ],
+        "{err}"
+    );
+    let help = err.help.as_deref().unwrap_or_default();
+    assert!(
+        help.starts_with(
+            "declare the missing assumption, or use mode = \"derive\" (derive mode would assume: "
+        ),
+        "{err}"
+    );
+}
+
+#[test]
+fn declared_assumptions_no_start_valuation_keeps_are_labelled_and_only_those() {
+    let text = grid("G !obstacle & F D", "#S.D#", "\"D\" = [\"D\"]").replace(
+        "[world]",
+        "environment = [\"door\", \"alarm\"]\nassumptions = [\"GF alarm\", \"G door\", \"G !door\"]\n[world]",
+    );
+    let err = unsat_error(&text);
+    let why = "no valuation at the start keeps this and the other labelled assumptions";
+    assert_eq!(
+        labels(&err),
+        [format!("3:29 {why}"), format!("3:39 {why}")],
+        "{err}"
     );
 }

@@ -51,9 +51,14 @@ pub(super) fn blockers(
     );
     // `declared` is the spec's own list, in its order, for the labels to point into.
     if core.is_empty() && declared.len() == spec.assumptions.len() {
-        for j in unkeepable(spec, declared)? {
-            let span = spec.assumptions[j].span.clone();
-            err = label(err, spec, span, "no valuation at the start keeps this");
+        let blocking = unkeepable(spec, declared)?;
+        let message = if blocking.len() == 1 {
+            "no valuation at the start keeps this"
+        } else {
+            "no valuation at the start keeps this and the other labelled assumptions"
+        };
+        for j in blocking {
+            err = label(err, spec, spec.assumptions[j].span.clone(), message);
         }
     }
     if !strict && !core.is_empty() {
