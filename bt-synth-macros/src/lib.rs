@@ -29,14 +29,18 @@
 //! Outer attributes (`#[allow(...)]`, doc comments) and any visibility may precede
 //! `mod`. The expansion is exactly the module that
 //! `bt_synth::build::Builder` writes for the same spec (both call
-//! `bt_synth::generate_module`); see `bt_synth::CodegenOptions` and the README for its contents.
+//! `bt_synth::generate_module`); the README describes its contents.
 //! The generated code refers to `::bt_synth_runtime`, so the crate must depend on it.
 //!
 //! # Errors
 //!
 //! A spec with no solution, or bad input, is a `compile_error!` spanned on the spec
-//! argument whose message is the library's: the failing conjunct, the cause, and
-//! `file:line:col` in the spec (paths as written, never absolute).
+//! argument whose message is the library's rendering: the failing conjunct, the cause,
+//! `file:line:col` in the spec (paths as written, never absolute) with the source line,
+//! the secondary labels under their lines, the chain of reasons as `= note:` lines and a
+//! `= help:` line. They are all text of the one error: a stable proc macro can span only
+//! tokens of its input, never a place in the spec file or inside the string literal,
+//! and several `compile_error!`s on the same literal would read as several errors.
 //!
 //! # Paths
 //!

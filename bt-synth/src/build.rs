@@ -38,6 +38,7 @@ pub struct BuildError(pub Error);
 
 impl BuildError {
     /// The library's error.
+    #[must_use]
     pub fn error(&self) -> &Error {
         &self.0
     }
@@ -72,6 +73,7 @@ pub type Result<T> = std::result::Result<T, BuildError>;
 
 /// Generates one module from one spec file.
 #[derive(Clone, Debug)]
+#[must_use = "a Builder does nothing until `compile` or `generate`"]
 pub struct Builder {
     spec: Option<String>,
     module: Option<String>,

@@ -14,6 +14,7 @@ use crate::error::{Error, ErrorKind, Location, Result};
 
 /// The name messages show for `path`: relative to the current directory when it lies
 /// under it, else as given.
+#[must_use]
 pub fn display_name(path: &Path) -> String {
     if path.is_relative() {
         return path.display().to_string();

@@ -24,7 +24,7 @@ pub use crate::ltl::MAX_DEPTH as MAX_FORMULA_DEPTH;
 /// The most nodes of a tree: node ids are `u16`.
 pub use bt_runtime::MAX_NODES as MAX_TREE_NODES;
 
-/// The deepest nesting of a tree's control nodes.
+/// The deepest tree accepted, in levels (the interpreter recurses once per level).
 pub use crate::tree::MAX_TREE_DEPTH;
 
 /// The most cells of a grid (2048 x 2048).

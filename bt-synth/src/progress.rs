@@ -45,6 +45,7 @@ impl Progress {
     }
 
     /// Progress for `what` on `out`, appearing after `delay`.
+    #[must_use]
     pub fn to(what: &str, mut out: Box<dyn Write + Send>, delay: Duration) -> Progress {
         let (stop, stopped) = mpsc::channel::<()>();
         let what = what.to_string();

@@ -52,6 +52,7 @@ pub struct Rng(u64);
 
 impl Rng {
     /// A generator seeded with `seed`.
+    #[must_use]
     pub fn new(seed: u64) -> Rng {
         Rng(seed)
     }
@@ -72,6 +73,7 @@ impl Rng {
 }
 
 /// Run `tree` for `steps` ticks under `assumptions` (declared plus derived).
+#[must_use]
 pub fn simulate(
     spec: &Spec,
     tree: &Tree,
@@ -104,6 +106,7 @@ pub struct Run<'a> {
 
 impl<'a> Run<'a> {
     /// The run from the world's initial state.
+    #[must_use]
     pub fn new(
         spec: &'a Spec,
         tree: &'a Tree,

@@ -24,6 +24,7 @@ impl Source {
 
     /// The location of the byte range `span` (clamped to the text): line, column and a
     /// snippet of the first line it touches with carets under the span.
+    #[must_use]
     pub fn location(&self, span: Range<usize>) -> Location {
         let len = self.text.len();
         let mut start = span.start.min(len);

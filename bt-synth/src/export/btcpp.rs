@@ -66,6 +66,7 @@ pub struct Btcpp {
 }
 
 /// The tree's ID: the spec file's stem, in the characters an XML ID and Groot2 accept.
+#[must_use]
 pub fn tree_id(spec: &Spec) -> String {
     let name = &spec.source.name;
     let stem = name.rsplit('/').next().unwrap_or(name);

@@ -13,6 +13,7 @@ use crate::tree::{Entry, Tree};
 pub const SCHEMA: u32 = 1;
 
 /// `fields` as a schema-1 document: the same object with `"schema": 1`.
+#[must_use]
 pub fn document(fields: Value) -> Value {
     let mut obj = match fields {
         Value::Object(obj) => obj,

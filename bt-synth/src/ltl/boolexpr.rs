@@ -24,6 +24,7 @@ pub struct Symbols {
 
 impl Symbols {
     /// The proposition called `name`, if declared.
+    #[must_use]
     pub fn lookup(&self, name: &str) -> Option<Prop> {
         if let Some(i) = self.agent.iter().position(|n| n == name) {
             return Some(Prop::Agent(i as u16));
@@ -35,6 +36,7 @@ impl Symbols {
     }
 
     /// The name of `prop`.
+    #[must_use]
     pub fn name(&self, prop: Prop) -> &str {
         match prop {
             Prop::Agent(i) => &self.agent[i as usize],
@@ -45,6 +47,7 @@ impl Symbols {
     /// The declared name nearest to `name` (edit distance), for "did you mean". The
     /// distance is at least the difference in length, so only names close in length are
     /// compared, and none longer than [`MAX_SUGGEST_LEN`]: the cost stays bounded.
+    #[must_use]
     pub fn nearest(&self, name: &str) -> Option<&str> {
         let len = name.chars().count();
         if len > MAX_SUGGEST_LEN {
@@ -103,6 +106,7 @@ pub enum BoolExpr {
 impl BoolExpr {
     /// Its value where the agent propositions in bitset `agent` and the environment
     /// propositions in bitset `env` hold.
+    #[must_use]
     pub fn eval(&self, agent: u64, env: u64) -> bool {
         match self {
             BoolExpr::Const(v) => *v,
@@ -117,11 +121,13 @@ impl BoolExpr {
     }
 
     /// Whether it names any environment proposition.
+    #[must_use]
     pub fn mentions_env(&self) -> bool {
         self.any_prop(&mut |p| matches!(p, Prop::Env(_)))
     }
 
     /// Whether it names any agent proposition.
+    #[must_use]
     pub fn mentions_agent(&self) -> bool {
         self.any_prop(&mut |p| matches!(p, Prop::Agent(_)))
     }
@@ -142,6 +148,7 @@ impl BoolExpr {
     /// `!self`.
     // Named like `and`/`or`, which have no operator trait; simplifies, unlike `ops::Not`.
     #[allow(clippy::should_implement_trait)]
+    #[must_use]
     pub fn not(self) -> BoolExpr {
         match self {
             BoolExpr::Const(v) => BoolExpr::Const(!v),
@@ -151,6 +158,7 @@ impl BoolExpr {
     }
 
     /// `self & other`, simplifying constants.
+    #[must_use]
     pub fn and(self, other: BoolExpr) -> BoolExpr {
         match (self, other) {
             (BoolExpr::Const(true), e) | (e, BoolExpr::Const(true)) => e,
@@ -160,6 +168,7 @@ impl BoolExpr {
     }
 
     /// `self | other`, simplifying constants.
+    #[must_use]
     pub fn or(self, other: BoolExpr) -> BoolExpr {
         match (self, other) {
             (BoolExpr::Const(false), e) | (e, BoolExpr::Const(false)) => e,
@@ -169,6 +178,7 @@ impl BoolExpr {
     }
 
     /// The formula in the spec's ASCII syntax, fully parenthesised where needed.
+    #[must_use]
     pub fn display(&self, symbols: &Symbols) -> String {
         let mut out = String::new();
         self.write(symbols, 0, &mut out);

@@ -100,6 +100,7 @@ pub enum TaskPart {
 
 impl TaskPart {
     /// Its Boolean formulas: `q` (where there is one), then `p`.
+    #[must_use]
     pub fn formulas(&self) -> Vec<&BoolExpr> {
         match self {
             TaskPart::Safety { p } | TaskPart::Reach { p } => vec![p],
@@ -113,6 +114,7 @@ impl TaskPart {
     }
 
     /// The paper's name of this part, as `bt-synth parse` prints it.
+    #[must_use]
     pub fn part_name(&self) -> &'static str {
         match self {
             TaskPart::Safety { .. } => "safety",
@@ -127,6 +129,7 @@ impl TaskPart {
     }
 
     /// The shape, in ASCII syntax, e.g. `G(q -> F p)`.
+    #[must_use]
     pub fn shape(&self) -> &'static str {
         match self {
             TaskPart::Safety { .. } => "G p",
@@ -178,6 +181,7 @@ pub enum AssumptionPart {
 
 impl AssumptionPart {
     /// Its Boolean formulas: `b`, then `c` where there is one.
+    #[must_use]
     pub fn formulas(&self) -> Vec<&BoolExpr> {
         match self {
             AssumptionPart::Always { b }
@@ -190,6 +194,7 @@ impl AssumptionPart {
     }
 
     /// The paper's name of this part.
+    #[must_use]
     pub fn part_name(&self) -> &'static str {
         match self {
             AssumptionPart::Always { .. } => "invariant",
@@ -201,6 +206,7 @@ impl AssumptionPart {
     }
 
     /// The shape, in ASCII syntax.
+    #[must_use]
     pub fn shape(&self) -> &'static str {
         match self {
             AssumptionPart::Always { .. } => "G b",

@@ -45,6 +45,7 @@ pub enum PathKind {
 
 impl Overlay {
     /// The path of a simulated run.
+    #[must_use]
     pub fn run(steps: &[SimStep]) -> Overlay {
         Overlay {
             kind: PathKind::Run,
@@ -56,6 +57,7 @@ impl Overlay {
     }
 
     /// The lasso of a counterexample.
+    #[must_use]
     pub fn lasso(c: &Counterexample) -> Overlay {
         let steps: Vec<_> = c.prefix.iter().chain(&c.cycle).collect();
         Overlay {

@@ -9,6 +9,7 @@ use crate::ltl::Symbols;
 impl Tree {
     /// The tree as indented text. Each `Move` is one line (its slots are per-state table
     /// entries, not structure a reader needs).
+    #[must_use]
     pub fn to_text(&self, symbols: &Symbols) -> String {
         let mut out = String::new();
         self.write_node(self.root, symbols, "", "", &mut out);
@@ -16,6 +17,7 @@ impl Tree {
     }
 
     /// A one-line description of leaf or control node `id`.
+    #[must_use]
     pub fn describe(&self, id: NodeId, symbols: &Symbols) -> String {
         match &self.nodes[id as usize] {
             Node::Sequence { memory, label, .. } => {
@@ -78,6 +80,7 @@ impl Tree {
 
     /// If node `id` is a `Move` fallback (every child a guard-then-step sequence of one
     /// table), that table's index.
+    #[must_use]
     pub fn move_of(&self, id: NodeId) -> Option<u16> {
         let Node::Fallback { children, .. } = &self.nodes[id as usize] else {
             return None;

@@ -120,6 +120,7 @@ pub struct Region {
 
 impl Region {
     /// Whether state `s` is in the region.
+    #[must_use]
     pub fn contains(&self, s: u32) -> bool {
         self.bits
             .get(s as usize / 64)
@@ -164,6 +165,7 @@ impl Entry {
 
 impl MoveTable {
     /// Slot `rank` of state `s`, if filled.
+    #[must_use]
     pub fn entry(&self, s: u32, rank: u8) -> Option<Entry> {
         self.entries
             .get(s as usize * self.ranks as usize + rank as usize)
@@ -174,6 +176,7 @@ impl MoveTable {
 
 impl Tree {
     /// Number of control (sequence and fallback) nodes.
+    #[must_use]
     pub fn control_nodes(&self) -> usize {
         self.nodes
             .iter()
@@ -182,6 +185,7 @@ impl Tree {
     }
 
     /// The children of node `id`.
+    #[must_use]
     pub fn children(&self, id: NodeId) -> &[NodeId] {
         match &self.nodes[id as usize] {
             Node::Sequence { children, .. } | Node::Fallback { children, .. } => children,

@@ -33,6 +33,7 @@ pub struct Machine<'t> {
 
 impl<'t> Machine<'t> {
     /// Lower `tree`. Leaf ids are node indices.
+    #[must_use]
     pub fn new(tree: &'t Tree) -> Machine<'t> {
         let nodes = tree
             .nodes
@@ -59,6 +60,7 @@ impl<'t> Machine<'t> {
     }
 
     /// The initial memory: every slot 0, every flag false.
+    #[must_use]
     pub fn initial_memory(&self) -> Memory {
         Memory {
             slots: vec![0; self.nodes.len()],

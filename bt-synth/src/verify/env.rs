@@ -123,6 +123,7 @@ impl<'a> Assumptions<'a> {
 }
 
 /// An assumption in the spec's ASCII syntax.
+#[must_use]
 pub fn assumption_text(a: &AssumptionPart, symbols: &Symbols) -> String {
     let show = |e: &BoolExpr| e.display(symbols);
     let wrap = |e: &BoolExpr| {

@@ -91,11 +91,13 @@ pub enum Verdict {
 
 impl Verdict {
     /// Whether the tree is verified.
+    #[must_use]
     pub fn is_verified(&self) -> bool {
         matches!(self, Verdict::Verified { .. })
     }
 
     /// The figures.
+    #[must_use]
     pub fn stats(&self) -> &Stats {
         match self {
             Verdict::Verified { stats }
@@ -105,6 +107,7 @@ impl Verdict {
     }
 
     /// The counterexample, if that is the verdict.
+    #[must_use]
     pub fn counterexample(&self) -> Option<&Counterexample> {
         match self {
             Verdict::Counterexample { counterexample, .. } => Some(counterexample),
@@ -113,6 +116,7 @@ impl Verdict {
     }
 
     /// The vacuity, if that is the verdict.
+    #[must_use]
     pub fn vacuity(&self) -> Option<&Vacuity> {
         match self {
             Verdict::Vacuous { vacuity, .. } => Some(vacuity),
@@ -121,6 +125,7 @@ impl Verdict {
     }
 
     /// One line: the verdict and the product size.
+    #[must_use]
     pub fn summary(&self) -> String {
         let s = self.stats();
         let size = format!(
@@ -219,6 +224,7 @@ pub fn verify(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> Resul
 
 /// The assumptions a synthesized tree is verified under: the spec's declared ones, then
 /// the derived ones.
+#[must_use]
 pub fn assumptions_of(spec: &Spec, synthesis: &Synthesis) -> Vec<AssumptionPart> {
     spec.assumptions
         .iter()
@@ -234,6 +240,7 @@ pub fn verify_synthesis(spec: &Spec, synthesis: &Synthesis) -> Result<Verdict> {
 
 /// Whether synthesis must verify its own output: `verify = true` in the spec, or, in
 /// debug builds, `BT_SYNTH_VERIFY=1` in the environment.
+#[must_use]
 pub fn self_check_requested(spec: &Spec) -> bool {
     spec.verify
         || (cfg!(debug_assertions) && std::env::var_os(VERIFY_ENV_VAR).is_some_and(|v| v == "1"))
@@ -252,6 +259,7 @@ pub fn synthesize_verified(spec: &Spec) -> Result<(Synthesis, Verdict)> {
 
 /// The error for a verdict other than [`Verdict::Verified`]; `what` names the tree
 /// (e.g. "the synthesized tree").
+#[must_use]
 pub fn unverified_error(verdict: &Verdict, what: &str) -> Error {
     let message = match verdict {
         Verdict::Verified { .. } => format!("{what} is verified"),

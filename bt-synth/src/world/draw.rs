@@ -4,6 +4,7 @@ use super::{Layout, World};
 
 /// The grid with a run drawn on it: `*` on the prefix's cells, `o` on the cycle's, `X`
 /// on `mark` (empty for explicit worlds).
+#[must_use]
 pub fn draw_path(world: &World, prefix: &[u32], cycle: &[u32], mark: Option<u32>) -> String {
     let Layout::Grid { rows, cols, cells } = world.layout() else {
         return String::new();

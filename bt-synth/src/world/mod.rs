@@ -62,6 +62,7 @@ pub struct World {
 impl World {
     /// Build a world from its parts. `next` has `num_states * actions.len()` entries and
     /// `stay` (index 0) maps every state to itself. Linear in the size of `next`.
+    #[must_use]
     pub fn from_parts(
         actions: Vec<String>,
         next: Vec<u32>,
@@ -143,6 +144,7 @@ impl World {
     }
 
     /// Every move `(s, a)` into `t` from another state.
+    #[must_use]
     pub fn moves_into(&self, t: u32) -> &[(u32, u8)] {
         &self.in_moves[self.in_start[t as usize] as usize..self.in_start[t as usize + 1] as usize]
     }
@@ -152,36 +154,43 @@ impl World {
     }
 
     /// Number of states.
+    #[must_use]
     pub fn num_states(&self) -> usize {
         self.num_states
     }
 
     /// Number of actions, `stay` included.
+    #[must_use]
     pub fn num_actions(&self) -> usize {
         self.actions.len()
     }
 
     /// Action names; index 0 is `stay`.
+    #[must_use]
     pub fn actions(&self) -> &[String] {
         &self.actions
     }
 
     /// The initial state.
+    #[must_use]
     pub fn initial(&self) -> u32 {
         self.initial
     }
 
     /// Agent proposition names.
+    #[must_use]
     pub fn props(&self) -> &[String] {
         &self.props
     }
 
     /// The label bitset of state `s`.
+    #[must_use]
     pub fn label(&self, s: u32) -> u64 {
         self.labels[s as usize]
     }
 
     /// `tau(s, a)`, or `None` where `a` is unavailable in `s`.
+    #[must_use]
     pub fn tau(&self, s: u32, a: u8) -> Option<u32> {
         let t = self.next[s as usize * self.actions.len() + a as usize];
         (t != NO_STATE).then_some(t)
@@ -208,21 +217,25 @@ impl World {
     }
 
     /// The distinct predecessors of `s`, other than `s` itself.
+    #[must_use]
     pub fn preds(&self, s: u32) -> &[u32] {
         &self.pred[self.pred_start[s as usize] as usize..self.pred_start[s as usize + 1] as usize]
     }
 
     /// Number of distinct non-self edges.
+    #[must_use]
     pub fn num_edges(&self) -> usize {
         self.pred.len()
     }
 
     /// The layout (grid or named states).
+    #[must_use]
     pub fn layout(&self) -> &Layout {
         &self.layout
     }
 
     /// A readable name for state `s`: `(row,col)` on grids, the state's name otherwise.
+    #[must_use]
     pub fn state_name(&self, s: u32) -> String {
         match &self.layout {
             Layout::Grid { cols, .. } => format!("({},{})", s as usize / cols, s as usize % cols),
