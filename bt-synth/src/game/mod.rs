@@ -21,3 +21,5 @@ pub mod arena;
 pub mod extract;
 pub mod keep;
 pub mod solve;
+
+pub use solve::Solution;
