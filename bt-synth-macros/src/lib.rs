@@ -29,15 +29,19 @@
 //! Outer attributes (`#[allow(...)]`, doc comments) and any visibility may precede
 //! `mod`. The expansion is exactly the module that
 //! `bt_synth::build::Builder` writes for the same spec (both call
-//! `bt_synth::codegen::generate_module`); the README's "The generated module" lists its
+//! `bt_synth::generate_module`); the README's "The generated module" lists its
 //! public items.
 //! The generated code refers to `::bt_synth_runtime`, so the crate must depend on it.
 //!
 //! # Errors
 //!
 //! A spec with no solution, or bad input, is a `compile_error!` spanned on the spec
-//! argument whose message is the library's: the failing conjunct, the cause, and
-//! `file:line:col` in the spec (paths as written, never absolute).
+//! argument whose message is the library's rendering: the failing conjunct, the cause,
+//! `file:line:col` in the spec (paths as written, never absolute) with the source line,
+//! the secondary labels under their lines, the chain of reasons as `= note:` lines and a
+//! `= help:` line. They are all text of the one error: a stable proc macro can span only
+//! tokens of its input, never a place in the spec file or inside the string literal,
+//! and several `compile_error!`s on the same literal would read as several errors.
 //!
 //! # Paths
 //!
@@ -52,7 +56,7 @@
 
 use std::path::PathBuf;
 
-use bt_synth::codegen::{self, Options, SpecInput};
+use bt_synth::{CodegenOptions as Options, SpecInput};
 use proc_macro::TokenStream;
 use quote::ToTokens;
 use syn::parse::{Parse, ParseStream};
@@ -166,9 +170,9 @@ fn expand(input: &Input) -> bt_synth::Result<proc_macro2::TokenStream> {
             .filter_map(|v| std::env::var_os(v).map(PathBuf::from))
             .collect();
         SpecInput::File {
-            path: codegen::resolve(&written, &bases)?,
+            path: bt_synth::internals::resolve(&written, &bases)?,
             display: written,
         }
     };
-    codegen::generate_module(&spec, &opts)
+    bt_synth::generate_module(&spec, &opts)
 }

@@ -69,9 +69,24 @@ pub struct Error {
     /// Further detail, one line each.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
+    /// Secondary places in the spec that take part, each with what it has to do with the
+    /// error (for `Unsatisfiable`: the conjuncts and assumptions that block).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub labels: Vec<Label>,
     /// For `Unsatisfiable`: which conjunct fails, from where, and the reasoning.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub explanation: Option<Box<Explanation>>,
+}
+
+/// A secondary place an [`Error`] points at, and why.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Label {
+    /// Where (its snippet's carets mark the span).
+    #[serde(flatten)]
+    pub location: Location,
+    /// What this place has to do with the error, e.g. "every state satisfying `hot`
+    /// violates this".
+    pub message: String,
 }
 
 /// Why a task has no solution, as structured data (for compiler messages and JSON).
@@ -115,6 +130,7 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 impl Error {
     /// An error of `kind` with `message` and no location.
+    #[must_use]
     pub fn new(kind: ErrorKind, message: impl Into<String>) -> Self {
         Error {
             kind,
@@ -122,29 +138,44 @@ impl Error {
             location: None,
             help: None,
             notes: Vec::new(),
+            labels: Vec::new(),
             explanation: None,
         }
     }
 
     /// Attach a location.
+    #[must_use]
     pub fn at(mut self, location: Location) -> Self {
         self.location = Some(Box::new(location));
         self
     }
 
     /// Attach a hint.
+    #[must_use]
     pub fn with_help(mut self, help: impl Into<String>) -> Self {
         self.help = Some(help.into());
         self
     }
 
+    /// Attach a secondary label: `location` and what it has to do with the error.
+    #[must_use]
+    pub fn with_label(mut self, location: Location, message: impl Into<String>) -> Self {
+        self.labels.push(Label {
+            location,
+            message: message.into(),
+        });
+        self
+    }
+
     /// Attach a note (one step of structured reasoning).
+    #[must_use]
     pub fn with_note(mut self, note: impl Into<String>) -> Self {
         self.notes.push(note.into());
         self
     }
 
     /// The location's `file:line:column`, when there is one.
+    #[must_use]
     pub fn position(&self) -> Option<String> {
         self.location
             .as_ref()
@@ -152,29 +183,161 @@ impl Error {
     }
 }
 
+/// rustc's layout: the message, `--> file:line:col`, the source lines with `^` under the
+/// primary span and `-` under each secondary label, then the explanation's chain and the
+/// notes as `= note:` lines and the hint as `= help:`.
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.message)?;
-        if let Some(loc) = &self.location {
-            write!(f, "\n  --> {}:{}:{}", loc.file, loc.line, loc.column)?;
-            let width = loc.line.to_string().len();
-            let mut lines = loc.snippet.lines();
-            if let Some(src) = lines.next() {
+        let mut marks: Vec<Mark> = self
+            .location
+            .as_deref()
+            .map(|l| Mark::new(l, '^', None))
+            .into_iter()
+            .chain(
+                self.labels
+                    .iter()
+                    .map(|l| Mark::new(&l.location, '-', Some(&l.message))),
+            )
+            .collect();
+        // One snippet per file, the primary's first; in it, each source line once, in
+        // order, with its marks below it: the primary's, then by column.
+        let first = marks.first().map(|m| m.file);
+        marks.sort_by_key(|m| (Some(m.file) != first, m.file, m.line, !m.primary, m.column));
+        let width = marks
+            .iter()
+            .map(|m| m.line.to_string().len())
+            .max()
+            .unwrap_or(1);
+        for (i, m) in marks.iter().enumerate() {
+            let prev = i.checked_sub(1).map(|p| &marks[p]);
+            if prev.is_none_or(|p| p.file != m.file) {
+                // The header names the primary span, or the file's first label.
+                let at = marks
+                    .iter()
+                    .find(|o| o.file == m.file && o.primary)
+                    .unwrap_or(m);
+                let arrow = if i == 0 { "-->" } else { ":::" };
+                write!(
+                    f,
+                    "\n{:width$}{arrow} {}:{}:{}",
+                    "", at.file, at.line, at.column
+                )?;
                 write!(f, "\n{:width$} |", "")?;
-                write!(f, "\n{} | {}", loc.line, src)?;
-                for rest in lines {
-                    write!(f, "\n{:width$} | {}", "", rest)?;
-                }
+            } else if prev.is_some_and(|p| (p.line, p.source) == (m.line, m.source)) {
+                write!(f, "\n{:width$} | {}", "", m.marker)?;
+                continue;
+            } else if prev.is_some_and(|p| m.line > p.line + 1) {
+                write!(f, "\n...")?;
             }
+            write!(f, "\n{:>width$} | {}", m.line, m.source)?;
+            write!(f, "\n{:width$} | {}", "", m.marker)?;
         }
-        for note in &self.notes {
-            write!(f, "\n  = note: {note}")?;
+        // A step the message already ends with is not said twice.
+        let chain = self
+            .explanation
+            .iter()
+            .flat_map(|e| &e.chain)
+            .filter(|step| !self.message.ends_with(step.as_str()));
+        for note in chain.chain(&self.notes) {
+            write!(f, "\n{:width$} = note: {note}", "")?;
         }
         if let Some(help) = &self.help {
-            write!(f, "\n  = help: {help}")?;
+            write!(f, "\n{:width$} = help: {help}", "")?;
         }
         Ok(())
     }
 }
 
+/// One span to show under its source line: the line, and the marker line below it
+/// (`^^^` for the primary span, `--- why` for a label).
+struct Mark<'a> {
+    primary: bool,
+    file: &'a str,
+    line: usize,
+    column: usize,
+    source: &'a str,
+    marker: String,
+}
+
+impl<'a> Mark<'a> {
+    fn new(l: &'a Location, under: char, message: Option<&str>) -> Mark<'a> {
+        let mut lines = l.snippet.lines();
+        let source = lines.next().unwrap_or("");
+        let mut marker = lines.next().unwrap_or("").replace('^', &under.to_string());
+        if let Some(message) = message {
+            marker.push(' ');
+            marker.push_str(message);
+        }
+        Mark {
+            primary: message.is_none(),
+            file: &l.file,
+            line: l.line,
+            column: l.column,
+            source,
+            marker,
+        }
+    }
+}
+
 impl std::error::Error for Error {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::Source;
+
+    /// rustc's layout: the primary's header, each source line once and in order, `^`
+    /// under the primary span and `-` with a message under each label, a gap as `...`,
+    /// another file under `:::`, the chain then the notes, the help last.
+    #[test]
+    fn labels_chain_and_help_render_as_rustc_does() {
+        let spec = Source::new(
+            "s.toml",
+            "mode = \"strict\"\ntask = \"G a & F b\"\n\n\nx = 1\n",
+        );
+        let other = Source::new("t.toml", "y = 2\n");
+        let mut e = spec
+            .error(ErrorKind::Unsatisfiable, 30..33, "no tree")
+            .with_label(spec.location(24..27), "blocks it")
+            .with_label(other.location(0..1), "elsewhere")
+            .with_label(spec.location(37..38), "later")
+            .with_label(spec.location(7..15), "strict")
+            .with_note("a note")
+            .with_help("drop one");
+        e.explanation = Some(Box::new(Explanation {
+            chain: vec!["step 1".into(), "step 2".into()],
+            ..Default::default()
+        }));
+        let expected = "no tree
+ --> s.toml:2:15
+  |
+1 | mode = \"strict\"
+  |        -------- strict
+2 | task = \"G a & F b\"
+  |               ^^^
+  |         --- blocks it
+...
+5 | x = 1
+  | - later
+ ::: t.toml:1:1
+  |
+1 | y = 2
+  | - elsewhere
+  = note: step 1
+  = note: step 2
+  = note: a note
+  = help: drop one";
+        assert_eq!(e.to_string(), expected);
+    }
+
+    #[test]
+    fn a_chain_step_the_message_ends_with_is_not_repeated() {
+        let mut e = Error::new(ErrorKind::Unsatisfiable, "no tree: the start is bad");
+        e.explanation = Some(Box::new(Explanation {
+            chain: vec!["the start is bad".into(), "more".into()],
+            ..Default::default()
+        }));
+        assert_eq!(e.to_string(), "no tree: the start is bad\n  = note: more");
+    }
+}

@@ -686,12 +686,6 @@ impl<'a> Arena<'a> {
         (m as u32, s as u32, e)
     }
 
-    /// The monitor value of position `p`.
-    #[inline]
-    pub fn monitor_of(&self, p: usize) -> usize {
-        self.by_ns.divmod(p >> self.nv_shift).0
-    }
-
     /// The monitor value of environment node `n`.
     #[inline]
     pub fn node_monitor(&self, n: usize) -> usize {
@@ -702,13 +696,6 @@ impl<'a> Arena<'a> {
     #[inline]
     pub fn class(&self, s: u32) -> usize {
         self.class_of[s as usize] as usize
-    }
-
-    /// Whether the environment is doomed at `p` (see [`Arena::doomed`]).
-    #[inline]
-    pub fn is_doomed(&self, p: usize) -> bool {
-        let (_, s, e) = self.decode(p);
-        self.doomed[s as usize * self.nv + e]
     }
 
     /// Whether a safety conjunct fails at `p`.

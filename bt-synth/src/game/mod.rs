@@ -22,5 +22,4 @@ pub mod extract;
 pub mod keep;
 pub mod solve;
 
-pub use arena::Arena;
-pub use solve::{Solution, Strategy};
+pub use solve::Solution;

@@ -18,11 +18,11 @@
 
 mod check;
 mod doomed;
-mod env;
+pub(crate) mod env;
 pub mod fair;
 mod lasso;
-mod monitor;
-mod product;
+pub(crate) mod monitor;
+pub(crate) mod product;
 #[cfg(test)]
 mod tests;
 
@@ -34,10 +34,8 @@ use crate::spec::Spec;
 use crate::synth::{synthesize, Synthesis};
 use crate::tree::Tree;
 
-pub use env::{assumption_text, MAX_ENV_PROPS};
+pub use env::assumption_text;
 pub use lasso::Step;
-pub use monitor::MAX_MONITORS;
-pub use product::{MAX_PRODUCT_EDGES, MAX_PRODUCT_STATES};
 
 /// The environment variable that, in debug builds, makes synthesis verify its output
 /// (`BT_SYNTH_VERIFY=1`), as `verify = true` in a spec does in every build.
@@ -93,11 +91,13 @@ pub enum Verdict {
 
 impl Verdict {
     /// Whether the tree is verified.
+    #[must_use]
     pub fn is_verified(&self) -> bool {
         matches!(self, Verdict::Verified { .. })
     }
 
     /// The figures.
+    #[must_use]
     pub fn stats(&self) -> &Stats {
         match self {
             Verdict::Verified { stats }
@@ -107,6 +107,7 @@ impl Verdict {
     }
 
     /// The counterexample, if that is the verdict.
+    #[must_use]
     pub fn counterexample(&self) -> Option<&Counterexample> {
         match self {
             Verdict::Counterexample { counterexample, .. } => Some(counterexample),
@@ -115,6 +116,7 @@ impl Verdict {
     }
 
     /// The vacuity, if that is the verdict.
+    #[must_use]
     pub fn vacuity(&self) -> Option<&Vacuity> {
         match self {
             Verdict::Vacuous { vacuity, .. } => Some(vacuity),
@@ -123,6 +125,7 @@ impl Verdict {
     }
 
     /// One line: the verdict and the product size.
+    #[must_use]
     pub fn summary(&self) -> String {
         let s = self.stats();
         let size = format!(
@@ -211,15 +214,17 @@ pub struct Vacuity {
 /// Verify `tree` in `spec`'s world against `spec.task` under `assumptions` (declared and
 /// derived). Errors: a tree that does not fit the world ([`ErrorKind::Tree`]), a
 /// formula over undeclared propositions ([`ErrorKind::Spec`]), a closed loop beyond the
-/// verifier's limits ([`ErrorKind::NotImplemented`]: more than [`MAX_ENV_PROPS`]
-/// environment propositions read, [`MAX_MONITORS`] monitor bits, or
-/// [`MAX_PRODUCT_STATES`] states). Never panics.
+/// verifier's limits ([`ErrorKind::NotImplemented`]: more than
+/// [`MAX_VERIFY_ENV_PROPS`](crate::limits::MAX_VERIFY_ENV_PROPS) environment propositions
+/// read, [`MAX_VERIFY_MONITORS`](crate::limits::MAX_VERIFY_MONITORS) monitor bits, or
+/// [`MAX_PRODUCT_STATES`](crate::limits::MAX_PRODUCT_STATES) states). Never panics.
 pub fn verify(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> Result<Verdict> {
     check::run(spec, tree, assumptions)
 }
 
 /// The assumptions a synthesized tree is verified under: the spec's declared ones, then
 /// the derived ones.
+#[must_use]
 pub fn assumptions_of(spec: &Spec, synthesis: &Synthesis) -> Vec<AssumptionPart> {
     spec.assumptions
         .iter()
@@ -235,6 +240,7 @@ pub fn verify_synthesis(spec: &Spec, synthesis: &Synthesis) -> Result<Verdict> {
 
 /// Whether synthesis must verify its own output: `verify = true` in the spec, or, in
 /// debug builds, `BT_SYNTH_VERIFY=1` in the environment.
+#[must_use]
 pub fn self_check_requested(spec: &Spec) -> bool {
     spec.verify
         || (cfg!(debug_assertions) && std::env::var_os(VERIFY_ENV_VAR).is_some_and(|v| v == "1"))
@@ -253,6 +259,7 @@ pub fn synthesize_verified(spec: &Spec) -> Result<(Synthesis, Verdict)> {
 
 /// The error for a verdict other than [`Verdict::Verified`]; `what` names the tree
 /// (e.g. "the synthesized tree").
+#[must_use]
 pub fn unverified_error(verdict: &Verdict, what: &str) -> Error {
     let message = match verdict {
         Verdict::Verified { .. } => format!("{what} is verified"),
