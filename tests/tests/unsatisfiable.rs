@@ -124,11 +124,9 @@ fn contradictory_conjuncts() {
     );
 }
 
-#[test]
-fn environment_that_can_block_forever_without_a_derivable_assumption() {
-    // The only way into D needs `door` off, and the declared `G door` keeps it on: no
-    // derived assumption can contradict a declared one, so there is no solution.
-    let text = grid(
+/// A corridor to `D` that needs `door` off to enter, under the declared `G door`.
+fn door_kept_shut() -> String {
+    grid(
         "G !obstacle & F D & G(door -> X !D)",
         "#S.D#",
         "\"D\" = [\"D\"]",
@@ -136,7 +134,14 @@ fn environment_that_can_block_forever_without_a_derivable_assumption() {
     .replace(
         "[world]",
         "environment = [\"door\"]\nassumptions = \"G door\"\n[world]",
-    );
+    )
+}
+
+#[test]
+fn environment_that_can_block_forever_without_a_derivable_assumption() {
+    // The only way into D needs `door` off, and the declared `G door` keeps it on: no
+    // derived assumption can contradict a declared one, so there is no solution.
+    let text = door_kept_shut();
     let (e, _, msg) = unsat(&text);
     assert_eq!(e.conjunct, "F D");
     assert!(
@@ -210,15 +215,7 @@ fn an_unreachable_goal_labels_the_safety_conjuncts_that_bound_the_way() {
 fn a_declared_assumption_that_blocks_a_derived_one_is_labelled_with_the_way_out() {
     // As `environment_that_can_block_forever_without_a_derivable_assumption`: derive
     // mode would assume `GF !door`, which the declared `G door` contradicts.
-    let text = grid(
-        "G !obstacle & F D & G(door -> X !D)",
-        "#S.D#",
-        "\"D\" = [\"D\"]",
-    )
-    .replace(
-        "[world]",
-        "environment = [\"door\"]\nassumptions = \"G door\"\n[world]",
-    );
+    let text = door_kept_shut();
     let err = unsat_error(&text);
     assert_eq!(
         labels(&err),
