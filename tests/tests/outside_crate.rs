@@ -143,9 +143,8 @@ fn outside_crate_builds_runs_and_fails_without_a_solution() {
 }
 
 /// A crate that only uses the macro depends on the runtime alone, and its dependency
-/// tree has neither the command's dependency (clap) nor prettyplease: `bt-synth-macros`
-/// takes `bt-synth` without default features. (serde_json stays: the library's JSON
-/// export uses it.)
+/// tree has neither the command's dependency (clap) nor prettyplease nor serde_json:
+/// `bt-synth-macros` takes `bt-synth` without default features (`format`, `json`).
 #[test]
 fn a_macro_user_builds_no_cli_dependencies() {
     let root = workspace().canonicalize().unwrap();
@@ -172,7 +171,7 @@ fn a_macro_user_builds_no_cli_dependencies() {
     for wanted in ["bt-synth-runtime", "bt-synth-macros", "bt-synth", "syn"] {
         assert!(names.contains(&wanted), "{wanted} missing from\n{listed}");
     }
-    for unwanted in ["clap", "clap_builder", "prettyplease"] {
+    for unwanted in ["clap", "clap_builder", "prettyplease", "serde_json"] {
         assert!(!names.contains(&unwanted), "{unwanted} in\n{listed}");
     }
     let _ = std::fs::remove_dir_all(&dir);

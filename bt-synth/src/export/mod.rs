@@ -6,10 +6,12 @@
 //! XML with a sidecar JSON of the tables its leaves read, [`dot()`](dot::dot) Graphviz DOT in
 //! py_trees' conventions.
 
+#[cfg(feature = "json")]
 pub mod btcpp;
 pub mod dot;
+#[cfg(feature = "json")]
 pub mod json;
 pub mod promela;
 
-#[cfg(test)]
+#[cfg(all(test, feature = "json"))]
 mod tests;

@@ -587,6 +587,7 @@ fn bad_assumptions_and_limits_are_errors() {
     );
 }
 
+#[cfg(feature = "json")]
 #[test]
 fn verdicts_serialize_with_a_tag() {
     let s = spec("F goal", &[]);
