@@ -63,6 +63,7 @@ pub struct Options {
 
 impl Options {
     /// Options for a public module called `module`, using `::bt_synth_runtime`.
+    #[must_use]
     pub fn new(module: impl Into<String>) -> Options {
         Options {
             module: module.into(),
@@ -179,6 +180,7 @@ pub fn resolve(written: &str, bases: &[PathBuf]) -> Result<PathBuf> {
 }
 
 /// `name` as a snake-case identifier (a spec file's stem as a module name).
+#[must_use]
 pub fn snake_name(name: &str) -> String {
     names::snake(name, "spec")
 }

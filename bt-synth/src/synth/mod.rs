@@ -84,6 +84,7 @@ pub struct Synthesis {
 
 impl Synthesis {
     /// The derived assumptions as one formula (`true` when there are none).
+    #[must_use]
     pub fn derived_formula(&self) -> String {
         if self.derived.is_empty() {
             "true".to_string()
