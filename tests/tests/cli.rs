@@ -121,7 +121,12 @@ fn codegen_prints_the_golden_file_and_no_absolute_path() {
         "bt-synth codegen differs from tests/golden/paper_example_1.rs"
     );
     let absolute = root.join("examples/specs/paper-example-1.toml");
-    let elsewhere = run(absolute.to_str().unwrap(), &std::env::temp_dir());
+    // A directory of its own: the temporary directory itself may hold the checkout, and
+    // a spec under the current directory is rightly named relative to it.
+    let away = std::env::temp_dir().join(format!("bt-synth-elsewhere-{}", std::process::id()));
+    std::fs::create_dir_all(&away).unwrap();
+    let elsewhere = run(absolute.to_str().unwrap(), &away);
+    let _ = std::fs::remove_dir(&away);
     assert!(!elsewhere.contains(root.to_str().unwrap()));
     assert!(!elsewhere.contains("include_str"));
     assert!(elsewhere.contains("from `paper-example-1.toml`"));
