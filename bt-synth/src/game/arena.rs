@@ -876,3 +876,50 @@ pub fn env_space(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<EnvSpace
     }
     Ok(EnvSpace::new(props))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Divisor;
+
+    /// The multiply-shift division agrees with the hardware's for every divisor kind
+    /// (1, powers of two, odd, large) at the edges of the dividends it is exact for.
+    #[test]
+    fn divisor_agrees_with_division() {
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let divisors = [
+            1usize,
+            2,
+            3,
+            7,
+            64,
+            1000,
+            1023,
+            4096,
+            999_983,
+            (1 << 23) - 1,
+        ];
+        for &d in &divisors {
+            let div = Divisor::new(d);
+            let edges = [
+                0usize,
+                1,
+                d - 1,
+                d,
+                d + 1,
+                (1 << 32) - 1,
+                1 << 32,
+                (1 << 40) + 3,
+            ];
+            let random = (0..10_000).map(|_| (next() >> 32) as usize);
+            for n in edges.into_iter().chain(random) {
+                assert_eq!(div.divmod(n), (n / d, n % d), "{n} / {d}");
+            }
+        }
+    }
+}
