@@ -10,6 +10,10 @@
 //! [`Error`]: its [`ErrorKind`], a message, where in the spec it points, secondary
 //! [`Label`]s, notes, a help line and, when there is no solution, an [`Explanation`].
 //!
+//! Features: `format` (default) pretty-prints generated modules with prettyplease;
+//! `json` (default) has the JSON and BehaviorTree.CPP exports and their serde_json; `cli`
+//! builds the `bt-synth` command. The `synthesize!` macro uses none of them.
+//!
 //! ```
 //! use bt_synth::{synthesize, verify_synthesis, Source, Spec};
 //!
