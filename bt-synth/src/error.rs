@@ -57,6 +57,7 @@ pub struct Location {
 
 /// The library's error: a kind, a message, and where it points.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[non_exhaustive]
 pub struct Error {
     /// The class of problem.
     pub kind: ErrorKind,
@@ -91,6 +92,7 @@ pub struct Label {
 
 /// Why a task has no solution, as structured data (for compiler messages and JSON).
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
+#[non_exhaustive]
 pub struct Explanation {
     /// The conjunct that cannot be met, as written in the spec.
     pub conjunct: String,

@@ -38,6 +38,7 @@ use crate::tree::Tree;
 
 /// An environment assumption synthesis needs beyond the declared ones.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct Derived {
     /// The assumption in the spec's ASCII syntax.
     pub formula: String,
