@@ -38,9 +38,10 @@ pub struct Strategy {
 
 impl Strategy {
     fn new(goals: usize, np: usize) -> Strategy {
+        // One fresh zeroed allocation per table (`vec![row; n]` would copy the first).
         Strategy {
-            act: vec![vec![0; np]; goals],
-            rank: vec![vec![0; np]; goals],
+            act: (0..goals).map(|_| vec![0; np]).collect(),
+            rank: (0..goals).map(|_| vec![0; np]).collect(),
         }
     }
 
