@@ -6,7 +6,7 @@
 //! a small spec); `BT_PROPTEST_CASES=20000 cargo test --release -p bt-tests --test
 //! properties` is the soak, with as many of each. The seeded test runs every case and
 //! prints its totals (verified, no solution, vacuous, counterexamples, errors) before
-//! it fails.
+//! it fails; `BT_PROPTEST_START=N` starts it at seed `N`, for seeds not run before.
 
 use bt_synth::synthesize;
 use bt_synth::{verify_synthesis, Verdict};
@@ -107,6 +107,14 @@ fn cases() -> u64 {
     cases_or(500)
 }
 
+/// The first seed: `BT_PROPTEST_START`, else 0.
+fn first_seed() -> u64 {
+    std::env::var("BT_PROPTEST_START")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0)
+}
+
 /// Tallies of a soak's outcomes.
 #[derive(Debug, Default)]
 struct Totals {
@@ -140,7 +148,8 @@ fn seeded_random_specs_are_solved_and_verified_or_explained() {
     let started = std::time::Instant::now();
     let mut totals = Totals::default();
     let mut shown = Vec::new();
-    for seed in 0..cases() {
+    let first = first_seed();
+    for seed in first..first.saturating_add(cases()) {
         let outcome = check(&case(seed));
         totals.add(&outcome);
         if let Some(e) = outcome.failure() {
@@ -151,7 +160,7 @@ fn seeded_random_specs_are_solved_and_verified_or_explained() {
         }
     }
     println!(
-        "{} cases: {} verified, {} no solution, {} vacuous, {} counterexamples, {} errors, in {:.1} s",
+        "{} cases from seed {first}: {} verified, {} no solution, {} vacuous, {} counterexamples, {} errors, in {:.1} s",
         cases(),
         totals.verified,
         totals.no_solution,

@@ -86,7 +86,7 @@ struct Solver<'a, 'b> {
     cnt: Vec<u8>,
     /// Per node counters of [`Solver::attr`]: answers not yet won.
     left: Vec<u8>,
-    /// Per node: its number of answers.
+    /// Per node of one monitor value (the same for every value): its number of answers.
     answers: Vec<u8>,
     /// Per position scratch counters.
     good: Vec<u8>,
@@ -134,12 +134,10 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
         g,
         cnt: vec![0; g.num_nodes()],
         left: vec![0; g.num_nodes()],
-        // At most 64 valuations: a node's answers fit a byte. They do not depend on
-        // the monitor bits.
+        // At most 64 valuations: a node's answers fit a byte.
         answers: (0..g.ns * g.ntrig)
             .map(|n| g.num_answers(n) as u8)
-            .collect::<Vec<u8>>()
-            .repeat(g.nm),
+            .collect(),
         good: vec![0; np],
         strat: Strategy::new(goals, np),
         clock: 0,
@@ -214,6 +212,12 @@ impl Solver<'_, '_> {
             }
         }
         out
+    }
+
+    /// The environment nodes of monitor value `m`.
+    fn nodes_of(&self, m: u32) -> std::ops::Range<usize> {
+        let per = self.g.ns * self.g.ntrig;
+        m as usize * per..(m as usize + 1) * per
     }
 
     /// Whether node `n` lies in an active block.
@@ -515,10 +519,9 @@ impl Solver<'_, '_> {
         let seeds = match fresh {
             Some(new) => new,
             None => {
-                let per = g.ns * g.ntrig;
                 for &m in &self.blocks {
-                    let r = m as usize * per..(m as usize + 1) * per;
-                    self.left[r.clone()].copy_from_slice(&self.answers[r]);
+                    let r = self.nodes_of(m);
+                    self.left[r].copy_from_slice(&self.answers);
                 }
                 self.seeds(y)
             }
@@ -593,9 +596,8 @@ impl Solver<'_, '_> {
     fn safety(&mut self, fixed: &[bool], cand: &[bool]) -> Vec<bool> {
         let g = self.g;
         let mut x: Vec<bool> = fixed.iter().zip(cand).map(|(a, b)| *a || *b).collect();
-        let per = g.ns * g.ntrig;
         for &m in &self.blocks {
-            for n in m as usize * per..(m as usize + 1) * per {
+            for n in self.nodes_of(m) {
                 let mut c = 0;
                 g.answers(n, |q| c += u8::from(!x[q]));
                 self.cnt[n] = c;
@@ -604,14 +606,12 @@ impl Solver<'_, '_> {
         let mut queue = Vec::new();
         let cands: Vec<usize> = self.positions().filter(|&p| cand[p] && !fixed[p]).collect();
         for p in cands {
-            {
-                let mut good = 0u8;
-                g.actions(p, |_, n| good += u8::from(self.cnt[n] == 0));
-                self.good[p] = good;
-                if good == 0 {
-                    x[p] = false;
-                    queue.push(p);
-                }
+            let mut good = 0u8;
+            g.actions(p, |_, n| good += u8::from(self.cnt[n] == 0));
+            self.good[p] = good;
+            if good == 0 {
+                x[p] = false;
+                queue.push(p);
             }
         }
         let mut lost = std::mem::take(&mut self.scratch);
