@@ -97,9 +97,7 @@ pub fn solve_spec_from(
 /// Whether the agent wins `spec` with only the task conjuncts `keep` (by index) under
 /// `assumptions`.
 pub fn wins_with(spec: &Spec, keep: &[usize], assumptions: &[AssumptionPart]) -> Result<bool> {
-    let sub = restrict(spec, keep);
-    let arena = Arena::new(&sub, assumptions)?;
-    Ok(solve(&arena).wins)
+    Ok(winning(&restrict(spec, keep), assumptions)?.is_some())
 }
 
 /// The solved game of `spec` under `assumptions`, when the agent wins it.
