@@ -147,15 +147,15 @@ pub struct Arena<'a> {
 /// Kaser and Kurz, "Faster remainder by direct computation", 2019): position and node
 /// indices are decoded in every step of every fixpoint, and a hardware divide costs
 /// more than the rest of the step.
-#[derive(Clone, Copy, Debug)]
-struct Divisor {
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Divisor {
     d: u64,
     /// `2^64 / d + 1`, exact for every dividend below `2^32` (0 when `d` is 1).
     magic: u64,
 }
 
 impl Divisor {
-    fn new(d: usize) -> Divisor {
+    pub(crate) fn new(d: usize) -> Divisor {
         let d = d.max(1) as u64;
         Divisor {
             d,
@@ -165,7 +165,7 @@ impl Divisor {
 
     /// `(x / d, x % d)`.
     #[inline]
-    fn divmod(self, x: usize) -> (usize, usize) {
+    pub(crate) fn divmod(self, x: usize) -> (usize, usize) {
         let q = if self.d == 1 {
             x as u64
         } else if (x as u64) < 1 << 32 {
@@ -684,6 +684,12 @@ impl<'a> Arena<'a> {
         let e = p & (self.nv - 1);
         let (m, s) = self.by_ns.divmod(p >> self.nv_shift);
         (m as u32, s as u32, e)
+    }
+
+    /// The divisor and shift that decode a position's monitor value, for tables that
+    /// decode positions without the arena.
+    pub(crate) fn monitor_decoder(&self) -> (Divisor, u32) {
+        (self.by_ns, self.nv_shift)
     }
 
     /// The monitor value of environment node `n`.

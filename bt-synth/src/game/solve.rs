@@ -18,7 +18,7 @@
 
 use std::collections::VecDeque;
 
-use super::arena::Arena;
+use super::arena::{Arena, Divisor};
 
 /// No action recorded.
 pub const NO_ACTION: u8 = u8::MAX;
@@ -30,18 +30,31 @@ pub const NO_ACTION: u8 = u8::MAX;
 /// Both tables are stored complemented, so that "nothing recorded" is 0 and a fresh
 /// table is zeroed memory the system hands out lazily: most positions of a large game
 /// are never written.
+///
+/// A layer solved for every goal at once (a reach toward the layers above it, the same
+/// for each goal) keeps its entries in table 0 only: writing them to every table cost
+/// a third of the pass.
 #[derive(Clone, Debug, Default)]
 pub struct Strategy {
     act: Vec<Vec<u8>>,
     rank: Vec<Vec<u32>>,
+    /// Per monitor value: its entries are table 0's for every goal.
+    shared: Vec<bool>,
+    by_ns: Divisor,
+    nv_shift: u32,
 }
 
 impl Strategy {
-    fn new(goals: usize, np: usize) -> Strategy {
+    fn new(goals: usize, g: &Arena<'_>) -> Strategy {
+        let np = g.num_positions();
+        let (by_ns, nv_shift) = g.monitor_decoder();
         // One fresh zeroed allocation per table (`vec![row; n]` would copy the first).
         Strategy {
             act: (0..goals).map(|_| vec![0; np]).collect(),
             rank: (0..goals).map(|_| vec![0; np]).collect(),
+            shared: vec![false; g.nm],
+            by_ns,
+            nv_shift,
         }
     }
 
@@ -50,22 +63,47 @@ impl Strategy {
         self.act.len()
     }
 
+    /// Whether the entries at `p` are table 0's for every goal.
+    #[inline]
+    fn is_shared(&self, p: usize) -> bool {
+        self.shared[self.by_ns.divmod(p >> self.nv_shift).0]
+    }
+
+    /// The table that holds goal `k`'s entry at `p`.
+    #[inline]
+    fn table(&self, k: usize, p: usize) -> usize {
+        if k != 0 && self.is_shared(p) {
+            0
+        } else {
+            k
+        }
+    }
+
     /// The action for goal `k` at position `p`, or [`NO_ACTION`].
     #[inline]
     pub fn act(&self, k: usize, p: usize) -> u8 {
-        !self.act[k][p]
+        !self.act[self.table(k, p)][p]
     }
 
     /// When `p` was won for goal `k` (`u32::MAX`: never).
     #[inline]
     pub fn rank(&self, k: usize, p: usize) -> u32 {
-        !self.rank[k][p]
+        !self.rank[self.table(k, p)][p]
     }
 
     #[inline]
     fn set(&mut self, k: usize, p: usize, a: u8, rank: u32) {
         self.act[k][p] = !a;
         self.rank[k][p] = !rank;
+    }
+
+    /// [`Strategy::set`] for every goal.
+    #[inline]
+    fn set_all(&mut self, p: usize, a: u8, rank: u32) {
+        let tables = if self.is_shared(p) { 1 } else { self.goals() };
+        for k in 0..tables {
+            self.set(k, p, a, rank);
+        }
     }
 }
 
@@ -139,7 +177,7 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
             .map(|n| g.num_answers(n) as u8)
             .collect(),
         good: vec![0; np],
-        strat: Strategy::new(goals, np),
+        strat: Strategy::new(goals, g),
         clock: 0,
         h,
         blocks: (0..g.nm as u32).collect(),
@@ -292,6 +330,9 @@ impl Solver<'_, '_> {
                 let here: Vec<bool> = (0..np).map(|p| base[p] && inside[p]).collect();
                 self.gr1_goals(&here, &inside, None, &others)
             } else {
+                for &m in &self.blocks {
+                    self.strat.shared[m as usize] = true;
+                }
                 self.reach(&win, &inside, None)
             };
             let layer_positions: Vec<usize> = self.positions().collect();
@@ -439,41 +480,45 @@ impl Solver<'_, '_> {
     ) -> Vec<bool> {
         let g = self.g;
         let mut z = universe.to_vec();
-        loop {
-            let mut changed = false;
-            for &k in goals {
-                let mut y = r.to_vec();
-                let here: Vec<usize> = self
-                    .positions()
-                    .filter(|&p| z[p] && !r[p] && h.is_none_or(|h| h[p]))
-                    .collect();
-                for p in here {
-                    let (m, s, e) = g.decode(p);
-                    let met = g
-                        .goals
-                        .get(k)
-                        .is_none_or(|goal| goal.cond.holds(g.class(s), e, m));
-                    if met {
-                        if let Some(a) = self.cpre_action(p, &z) {
-                            y[p] = true;
-                            self.strat.set(k, p, a, 0);
-                        }
+        // `z` is the fixpoint once every goal's reach has returned it unchanged: a goal
+        // whose last reach was computed on the current `z` and kept it need not be
+        // computed again (its strategy table would come out the same).
+        let mut unchanged = 0;
+        let mut i = 0;
+        while unchanged < goals.len() {
+            let k = goals[i % goals.len()];
+            i += 1;
+            let mut y = r.to_vec();
+            let here: Vec<usize> = self
+                .positions()
+                .filter(|&p| z[p] && !r[p] && h.is_none_or(|h| h[p]))
+                .collect();
+            for p in here {
+                let (m, s, e) = g.decode(p);
+                let met = g
+                    .goals
+                    .get(k)
+                    .is_none_or(|goal| goal.cond.holds(g.class(s), e, m));
+                if met {
+                    if let Some(a) = self.cpre_action(p, &z) {
+                        y[p] = true;
+                        self.strat.set(k, p, a, 0);
                     }
                 }
-                let u: Vec<bool> = match h {
-                    Some(h) => z.iter().zip(h).map(|(a, b)| *a && *b).collect(),
-                    None => z.clone(),
-                };
-                let y = self.reach(&y, &u, Some(k));
-                if y != z {
-                    changed = true;
-                    z = y;
-                }
             }
-            if !changed {
-                return z;
+            let u: Vec<bool> = match h {
+                Some(h) => z.iter().zip(h).map(|(a, b)| *a && *b).collect(),
+                None => z.clone(),
+            };
+            let y = self.reach(&y, &u, Some(k));
+            if y == z {
+                unchanged += 1;
+            } else {
+                unchanged = 0;
+                z = y;
             }
         }
+        z
     }
 
     fn record(&mut self, goal: Option<usize>, p: usize, a: u8) {
@@ -484,9 +529,7 @@ impl Solver<'_, '_> {
     }
 
     fn record_all(&mut self, p: usize, a: u8) {
-        for k in 0..self.strat.goals() {
-            self.strat.set(k, p, a, self.clock);
-        }
+        self.strat.set_all(p, a, self.clock);
     }
 
     /// An action at `p` after which every answer is in `x`: of those, the one that

@@ -6,12 +6,12 @@
 //! assumptions do not suffice, `mine` looks for the weakest assumptions in the
 //! fragment's forms that do. Every tree is verified before it is returned.
 //!
-//! The earlier planner ([`constraints`], [`attractor`], [`plan`], [`build`]) is kept as
-//! a proposer: derive mode tries the assumptions it derives as candidates, and its
+//! The earlier planner ([`constraints`], [`attractor`], [`plan`]) is kept as a
+//! proposer: derive mode tries the assumptions it derives as candidates, and its
 //! explanations give the reasons where the game finds no solution.
 
 pub mod attractor;
-pub mod build;
+
 pub mod constraints;
 mod core;
 pub mod envspace;
@@ -162,11 +162,19 @@ pub(crate) fn internal(spec: &Spec, what: &str) -> Error {
     .with_note(format!("spec:\n{}", spec.source.text))
 }
 
-/// The earlier planner: fast, sound when verified, but not complete. Derive mode uses
-/// the assumptions it proposes as candidates for the exact game, and its explanations
-/// where the game finds no solution.
-pub(crate) fn heuristic(spec: &Spec) -> Result<Synthesis> {
-    let started = Instant::now();
+/// What the earlier planner proposes: the assumptions its plan needs, and the
+/// alternatives to them.
+pub(crate) struct Proposals {
+    /// Candidates for derive mode.
+    pub derived: Vec<Derived>,
+    /// Other assumptions that would have served instead.
+    pub alternatives: Vec<String>,
+}
+
+/// The earlier planner: fast, but not complete. Derive mode uses the assumptions it
+/// proposes as candidates for the exact game, and its explanations where the game finds
+/// no solution. Its plan is never made into a tree: the tree comes from the game.
+pub(crate) fn heuristic(spec: &Spec) -> Result<Proposals> {
     let space = env_space(spec)?;
     let declared = declared_fairness(spec);
     // A derived promise must not contradict what race states leave the environment:
@@ -213,7 +221,6 @@ pub(crate) fn heuristic(spec: &Spec) -> Result<Synthesis> {
     }
     let Solved {
         c,
-        plan,
         granted,
         alternatives,
         races,
@@ -228,27 +235,15 @@ pub(crate) fn heuristic(spec: &Spec) -> Result<Synthesis> {
             kind: AssumptionPart::Recurrent { b: b.clone() },
         });
     }
-    let tree = build::build(spec, &c, &plan);
-    tree.check_size(spec)?;
-    let stats = Stats {
-        states: spec.world.num_states(),
-        nodes: tree.nodes.len(),
-        control_nodes: tree.control_nodes(),
-        micros: started.elapsed().as_micros(),
-        ..Stats::default()
-    };
-    Ok(Synthesis {
-        tree,
+    Ok(Proposals {
         derived,
         alternatives,
-        stats,
     })
 }
 
 /// What one round of planning settled.
 struct Solved {
     c: Constraints,
-    plan: Plan,
     granted: Vec<BoolExpr>,
     alternatives: Vec<String>,
     races: HashMap<usize, Race>,
@@ -341,15 +336,15 @@ fn solve(
 
     // Fairness: where waits were unjustified, the fewest derived `GF b` that justify
     // them, preferring the plan with the cheapest start.
-    let (plan, granted, alternatives) = if found.is_empty() {
-        (plan, Vec::new(), Vec::new())
+    let (granted, alternatives) = if found.is_empty() {
+        (Vec::new(), Vec::new())
     } else {
-        derive_fairness(spec, &c, declared, plan, &found)
+        let (_, granted, alternatives) = derive_fairness(spec, &c, declared, plan, &found);
+        (granted, alternatives)
     };
 
     Ok(Solved {
         c,
-        plan,
         granted,
         alternatives,
         races,

@@ -8,28 +8,10 @@ use super::constraints::{satisfiable, Constraints};
 use crate::ltl::TaskPart;
 use crate::spec::Spec;
 
-/// A goal the steady state serves in turn (a recurrence or a response).
-#[derive(Clone, Debug)]
-pub struct SteadyGoal {
-    /// The task conjunct.
-    pub conjunct: usize,
-    /// Values toward the goal's states inside `W`, moving only inside `W`.
-    pub level: Vec<u32>,
-}
-
-/// How the tree will meet the task.
+/// A plan the task can be met by. Only its cost is kept: the tree comes from the exact
+/// game, the planner only proposes assumptions.
 #[derive(Clone, Debug)]
 pub struct Plan {
-    /// Reach conjuncts in the order `BT2` pursues them, with their values.
-    pub reach: Vec<(usize, Vec<u32>)>,
-    /// Values toward `W` when the agent may arrive outside it (`BT5`).
-    pub enter: Option<Vec<u32>>,
-    /// Steady goals in the order `BT4` serves them.
-    pub steady: Vec<SteadyGoal>,
-    /// Conditional recurrences whose trigger can hold (their flags).
-    pub persistence: Vec<usize>,
-    /// The steady region `W`.
-    pub region: Vec<bool>,
     /// The start state's value in the first phase (for choosing between plans).
     pub cost: u32,
 }
@@ -134,9 +116,7 @@ fn plan_with(
         }
     }
     safe_fixpoint(world, c, &mut region);
-    let mut levels: Vec<Vec<u32>>;
     loop {
-        levels = Vec::new();
         let mut next = region.clone();
         for &i in &steady_goals {
             let lv = attract(
@@ -150,7 +130,6 @@ fn plan_with(
             for s in 0..n {
                 next[s] &= lv[s] != INF;
             }
-            levels.push(lv);
         }
         safe_fixpoint(world, c, &mut next);
         let empty = !next.iter().any(|&b| b);
@@ -163,11 +142,6 @@ fn plan_with(
     if !region.iter().any(|&b| b) {
         return Err(Stuck::Steady);
     }
-    let steady: Vec<SteadyGoal> = steady_goals
-        .iter()
-        .zip(levels)
-        .map(|(&conjunct, level)| SteadyGoal { conjunct, level })
-        .collect();
 
     // Backwards from W through the reach goals (then the responses served on the way
     // in, each phase after one keeping clear of its trigger). First try finishing inside
@@ -184,7 +158,7 @@ fn plan_with(
     let mut last_err = Stuck::Enter;
     for mut order in orders(&reach) {
         order.extend(served_on_entry.iter().map(|(i, _)| *i));
-        if let Ok((phases, cost)) = chain(
+        if let Ok(cost) = chain(
             spec,
             c,
             fair,
@@ -195,14 +169,7 @@ fn plan_with(
             &order,
             collect.as_deref_mut(),
         ) {
-            return Ok(Plan {
-                reach: phases,
-                enter: None,
-                steady,
-                persistence,
-                region,
-                cost,
-            });
+            return Ok(Plan { cost });
         }
         let lv = enter_lv
             .get_or_insert_with(|| attract(world, c, &calm, &region, fair, collect.as_deref_mut()));
@@ -218,24 +185,15 @@ fn plan_with(
             &order,
             collect.as_deref_mut(),
         ) {
-            Ok((phases, cost)) => {
+            Ok(cost) => {
                 let cost = if order.is_empty() { lv[s0] } else { cost };
-                return Ok(Plan {
-                    reach: phases,
-                    enter: enter_lv,
-                    steady,
-                    persistence,
-                    region,
-                    cost,
-                });
+                return Ok(Plan { cost });
             }
             Err(e) => last_err = e,
         }
     }
     Err(last_err)
 }
-
-type Phases = Vec<(usize, Vec<u32>)>;
 
 #[allow(clippy::too_many_arguments)]
 fn chain(
@@ -248,11 +206,11 @@ fn chain(
     goal_sets: &std::collections::HashMap<usize, Vec<bool>>,
     order: &[usize],
     mut collect: Option<&mut Vec<Candidate>>,
-) -> Result<(Phases, u32), Stuck> {
+) -> Result<u32, Stuck> {
     let world = &spec.world;
     let s0 = world.initial() as usize;
     let mut need = after.to_vec();
-    let mut phases = Vec::with_capacity(order.len());
+    let mut cost = 0;
     for &i in order.iter().rev() {
         let goal = &goal_sets[&i];
         let base = bases.get(&i).map_or(safe, Vec::as_slice);
@@ -265,14 +223,13 @@ fn chain(
             return Err(Stuck::Reach(i));
         }
         need = lv.iter().map(|&l| l != INF).collect();
-        phases.push((i, lv));
+        // The phases run backwards: the last one computed is the first pursued.
+        cost = lv[s0];
     }
     if !need[s0] {
         return Err(order.first().map_or(Stuck::Enter, |&i| Stuck::Reach(i)));
     }
-    phases.reverse();
-    let cost = phases.first().map_or(0, |(_, lv)| lv[s0]);
-    Ok((phases, cost))
+    Ok(cost)
 }
 
 /// The goal formula `p` of a reach, recurrence, response or persistence conjunct.
