@@ -8,12 +8,12 @@
 //! conjunct is needed (dropping it loses), and the environment can keep the whole set
 //! whatever the agent does ([`crate::game::keep`]).
 
-use super::exact::winning;
+use super::exact::{winning, wins_with};
 use super::{heuristic, Derived};
 use crate::error::Result;
 use crate::game::Solution;
 use crate::game::{arena::Arena, keep::keepable};
-use crate::ltl::{AssumptionPart, BoolExpr, Prop};
+use crate::ltl::{AssumptionPart, BoolExpr, Prop, TaskPart};
 use crate::spec::Spec;
 
 /// What derive mode found: the assumptions to add and the alternatives.
@@ -62,6 +62,10 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
             .filter(|(_, &k)| k)
             .map(|(d, _)| d.clone())
             .collect();
+        if part_loses(spec, declared, &rest, &pool[i].kind)? {
+            keep[i] = true;
+            continue;
+        }
         match winning_under(spec, declared, &rest)? {
             Some(sol) => solution = sol,
             None => keep[i] = true,
@@ -132,6 +136,62 @@ fn winning_under(
         .chain(extra.iter().map(|d| d.kind.clone()))
         .collect();
     winning(spec, &all)
+}
+
+/// Whether the agent loses, under `declared` and `rest`, the part of the task that
+/// `dropped` bears on: the safety conjuncts and the liveness conjuncts sharing a
+/// proposition with it. A strategy for the task meets every part of it, so losing the
+/// part decides a drop test on a game much smaller than the task's (fewer monitor
+/// bits and goals). Asked only where the part leaves some liveness conjunct out and
+/// keeps one.
+fn part_loses(
+    spec: &Spec,
+    declared: &[AssumptionPart],
+    rest: &[Derived],
+    dropped: &AssumptionPart,
+) -> Result<bool> {
+    let mut props: Vec<Prop> = Vec::new();
+    for f in dropped.formulas() {
+        f.any_prop(&mut |p| {
+            props.push(p);
+            false
+        });
+    }
+    let touches = |kind: &TaskPart| {
+        kind.formulas()
+            .iter()
+            .any(|f| f.any_prop(&mut |p| props.contains(&p)))
+    };
+    let live = |kind: &TaskPart| {
+        matches!(
+            kind,
+            TaskPart::Reach { .. }
+                | TaskPart::Response { .. }
+                | TaskPart::Recurrence { .. }
+                | TaskPart::Persistence { .. }
+        )
+    };
+    let mut keep = Vec::new();
+    let (mut kept, mut left) = (0, 0);
+    for (i, c) in spec.task.iter().enumerate() {
+        if !live(&c.kind) {
+            keep.push(i);
+        } else if touches(&c.kind) {
+            keep.push(i);
+            kept += 1;
+        } else {
+            left += 1;
+        }
+    }
+    if kept == 0 || left == 0 {
+        return Ok(false);
+    }
+    let all: Vec<AssumptionPart> = declared
+        .iter()
+        .cloned()
+        .chain(rest.iter().map(|d| d.kind.clone()))
+        .collect();
+    Ok(!wins_with(spec, &keep, &all)?)
 }
 
 /// `GF e` and `GF !e` for every environment proposition the formulas mention.
