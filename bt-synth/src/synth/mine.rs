@@ -162,19 +162,10 @@ fn part_loses(
             .iter()
             .any(|f| f.any_prop(&mut |p| props.contains(&p)))
     };
-    let live = |kind: &TaskPart| {
-        matches!(
-            kind,
-            TaskPart::Reach { .. }
-                | TaskPart::Response { .. }
-                | TaskPart::Recurrence { .. }
-                | TaskPart::Persistence { .. }
-        )
-    };
     let mut keep = Vec::new();
     let (mut kept, mut left) = (0, 0);
     for (i, c) in spec.task.iter().enumerate() {
-        if !live(&c.kind) {
+        if super::core::is_safety(&c.kind) {
             keep.push(i);
         } else if touches(&c.kind) {
             keep.push(i);
