@@ -264,27 +264,15 @@ impl Solver<'_, '_> {
         self.active[self.g.node_monitor(n)]
     }
 
-    /// Restrict the passes to the monitor values `blocks`; `won` is what is won outside.
-    fn focus(&mut self, blocks: Vec<u32>, won: &[bool]) {
+    /// Restrict the passes to the monitor values `blocks`; `base_rank` is, per strategy
+    /// table, the highest rank among the positions won outside them.
+    fn focus(&mut self, blocks: Vec<u32>, base_rank: Vec<u32>) {
         self.active = vec![false; self.g.nm];
         for &m in &blocks {
             self.active[m as usize] = true;
         }
         self.blocks = blocks;
-        let block = self.g.ns * self.g.nv;
-        self.base_rank.iter_mut().for_each(|r| *r = 0);
-        let outside = (0..self.g.nm).filter(|&m| !self.active[m]);
-        for p in outside
-            .flat_map(|m| m * block..(m + 1) * block)
-            .filter(|&p| won[p])
-        {
-            for k in 0..self.strat.goals() {
-                let r = self.strat.rank(k, p);
-                if r != u32::MAX {
-                    self.base_rank[k] = self.base_rank[k].max(r);
-                }
-            }
-        }
+        self.base_rank = base_rank;
     }
 
     /// `F p` bits only ever get set: solve the layers of equal `F` bits from the one
@@ -304,6 +292,9 @@ impl Solver<'_, '_> {
         codes.sort_by_key(|c| std::cmp::Reverse(c.count_ones()));
         let np = universe.len();
         let mut win = base.to_vec();
+        // The highest rank per table among the layers solved so far (the positions won
+        // in layers not yet solved are doomed ones, of rank 0).
+        let mut won_rank = vec![0; self.strat.goals()];
         let others: Vec<usize> = (0..g.goals.len())
             .filter(|&k| {
                 !done
@@ -321,7 +312,7 @@ impl Solver<'_, '_> {
             let blocks: Vec<u32> = (0..g.nm as u32)
                 .filter(|m| m & done_mask == layer)
                 .collect();
-            self.focus(blocks, &win);
+            self.focus(blocks, won_rank.clone());
             let mut inside = vec![false; np];
             for p in self.positions() {
                 inside[p] = universe[p];
@@ -338,10 +329,18 @@ impl Solver<'_, '_> {
             let layer_positions: Vec<usize> = self.positions().collect();
             for p in layer_positions {
                 win[p] |= z[p] && inside[p];
+                if win[p] {
+                    for (k, top) in won_rank.iter_mut().enumerate() {
+                        let r = self.strat.rank(k, p);
+                        if r != u32::MAX {
+                            *top = (*top).max(r);
+                        }
+                    }
+                }
             }
         }
         let all: Vec<u32> = (0..g.nm as u32).collect();
-        self.focus(all, &win);
+        self.focus(all, vec![0; self.strat.goals()]);
         Some(win)
     }
 
@@ -510,7 +509,14 @@ impl Solver<'_, '_> {
                 Some(h) => z.iter().zip(h).map(|(a, b)| *a && *b).collect(),
                 None => z.clone(),
             };
-            let y = self.reach(&y, &u, Some(k));
+            // For the `true` goal (no Büchi goal), `y` already holds every position
+            // with a move into `z`, and a position without one can neither force its
+            // way into `y` nor wait inside `z`: the reach would add nothing.
+            let y = if k < g.goals.len() {
+                self.reach(&y, &u, Some(k))
+            } else {
+                y
+            };
             if y == z {
                 unchanged += 1;
             } else {
@@ -612,7 +618,23 @@ impl Solver<'_, '_> {
         for p in (0..x.len()).filter(|&p| y[p]) {
             done[p] = true;
         }
-        let mut queue: VecDeque<usize> = self.seeds(y).into();
+        // Only a position of `y` at a state that a waiting position's state moves into
+        // can lead the search anywhere: leaving the others out changes only the time.
+        let mut waits_at = vec![false; g.ns];
+        for p in self.positions().filter(|&p| x[p] && !y[p]) {
+            waits_at[g.decode(p).1 as usize] = true;
+        }
+        let mut feeds = vec![false; g.ns];
+        for s in (0..g.ns as u32).filter(|&s| waits_at[s as usize]) {
+            for (_, t) in g.world.moves(s) {
+                feeds[t as usize] = true;
+            }
+        }
+        let mut queue: VecDeque<usize> = self
+            .seeds(y)
+            .into_iter()
+            .filter(|&q| feeds[g.decode(q).1 as usize])
+            .collect();
         let mut nodes = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop_front() {
             nodes.clear();
