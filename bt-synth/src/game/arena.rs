@@ -193,13 +193,23 @@ impl<'a> Arena<'a> {
         // Label classes.
         let mut class_ids: HashMap<u64, u32> = HashMap::new();
         let mut class_label = Vec::new();
+        // Neighbouring states mostly share a label: remember the last one rather than
+        // hash every state's.
+        let mut last: Option<(u64, u32)> = None;
         let class_of: Vec<u32> = (0..ns as u32)
             .map(|s| {
                 let l = world.label(s);
-                *class_ids.entry(l).or_insert_with(|| {
+                if let Some((ll, c)) = last {
+                    if ll == l {
+                        return c;
+                    }
+                }
+                let c = *class_ids.entry(l).or_insert_with(|| {
                     class_label.push(l);
                     class_label.len() as u32 - 1
-                })
+                });
+                last = Some((l, c));
+                c
             })
             .collect();
         let nc = class_label.len();
