@@ -102,20 +102,10 @@ fn fit(b: (usize, usize, usize, usize), rows: usize, cols: usize) -> (usize, usi
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::world::grid::{DirectionSet, GridSpec};
+    use crate::world::grid::open_grid;
 
     fn world(rows: usize, cols: usize) -> World {
-        GridSpec {
-            rows,
-            cols,
-            cells: vec!['.'; rows * cols],
-            labels: vec![0; rows * cols],
-            enter: vec![DirectionSet::ALL; rows * cols],
-            start: (0, 0),
-            props: Vec::new(),
-        }
-        .build()
-        .unwrap()
+        open_grid(rows, cols).build().unwrap()
     }
 
     #[test]

@@ -192,20 +192,26 @@ impl GridSpec {
     }
 }
 
+/// An open grid of `rows` x `cols` unlabelled cells, starting top left (for tests).
+#[cfg(test)]
+pub(crate) fn open_grid(rows: usize, cols: usize) -> GridSpec {
+    GridSpec {
+        rows,
+        cols,
+        cells: vec!['.'; rows * cols],
+        labels: vec![0; rows * cols],
+        enter: vec![DirectionSet::ALL; rows * cols],
+        start: (0, 0),
+        props: Vec::new(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn spec(rows: usize, cols: usize) -> GridSpec {
-        GridSpec {
-            rows,
-            cols,
-            cells: vec!['.'; rows * cols],
-            labels: vec![0; rows * cols],
-            enter: vec![DirectionSet::ALL; rows * cols],
-            start: (0, 0),
-            props: Vec::new(),
-        }
+        open_grid(rows, cols)
     }
 
     #[test]
