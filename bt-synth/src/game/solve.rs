@@ -107,6 +107,18 @@ impl Strategy {
     }
 }
 
+/// Per position, the action [`Solver::cooperative`] found, stored complemented so that
+/// a fresh table is zeroed memory (most positions never get one).
+struct Waits(Vec<u8>);
+
+impl Waits {
+    /// The action at `p`, or [`NO_ACTION`].
+    #[inline]
+    fn get(&self, p: usize) -> u8 {
+        !self.0[p]
+    }
+}
+
 /// The solved game.
 #[derive(Clone, Debug)]
 pub struct Solution {
@@ -425,8 +437,8 @@ impl Solver<'_, '_> {
                     let x = self.safety(&y, &cand);
                     let wait = self.cooperative(&y, &x);
                     let mut dropped = false;
-                    for p in 0..x.len() {
-                        if x[p] && !y[p] && wait[p] == NO_ACTION {
+                    for p in self.positions() {
+                        if x[p] && !y[p] && wait.get(p) == NO_ACTION {
                             cand[p] = false;
                             dropped = true;
                         }
@@ -449,7 +461,7 @@ impl Solver<'_, '_> {
                     + 1;
                 let joined: Vec<usize> = self.positions().filter(|&p| x[p] && !y[p]).collect();
                 for p in joined {
-                    self.record(goal, p, wait[p]);
+                    self.record(goal, p, wait.get(p));
                     new.push(p);
                     grew = true;
                     y[p] = true;
@@ -611,13 +623,10 @@ impl Solver<'_, '_> {
     /// For each position of `x` outside `y`: an action that keeps the play in `x` and
     /// after which the environment can answer toward `y` (following such actions), or
     /// [`NO_ACTION`]. Relies on `self.cnt` as [`Solver::safety`] left it for `x`.
-    fn cooperative(&mut self, y: &[bool], x: &[bool]) -> Vec<u8> {
+    fn cooperative(&mut self, y: &[bool], x: &[bool]) -> Waits {
         let g = self.g;
-        let mut wait = vec![NO_ACTION; x.len()];
-        let mut done = vec![false; x.len()];
-        for p in (0..x.len()).filter(|&p| y[p]) {
-            done[p] = true;
-        }
+        let mut wait = Waits(vec![0; x.len()]);
+        let mut done = y.to_vec();
         // Only a position of `y` at a state that a waiting position's state moves into
         // can lead the search anywhere: leaving the others out changes only the time.
         let mut waits_at = vec![false; g.ns];
@@ -647,7 +656,7 @@ impl Solver<'_, '_> {
                 g.node_preds(n, |p, a| {
                     if x[p] && !done[p] {
                         done[p] = true;
-                        wait[p] = a;
+                        wait.0[p] = !a;
                         queue.push_back(p);
                     }
                 });
@@ -660,7 +669,11 @@ impl Solver<'_, '_> {
     /// `nu X. fixed | (cand & CPre(X))`.
     fn safety(&mut self, fixed: &[bool], cand: &[bool]) -> Vec<bool> {
         let g = self.g;
-        let mut x: Vec<bool> = fixed.iter().zip(cand).map(|(a, b)| *a || *b).collect();
+        // `cand` is empty outside the active blocks.
+        let mut x = fixed.to_vec();
+        for p in self.positions() {
+            x[p] |= cand[p];
+        }
         for &m in &self.blocks {
             for n in self.nodes_of(m) {
                 let mut c = 0;
