@@ -3,10 +3,10 @@
 use super::{Layout, World};
 
 /// Widest drawing, in cells: a larger grid is cropped to the part the run covers.
-pub const MAX_DRAW_COLS: usize = 120;
+const MAX_DRAW_COLS: usize = 120;
 
 /// Tallest drawing, in cells.
-pub const MAX_DRAW_ROWS: usize = 60;
+const MAX_DRAW_ROWS: usize = 60;
 
 /// Cells of the map shown around the run when the drawing is cropped.
 const MARGIN: usize = 3;
@@ -14,7 +14,7 @@ const MARGIN: usize = 3;
 /// The grid with a run drawn on it: `*` on the prefix's cells, `o` on the cycle's, `X`
 /// on `mark` (empty for explicit worlds).
 ///
-/// A grid larger than [`MAX_DRAW_COLS`] x [`MAX_DRAW_ROWS`] is cropped to the run's
+/// A grid wider than 120 cells or taller than 60 is cropped to the run's
 /// cells and a margin around them, and the drawing starts with a line naming the rows and
 /// columns shown. Where the whole run does not fit, the crop keeps the cycle and the mark
 /// (where the run ends up), centred, at most that size.
