@@ -30,10 +30,11 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             names.join(", ")
         )
     };
-    let planner = heuristic(spec);
+    // The planner's reasons say why in the world's terms; the game confirms them. Strict
+    // mode names the game's own reason, so it does not run the planner.
+    let planner = (!strict).then(|| heuristic(spec));
     let mut err = match planner {
-        // The planner's reasons say why in the world's terms; the game confirms them.
-        Err(e) if e.kind == ErrorKind::Unsatisfiable && !strict => e,
+        Some(Err(e)) if e.kind == ErrorKind::Unsatisfiable => e,
         _ => own_error(spec, &core, strict),
     };
     let explanation = err.explanation.get_or_insert_with(|| {
@@ -68,7 +69,8 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
                 .cloned()
                 .chain(m.derived.iter().map(|d| d.kind.clone()))
                 .collect();
-            guide = super::exact::solve_spec(spec, &all)?.tree;
+            // Mining solved the game under exactly these assumptions.
+            guide = super::exact::solve_spec_from(spec, &all, Some(m.solution))?.tree;
         }
     }
     // The play shows derive mode's tree facing an environment that does not keep the
