@@ -9,7 +9,7 @@
 //! whatever the agent does ([`crate::game::keep`]).
 
 use super::exact::{winning, wins_with};
-use super::{heuristic, Derived};
+use super::{heuristic, with_derived, Derived};
 use crate::error::Result;
 use crate::game::Solution;
 use crate::game::{arena::Arena, keep::keepable};
@@ -77,11 +77,7 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         .filter(|(_, &k)| k)
         .map(|(d, _)| d)
         .collect();
-    let all: Vec<AssumptionPart> = declared
-        .iter()
-        .cloned()
-        .chain(derived.iter().map(|d| d.kind.clone()))
-        .collect();
+    let all = with_derived(declared, &derived);
     // The derived set must be keepable with the declared assumptions. Where the declared
     // liveness assumptions cannot be kept against every agent on their own, that is not
     // the derived set's doing: it is judged with the declared safety assumptions alone.
@@ -94,10 +90,7 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         if base.len() == declared.len() {
             return Ok(None);
         }
-        let with: Vec<AssumptionPart> = base
-            .into_iter()
-            .chain(derived.iter().map(|d| d.kind.clone()))
-            .collect();
+        let with = with_derived(&base, &derived);
         if !keepable(&Arena::new(spec, &with)?) {
             return Ok(None);
         }
@@ -130,12 +123,7 @@ fn winning_under(
     declared: &[AssumptionPart],
     extra: &[Derived],
 ) -> Result<Option<Solution>> {
-    let all: Vec<AssumptionPart> = declared
-        .iter()
-        .cloned()
-        .chain(extra.iter().map(|d| d.kind.clone()))
-        .collect();
-    winning(spec, &all)
+    winning(spec, &with_derived(declared, extra))
 }
 
 /// Whether the agent loses, under `declared` and `rest`, the part of the task that
@@ -177,12 +165,7 @@ fn part_loses(
     if kept == 0 || left == 0 {
         return Ok(false);
     }
-    let all: Vec<AssumptionPart> = declared
-        .iter()
-        .cloned()
-        .chain(rest.iter().map(|d| d.kind.clone()))
-        .collect();
-    Ok(!wins_with(spec, &keep, &all)?)
+    Ok(!wins_with(spec, &keep, &with_derived(declared, rest))?)
 }
 
 /// `GF e` and `GF !e` for every environment proposition the formulas mention.

@@ -49,6 +49,18 @@ pub struct Derived {
     pub kind: AssumptionPart,
 }
 
+/// `declared` followed by the `derived` assumptions.
+pub(crate) fn with_derived(
+    declared: &[AssumptionPart],
+    derived: &[Derived],
+) -> Vec<AssumptionPart> {
+    declared
+        .iter()
+        .cloned()
+        .chain(derived.iter().map(|d| d.kind.clone()))
+        .collect()
+}
+
 /// Figures about one synthesis run.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Stats {
@@ -116,11 +128,7 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
             let Some(m) = mine::mine(spec, &declared)? else {
                 return Err(core::no_solution(spec, &declared, false)?);
             };
-            let all: Vec<AssumptionPart> = declared
-                .iter()
-                .cloned()
-                .chain(m.derived.iter().map(|d| d.kind.clone()))
-                .collect();
+            let all = with_derived(&declared, &m.derived);
             // The last winning check of the pruning was under exactly `all`.
             let again = exact::solve_spec_from(spec, &all, Some(m.solution))?;
             size = again.size;
