@@ -702,12 +702,6 @@ impl<'a> Arena<'a> {
         (self.by_ns, self.nv_shift)
     }
 
-    /// The monitor value of environment node `n`.
-    #[inline]
-    pub fn node_monitor(&self, n: usize) -> usize {
-        self.by_ns.divmod(self.by_ntrig.divmod(n).0).0
-    }
-
     /// The label class of position `p`'s state.
     #[inline]
     pub fn class(&self, s: u32) -> usize {
@@ -831,9 +825,10 @@ impl<'a> Arena<'a> {
         self.preds_of(n, false, f);
     }
 
-    /// Every node at which the environment may answer with position `q`.
+    /// Every node at which the environment may answer with position `q`, with the node's
+    /// monitor value (so that a pass over some monitor values need not decode it).
     #[inline]
-    pub fn position_preds(&self, q: usize, mut f: impl FnMut(usize)) {
+    pub fn position_preds(&self, q: usize, mut f: impl FnMut(usize, u32)) {
         let (m2, t, e) = self.decode(q);
         let ct = self.class(t);
         let all = (self.nm - 1) as u32;
@@ -851,7 +846,7 @@ impl<'a> Arena<'a> {
             let mut sub = free;
             loop {
                 let m = fixed | sub;
-                f((m as usize * self.ns + t as usize) * self.ntrig + tr);
+                f((m as usize * self.ns + t as usize) * self.ntrig + tr, m);
                 if sub == 0 {
                     break;
                 }

@@ -81,7 +81,7 @@ impl<'g, 'a> View<'g, 'a> {
     fn position_preds(&self, q: usize, mut f: impl FnMut(usize)) {
         let g = self.g;
         if !self.folded {
-            return g.position_preds(q, f);
+            return g.position_preds(q, |n, _| f(n));
         }
         let (t, e) = (q / g.nv, q % g.nv);
         let ct = g.class(t as u32);

@@ -270,12 +270,6 @@ impl Solver<'_, '_> {
         m as usize * per..(m as usize + 1) * per
     }
 
-    /// Whether node `n` lies in an active block.
-    #[inline]
-    fn node_active(&self, n: usize) -> bool {
-        self.active[self.g.node_monitor(n)]
-    }
-
     /// Restrict the passes to the monitor values `blocks`; `base_rank` is, per strategy
     /// table, the highest rank among the positions won outside them.
     fn focus(&mut self, blocks: Vec<u32>, base_rank: Vec<u32>) {
@@ -504,12 +498,14 @@ impl Solver<'_, '_> {
                 .positions()
                 .filter(|&p| z[p] && !r[p] && h.is_none_or(|h| h[p]))
                 .collect();
+            let mut every_met = true;
             for p in here {
                 let (m, s, e) = g.decode(p);
                 let met = g
                     .goals
                     .get(k)
                     .is_none_or(|goal| goal.cond.holds(g.class(s), e, m));
+                every_met &= met;
                 if met {
                     if let Some(a) = self.cpre_action(p, &z) {
                         y[p] = true;
@@ -521,10 +517,12 @@ impl Solver<'_, '_> {
                 Some(h) => z.iter().zip(h).map(|(a, b)| *a && *b).collect(),
                 None => z.clone(),
             };
-            // For the `true` goal (no Büchi goal), `y` already holds every position
-            // with a move into `z`, and a position without one can neither force its
-            // way into `y` nor wait inside `z`: the reach would add nothing.
-            let y = if k < g.goals.len() {
+            // Where the goal holds at every position in play (the `true` goal of a task
+            // without Büchi goals, or an `F p` in the layer where it is met), `y`
+            // already holds every position with a move into `z`, and a position without
+            // one can neither force its way into `y` nor wait inside `z`: the reach
+            // would add nothing.
+            let y = if !every_met {
                 self.reach(&y, &u, Some(k))
             } else {
                 y
@@ -599,8 +597,8 @@ impl Solver<'_, '_> {
             self.clock = if below == u32::MAX { 0 } else { below } + 1;
             let mut won = std::mem::take(&mut self.scratch);
             won.clear();
-            g.position_preds(q, |n| {
-                if self.node_active(n) {
+            g.position_preds(q, |n, m| {
+                if self.active[m as usize] {
                     self.left[n] -= 1;
                     if self.left[n] == 0 {
                         won.push(n);
@@ -647,8 +645,8 @@ impl Solver<'_, '_> {
         let mut nodes = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop_front() {
             nodes.clear();
-            g.position_preds(q, |n| {
-                if self.node_active(n) && self.cnt[n] == 0 {
+            g.position_preds(q, |n, m| {
+                if self.active[m as usize] && self.cnt[n] == 0 {
                     nodes.push(n);
                 }
             });
@@ -695,8 +693,8 @@ impl Solver<'_, '_> {
         let mut lost = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop() {
             lost.clear();
-            g.position_preds(q, |n| {
-                if self.node_active(n) {
+            g.position_preds(q, |n, m| {
+                if self.active[m as usize] {
                     self.cnt[n] += 1;
                     if self.cnt[n] == 1 {
                         lost.push(n);
