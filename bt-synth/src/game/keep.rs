@@ -161,6 +161,9 @@ pub fn keepable(g: &Arena<'_>) -> bool {
     if g.initial.is_empty() {
         return false;
     }
+    if steady_valuation(g) {
+        return true;
+    }
     let v = View::new(g, true);
     let win = env_wins_in(&v);
     let mut reach = vec![false; v.num_positions()];
@@ -191,6 +194,21 @@ pub fn keepable(g: &Arena<'_>) -> bool {
         });
     }
     true
+}
+
+/// Whether the environment keeps every assumption by holding one valuation for ever,
+/// wherever the agent goes: the `G b` and `G(b -> X c)` allow it in every state after
+/// every step, and every `GF b` holds at it in every state (no `FG` assumption). Then
+/// [`keepable`]'s search would find every position won, and is not needed: derived
+/// races and `GF` literals are mostly of this kind.
+fn steady_valuation(g: &Arena<'_>) -> bool {
+    g.persist.is_none()
+        && (0..g.nv).any(|e| {
+            g.allowed.iter().all(|&ok| ok >> e & 1 == 1)
+                && g.fair
+                    .iter()
+                    .all(|(_, ce)| ce.iter().all(|&b| b >> e & 1 == 1))
+        })
 }
 
 /// The positions of `within` from which the environment can force a visit to `target`.
