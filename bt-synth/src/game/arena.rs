@@ -9,7 +9,7 @@
 use std::collections::HashMap;
 
 use crate::error::{Error, ErrorKind, Result};
-use crate::ltl::{AssumptionPart, BoolExpr, Prop, TaskPart};
+use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
 use crate::spec::Spec;
 use crate::synth::envspace::{EnvSpace, MAX_ENV};
 use crate::world::World;
@@ -185,8 +185,18 @@ fn mask(space: &EnvSpace, f: &BoolExpr, label: u64) -> u64 {
 impl<'a> Arena<'a> {
     /// The game of `spec` under `assumptions` (declared and any extra ones).
     pub fn new(spec: &'a Spec, assumptions: &[AssumptionPart]) -> Result<Arena<'a>> {
+        Arena::for_task(spec, &spec.task, assumptions)
+    }
+
+    /// The game of `spec` with `task` (some of its conjuncts) in place of its task: the
+    /// part games of derive mode and of explanations, without a copy of the world.
+    pub fn for_task(
+        spec: &'a Spec,
+        task: &[Conjunct<TaskPart>],
+        assumptions: &[AssumptionPart],
+    ) -> Result<Arena<'a>> {
         let world = &spec.world;
-        let space = env_space(spec, assumptions)?;
+        let space = task_env_space(spec, task, assumptions)?;
         let nv = space.size();
         let ns = world.num_states();
 
@@ -226,7 +236,7 @@ impl<'a> Arena<'a> {
         // Monitor bits, in task order.
         let mut bits = Vec::new();
         let mut bit_of: HashMap<usize, usize> = HashMap::new();
-        for (i, c) in spec.task.iter().enumerate() {
+        for (i, c) in task.iter().enumerate() {
             if repeated[i] {
                 continue;
             }
@@ -383,7 +393,7 @@ impl<'a> Arena<'a> {
                         let bit = 1u32 << b;
                         match kind {
                             BitKind::Done(i) => {
-                                let TaskPart::Reach { p } = &spec.task[*i].kind else {
+                                let TaskPart::Reach { p } = &task[*i].kind else {
                                     continue;
                                 };
                                 if p.eval(label, env) {
@@ -393,7 +403,7 @@ impl<'a> Arena<'a> {
                                 }
                             }
                             BitKind::Pending(i) => {
-                                let TaskPart::Response { q, p } = &spec.task[*i].kind else {
+                                let TaskPart::Response { q, p } = &task[*i].kind else {
                                     continue;
                                 };
                                 if p.eval(label, env) {
@@ -404,7 +414,7 @@ impl<'a> Arena<'a> {
                                 }
                             }
                             BitKind::Triggered(i) => {
-                                let q = spec.task[*i].kind.formulas()[0];
+                                let q = task[*i].kind.formulas()[0];
                                 if q.eval(label, env) {
                                     set |= bit;
                                 } else {
@@ -434,7 +444,7 @@ impl<'a> Arena<'a> {
         let mut bad_ce = vec![false; nc * nv];
         let mut inv_fail = vec![0u32; nc];
         let mut nr: Vec<(&BoolExpr, &BoolExpr)> = Vec::new();
-        for (i, t) in spec.task.iter().enumerate() {
+        for (i, t) in task.iter().enumerate() {
             if repeated[i] {
                 continue;
             }
@@ -496,7 +506,7 @@ impl<'a> Arena<'a> {
         let none = vec![0u64; nc];
         let mut goals = Vec::new();
         let mut stay = Vec::new();
-        for (i, t) in spec.task.iter().enumerate() {
+        for (i, t) in task.iter().enumerate() {
             if repeated[i] {
                 continue;
             }
@@ -858,6 +868,15 @@ impl<'a> Arena<'a> {
 
 /// The environment valuations that matter: those the task and the assumptions mention.
 pub fn env_space(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<EnvSpace> {
+    task_env_space(spec, &spec.task, assumptions)
+}
+
+/// [`env_space`] with `task` in place of the spec's task.
+fn task_env_space(
+    spec: &Spec,
+    task: &[Conjunct<TaskPart>],
+    assumptions: &[AssumptionPart],
+) -> Result<EnvSpace> {
     let mut props = Vec::new();
     let mut note = |e: &BoolExpr| {
         e.any_prop(&mut |p| {
@@ -867,7 +886,7 @@ pub fn env_space(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<EnvSpace
             false
         });
     };
-    for f in spec.task.iter().flat_map(|c| c.kind.formulas()) {
+    for f in task.iter().flat_map(|c| c.kind.formulas()) {
         note(f);
     }
     for f in assumptions.iter().flat_map(|a| a.formulas()) {

@@ -97,7 +97,8 @@ pub fn solve_spec_from(
 /// Whether the agent wins `spec` with only the task conjuncts `keep` (by index) under
 /// `assumptions`.
 pub fn wins_with(spec: &Spec, keep: &[usize], assumptions: &[AssumptionPart]) -> Result<bool> {
-    Ok(winning(&restrict(spec, keep), assumptions)?.is_some())
+    let task: Vec<Conjunct<TaskPart>> = keep.iter().map(|&i| spec.task[i].clone()).collect();
+    Ok(solve(&Arena::for_task(spec, &task, assumptions)?).wins)
 }
 
 /// The solved game of `spec` under `assumptions`, when the agent wins it.
@@ -105,16 +106,6 @@ pub fn winning(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<Sol
     let arena = Arena::new(spec, assumptions)?;
     let sol = solve(&arena);
     Ok(sol.wins.then_some(sol))
-}
-
-/// `spec` with only the task conjuncts `keep`.
-fn restrict(spec: &Spec, keep: &[usize]) -> Spec {
-    let mut sub = spec.clone();
-    sub.task = keep
-        .iter()
-        .map(|&i| spec.task[i].clone())
-        .collect::<Vec<Conjunct<TaskPart>>>();
-    sub
 }
 
 fn size(arena: &Arena<'_>) -> GameSize {
