@@ -102,8 +102,9 @@ pub struct Explanation {
     pub reason: String,
     /// The chain of reasoning, one step each.
     pub chain: Vec<String>,
-    /// A play against the environment's counter-strategy, from the start: a prefix and
-    /// the cycle it then repeats (empty when none was drawn).
+    /// A play of derive mode's tree against the environment's counter-strategy for the
+    /// smallest unsolvable set of conjuncts, from the start: a prefix and the cycle it
+    /// then repeats, or a prefix ending in a violation (empty when none was drawn).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub counter_play: Vec<PlayStep>,
 }

@@ -267,6 +267,33 @@ fn strict_mode_labels_the_mode_and_the_conjuncts_and_helps_with_the_missing_assu
 }
 
 #[test]
+fn the_play_fails_the_smallest_unsolvable_set_the_headline_names() {
+    // Derive mode's tree passes the `B` race on its way to `C`; the smallest set with no
+    // solution is `GF C` with its race, so the play must break that race, not `B`'s.
+    let text = grid(
+        "G !obstacle & F B & GF C & G(alarm -> !B) & G(alarm -> !C)",
+        "#S.B.C#",
+        "\"B\" = [\"B\"]\n\"C\" = [\"C\"]",
+    )
+    .replace(
+        "[world]",
+        "environment = [\"alarm\"]\nmode = \"strict\"\n[world]",
+    );
+    let (explanation, _, err) = unsat(&text);
+    assert!(
+        explanation
+            .chain
+            .iter()
+            .any(|l| l.ends_with("`GF C`, `G(alarm -> !C)`")),
+        "{err}"
+    );
+    let last = explanation.counter_play.last().expect("a play");
+    assert!(last.violation, "{err}");
+    assert_eq!(last.state, "(1,5)", "the violation is on entering C: {err}");
+    assert_eq!(last.env, ["alarm"], "{err}");
+}
+
+#[test]
 fn declared_assumptions_no_start_valuation_keeps_are_labelled_and_only_those() {
     let text = grid("G !obstacle & F D", "#S.D#", "\"D\" = [\"D\"]").replace(
         "[world]",

@@ -72,7 +72,7 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
     // The play shows derive mode's tree facing an environment that does not keep the
     // assumptions it needs; without such a tree a play would only show the agent stuck.
     let play = match &guide {
-        Some(tree) => counter_play(spec, declared, tree)?,
+        Some(tree) => counter_play(spec, declared, tree, &core)?,
         None => None,
     };
     if let Some(play) = play {
@@ -101,7 +101,7 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             .collect();
         let mark = play.iter().find(|p| p.violation).map(|p| p.state_index);
         err.notes.push(format!(
-            "a play of derive mode's tree against the environment's counter-strategy (it answers so that the agent never wins): {}",
+            "a play of derive mode's tree against the environment's counter-strategy for the smallest set above (it answers so that the agent never meets it): {}",
             lines.join("; ")
         ));
         let map = crate::world::draw_path(&spec.world, &prefix, &cycle, mark);
@@ -194,14 +194,22 @@ fn own_error(spec: &Spec, core: &[usize], strict: bool) -> Error {
 }
 
 /// One play from a losing start: the agent runs `tree` (derive mode's), the environment
-/// answers outside the agent's winning region, with a violation where it can. Ends when
-/// a situation repeats (the cycle), at a violation, or where the agent has no move.
+/// answers outside the agent's winning region in the game of the conjuncts `core` (the
+/// smallest unsolvable set the explanation names, so that the play fails where the
+/// headline says), with a violation where it can. Ends when a situation repeats (the
+/// cycle), at a violation, or where the agent has no move.
 fn counter_play(
     spec: &Spec,
     declared: &[AssumptionPart],
     tree: &Tree,
+    core: &[usize],
 ) -> Result<Option<Vec<PlayStep>>> {
-    let g = Arena::new(spec, declared)?;
+    let task: Vec<_> = if core.is_empty() {
+        spec.task.clone()
+    } else {
+        core.iter().map(|&i| spec.task[i].clone()).collect()
+    };
+    let g = Arena::for_task(spec, &task, declared)?;
     let machine = Machine::new(tree);
     let mut memory = machine.initial_memory();
     let sol = solve(&g);
