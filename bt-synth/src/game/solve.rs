@@ -555,8 +555,11 @@ impl Solver<'_, '_> {
         let mut best: Option<(u32, u8)> = None;
         self.g.actions(p, |a, n| {
             let mut all = true;
-            self.g.answers(n, |q| all &= x[q]);
-            let freedom = self.g.num_answers(n);
+            let mut freedom = 0;
+            self.g.answers(n, |q| {
+                all &= x[q];
+                freedom += 1;
+            });
             if all && best.is_none_or(|(f, _)| freedom > f) {
                 best = Some((freedom, a));
             }
