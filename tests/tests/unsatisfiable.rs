@@ -294,6 +294,27 @@ fn the_play_fails_the_smallest_unsolvable_set_the_headline_names() {
 }
 
 #[test]
+fn a_conjunct_written_twice_is_left_out_of_the_smallest_set_like_any_other() {
+    // The smallest set is found on games of some of the conjuncts: which of those
+    // repeat an earlier one must be read from those conjuncts, not from the whole task.
+    let text = grid(
+        "G !obstacle & G !obstacle & F D & G(alarm -> !D)",
+        "#S.D#",
+        "\"D\" = [\"D\"]",
+    )
+    .replace(
+        "[world]",
+        "environment = [\"alarm\"]\nmode = \"strict\"\n[world]",
+    );
+    let (explanation, _, err) = unsat(&text);
+    assert!(
+        explanation.chain.iter().any(|l| l
+            == "the smallest set of task conjuncts that still has no solution: `F D`, `G(alarm -> !D)`"),
+        "{err}"
+    );
+}
+
+#[test]
 fn declared_assumptions_no_start_valuation_keeps_are_labelled_and_only_those() {
     let text = grid("G !obstacle & F D", "#S.D#", "\"D\" = [\"D\"]").replace(
         "[world]",

@@ -227,8 +227,7 @@ impl<'a> Arena<'a> {
         // A conjunct written twice is one obligation: one bit, one goal.
         let mut seen_parts: std::collections::HashSet<(&str, Vec<&BoolExpr>)> =
             std::collections::HashSet::new();
-        let repeated: Vec<bool> = spec
-            .task
+        let repeated: Vec<bool> = task
             .iter()
             .map(|c| !seen_parts.insert((c.kind.part_name(), c.kind.formulas())))
             .collect();
