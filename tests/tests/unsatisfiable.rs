@@ -13,6 +13,14 @@ fn grid(task: &str, row: &str, legend: &str) -> String {
     )
 }
 
+/// `text` in strict mode, with the environment proposition `alarm`.
+fn strict_with_alarm(text: String) -> String {
+    text.replace(
+        "[world]",
+        "environment = [\"alarm\"]\nmode = \"strict\"\n[world]",
+    )
+}
+
 /// Synthesize, expecting no solution; returns the explanation and the error's position.
 fn unsat(text: &str) -> (Explanation, String, String) {
     let spec = inline("unsat.toml", text);
@@ -238,15 +246,11 @@ fn a_declared_assumption_that_blocks_a_derived_one_is_labelled_with_the_way_out(
 
 #[test]
 fn strict_mode_labels_the_mode_and_the_conjuncts_and_helps_with_the_missing_assumption() {
-    let text = grid(
+    let text = strict_with_alarm(grid(
         "G !obstacle & F D & G(alarm -> !D)",
         "#S.D#",
         "\"D\" = [\"D\"]",
-    )
-    .replace(
-        "[world]",
-        "environment = [\"alarm\"]\nmode = \"strict\"\n[world]",
-    );
+    ));
     let err = unsat_error(&text);
     assert_eq!(err.position().as_deref(), Some("unsat.toml:1:23"), "{err}");
     assert_eq!(
@@ -270,15 +274,11 @@ fn strict_mode_labels_the_mode_and_the_conjuncts_and_helps_with_the_missing_assu
 fn the_play_fails_the_smallest_unsolvable_set_the_headline_names() {
     // Derive mode's tree passes the `B` race on its way to `C`; the smallest set with no
     // solution is `GF C` with its race, so the play must break that race, not `B`'s.
-    let text = grid(
+    let text = strict_with_alarm(grid(
         "G !obstacle & F B & GF C & G(alarm -> !B) & G(alarm -> !C)",
         "#S.B.C#",
         "\"B\" = [\"B\"]\n\"C\" = [\"C\"]",
-    )
-    .replace(
-        "[world]",
-        "environment = [\"alarm\"]\nmode = \"strict\"\n[world]",
-    );
+    ));
     let (explanation, _, err) = unsat(&text);
     assert!(
         explanation
@@ -297,15 +297,11 @@ fn the_play_fails_the_smallest_unsolvable_set_the_headline_names() {
 fn a_conjunct_written_twice_is_left_out_of_the_smallest_set_like_any_other() {
     // The smallest set is found on games of some of the conjuncts: which of those
     // repeat an earlier one must be read from those conjuncts, not from the whole task.
-    let text = grid(
+    let text = strict_with_alarm(grid(
         "G !obstacle & G !obstacle & F D & G(alarm -> !D)",
         "#S.D#",
         "\"D\" = [\"D\"]",
-    )
-    .replace(
-        "[world]",
-        "environment = [\"alarm\"]\nmode = \"strict\"\n[world]",
-    );
+    ));
     let (explanation, _, err) = unsat(&text);
     assert!(
         explanation.chain.iter().any(|l| l
