@@ -21,6 +21,13 @@ fn strict_with_alarm(text: String) -> String {
     )
 }
 
+/// The conjuncts the explanation's chain names as the smallest set with no solution.
+fn smallest_set(explanation: &Explanation) -> Option<&str> {
+    explanation.chain.iter().find_map(|l| {
+        l.strip_prefix("the smallest set of task conjuncts that still has no solution: ")
+    })
+}
+
 /// Synthesize, expecting no solution; returns the explanation and the error's position.
 fn unsat(text: &str) -> (Explanation, String, String) {
     let spec = inline("unsat.toml", text);
@@ -280,11 +287,9 @@ fn the_play_fails_the_smallest_unsolvable_set_the_headline_names() {
         "\"B\" = [\"B\"]\n\"C\" = [\"C\"]",
     ));
     let (explanation, _, err) = unsat(&text);
-    assert!(
-        explanation
-            .chain
-            .iter()
-            .any(|l| l.ends_with("`GF C`, `G(alarm -> !C)`")),
+    assert_eq!(
+        smallest_set(&explanation),
+        Some("`GF C`, `G(alarm -> !C)`"),
         "{err}"
     );
     let last = explanation.counter_play.last().expect("a play");
@@ -303,9 +308,9 @@ fn a_conjunct_written_twice_is_left_out_of_the_smallest_set_like_any_other() {
         "\"D\" = [\"D\"]",
     ));
     let (explanation, _, err) = unsat(&text);
-    assert!(
-        explanation.chain.iter().any(|l| l
-            == "the smallest set of task conjuncts that still has no solution: `F D`, `G(alarm -> !D)`"),
+    assert_eq!(
+        smallest_set(&explanation),
+        Some("`F D`, `G(alarm -> !D)`"),
         "{err}"
     );
 }

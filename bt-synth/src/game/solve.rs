@@ -513,16 +513,16 @@ impl Solver<'_, '_> {
                     }
                 }
             }
-            let u: Vec<bool> = match h {
-                Some(h) => z.iter().zip(h).map(|(a, b)| *a && *b).collect(),
-                None => z.clone(),
-            };
             // Where the goal holds at every position in play (the `true` goal of a task
             // without Büchi goals, or an `F p` in the layer where it is met), `y`
             // already holds every position with a move into `z`, and a position without
             // one can neither force its way into `y` nor wait inside `z`: the reach
             // would add nothing.
             let y = if !every_met {
+                let u: Vec<bool> = match h {
+                    Some(h) => z.iter().zip(h).map(|(a, b)| *a && *b).collect(),
+                    None => z.clone(),
+                };
                 self.reach(&y, &u, Some(k))
             } else {
                 y

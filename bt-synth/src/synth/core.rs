@@ -204,10 +204,10 @@ fn counter_play(
     tree: &Tree,
     core: &[usize],
 ) -> Result<Option<Vec<PlayStep>>> {
-    let task: Vec<_> = if core.is_empty() {
+    let task = if core.is_empty() {
         spec.task.clone()
     } else {
-        core.iter().map(|&i| spec.task[i].clone()).collect()
+        super::exact::part(spec, core)
     };
     let g = Arena::for_task(spec, &task, declared)?;
     let machine = Machine::new(tree);

@@ -97,8 +97,12 @@ pub fn solve_spec_from(
 /// Whether the agent wins `spec` with only the task conjuncts `keep` (by index) under
 /// `assumptions`.
 pub fn wins_with(spec: &Spec, keep: &[usize], assumptions: &[AssumptionPart]) -> Result<bool> {
-    let task: Vec<Conjunct<TaskPart>> = keep.iter().map(|&i| spec.task[i].clone()).collect();
-    Ok(solve(&Arena::for_task(spec, &task, assumptions)?).wins)
+    Ok(solve(&Arena::for_task(spec, &part(spec, keep), assumptions)?).wins)
+}
+
+/// The task conjuncts `keep` (by index) of `spec`, for [`Arena::for_task`].
+pub fn part(spec: &Spec, keep: &[usize]) -> Vec<Conjunct<TaskPart>> {
+    keep.iter().map(|&i| spec.task[i].clone()).collect()
 }
 
 /// The solved game of `spec` under `assumptions`, when the agent wins it.

@@ -11,7 +11,6 @@
 //! explanations give the reasons where the game finds no solution.
 
 pub mod attractor;
-
 pub mod constraints;
 mod core;
 pub mod envspace;
@@ -337,18 +336,16 @@ fn solve(
     }
     let races = h.races.clone();
     let (c, result, found) = current;
-    let plan = match result {
-        Ok(p) => p,
-        Err(stuck) => return Err(explain::explain(spec, &c, &stuck)),
-    };
+    if let Err(stuck) = result {
+        return Err(explain::explain(spec, &c, &stuck));
+    }
 
     // Fairness: where waits were unjustified, the fewest derived `GF b` that justify
     // them, preferring the plan with the cheapest start.
     let (granted, alternatives) = if found.is_empty() {
         (Vec::new(), Vec::new())
     } else {
-        let (_, granted, alternatives) = derive_fairness(spec, &c, declared, plan, &found);
-        (granted, alternatives)
+        derive_fairness(spec, &c, declared, &found)
     };
 
     Ok(Solved {
@@ -387,18 +384,15 @@ fn declared_fairness(spec: &Spec) -> Vec<Fairness> {
         .collect()
 }
 
-type Derivation = (Plan, Vec<BoolExpr>, Vec<String>);
-
-/// The `GF b` that justify every wait the collect-mode plan made (that plan is also the
-/// plan under them: the searches run identically), then dropped one at a time while the
-/// task stays feasible, always dropping the one whose absence costs least.
+/// The `GF b` that justify every wait the collect-mode plan made, then dropped one at a
+/// time while the task stays feasible, always dropping the one whose absence costs
+/// least; with the dropped ones as alternatives.
 fn derive_fairness(
     spec: &Spec,
     c: &Constraints,
     declared: &[Fairness],
-    collected: Plan,
     found: &[Candidate],
-) -> Derivation {
+) -> (Vec<BoolExpr>, Vec<String>) {
     let mut pool: Vec<BoolExpr> = Vec::new();
     for cand in found {
         let f = c
@@ -413,7 +407,6 @@ fn derive_fairness(
         fair.extend(set.iter().cloned().map(Fairness::Eventually));
         plan::plan(spec, c, &fair, None)
     };
-    let mut best = collected;
     let mut alternatives = Vec::new();
     loop {
         let mut choice: Option<(usize, Plan)> = None;
@@ -431,10 +424,9 @@ fn derive_fairness(
             }
         }
         match choice {
-            Some((i, p)) => {
+            Some((i, _)) => {
                 let dropped = pool.remove(i);
                 alternatives.push(format!("GF {}", wrap(&dropped.display(&spec.symbols))));
-                best = p;
             }
             None => break,
         }
@@ -443,7 +435,7 @@ fn derive_fairness(
         // Nothing was needed after all: the dropped candidates replace nothing.
         alternatives.clear();
     }
-    (best, pool, alternatives)
+    (pool, alternatives)
 }
 
 /// Whether some goal's states are all forbidden under `c` (so planning must fail): a
