@@ -126,8 +126,8 @@ pub struct Arena<'a> {
     /// The environment's `FG b` (per class) and the `Broke` bits it must keep clear.
     pub persist: Option<(Vec<u64>, u32)>,
     /// Every move into `t`, self moves included: `inc[inc_start[t]..inc_start[t + 1]]`.
-    inc_start: Vec<u32>,
-    inc: Vec<(u32, u8)>,
+    inc_start: &'a [u32],
+    inc: &'a [(u32, u8)],
     /// The initial positions (one per valuation the `G b` allow at the start).
     pub initial: Vec<usize>,
     /// `[s * V + e]`: whatever the agent does, the assumptions leave the environment no
@@ -141,6 +141,16 @@ pub struct Arena<'a> {
     nv_shift: u32,
     by_ns: Divisor,
     by_ntrig: Divisor,
+}
+
+/// An environment node by its parts: the monitor value `m`, the state `t` the agent
+/// moved to, the trigger pattern `tr`, and `at = class(t) * T + tr`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct NodeParts {
+    m: u32,
+    t: u32,
+    tr: usize,
+    at: usize,
 }
 
 /// Division by a divisor fixed when the game is built, by a multiplication (Lemire,
@@ -590,25 +600,6 @@ impl<'a> Arena<'a> {
             (ce, bm) => Some((ce.unwrap_or_else(|| vec![full; nc]), bm)),
         };
 
-        // Every move into each state, self moves included.
-        let mut inc_start = vec![0u32; ns + 1];
-        for s in 0..ns as u32 {
-            for (_, t) in world.moves(s) {
-                inc_start[t as usize + 1] += 1;
-            }
-        }
-        for t in 0..ns {
-            inc_start[t + 1] += inc_start[t];
-        }
-        let mut fill = inc_start.clone();
-        let mut inc = vec![(0u32, 0u8); inc_start[ns] as usize];
-        for s in 0..ns as u32 {
-            for (a, t) in world.moves(s) {
-                inc[fill[t as usize] as usize] = (s, a);
-                fill[t as usize] += 1;
-            }
-        }
-
         let mut open = vec![false; nc * ntrig];
         for c in 0..nc {
             for tr in 0..ntrig {
@@ -627,7 +618,10 @@ impl<'a> Arena<'a> {
             }
         }
 
+        let (inc_start, inc) = world.all_incoming();
         let mut arena = Arena {
+            inc_start,
+            inc,
             open,
             world,
             space,
@@ -650,8 +644,6 @@ impl<'a> Arena<'a> {
             stay,
             fair,
             persist,
-            inc_start,
-            inc,
             initial: Vec::new(),
             doomed: Vec::new(),
             invite: Vec::new(),
@@ -728,47 +720,87 @@ impl<'a> Arena<'a> {
     /// the `G(q -> X p)` conjuncts and leaves the environment a legal answer.
     #[inline]
     pub fn node_after(&self, m: u32, s: u32, e: usize, t: u32) -> Option<usize> {
-        let cs = self.class(s);
+        let at = self.class(s) * self.nv + e;
+        let n = self.enter(m, self.nr_trig[at], self.trig_of[at] as usize, t)?;
+        Some(self.node_id(n))
+    }
+
+    /// The node a move to `t` leads to from a position of monitor value `m` that fires
+    /// the `G(q -> X p)` conjuncts `fired` and triggers pattern `tr`, if the move is legal.
+    #[inline]
+    fn enter(&self, m: u32, fired: u64, tr: usize, t: u32) -> Option<NodeParts> {
         let ct = self.class(t);
-        if self.nr_trig[cs * self.nv + e] & self.nr_fail[ct] != 0 {
+        let at = ct * self.ntrig + tr;
+        if fired & self.nr_fail[ct] != 0
+            || !self.open[at]
+            || !self.invite[t as usize * self.ntrig + tr]
+        {
             return None;
         }
-        let tr = self.trig_of[cs * self.nv + e] as usize;
-        if !self.open[ct * self.ntrig + tr] || !self.invite[t as usize * self.ntrig + tr] {
-            return None;
-        }
-        Some((m as usize * self.ns + t as usize) * self.ntrig + tr)
+        Some(NodeParts { m, t, tr, at })
     }
 
     /// The agent's legal actions at `p` with the environment node each leads to.
     #[inline]
     pub fn actions(&self, p: usize, mut f: impl FnMut(u8, usize)) {
+        self.legal_moves(p, |a, n| f(a, self.node_id(n)));
+    }
+
+    /// [`Arena::actions`] with each node as its parts, so that a caller reading its
+    /// answers need not decode it: what [`Arena::node_after`] checks, once per position.
+    #[inline]
+    pub(crate) fn legal_moves(&self, p: usize, mut f: impl FnMut(u8, NodeParts)) {
         let (m, s, e) = self.decode(p);
+        let cs = self.class(s);
+        let fired = self.nr_trig[cs * self.nv + e];
+        let tr = self.trig_of[cs * self.nv + e] as usize;
         for (a, t) in self.world.moves(s) {
-            if let Some(n) = self.node_after(m, s, e, t) {
+            if let Some(n) = self.enter(m, fired, tr, t) {
                 f(a, n);
             }
         }
+    }
+
+    /// The index of the node `n`.
+    #[inline]
+    pub(crate) fn node_id(&self, n: NodeParts) -> usize {
+        (n.m as usize * self.ns + n.t as usize) * self.ntrig + n.tr
+    }
+
+    /// The valuations the environment may answer with at `n`.
+    #[inline]
+    pub(crate) fn answer_mask(&self, n: NodeParts) -> u64 {
+        self.allowed[n.at]
+    }
+
+    /// The position the environment's answer `e` at `n` leads to.
+    #[inline]
+    pub(crate) fn answer(&self, n: NodeParts, e: usize) -> usize {
+        let (keep, set) = self.upd[n.at * self.nv + e];
+        self.pos((n.m & keep) | set, n.t, e)
     }
 
     /// The positions the environment may answer with at node `n`.
     #[inline]
     pub fn answers(&self, n: usize, mut f: impl FnMut(usize)) {
         let (m, t, tr) = self.node_parts(n);
-        let ct = self.class(t);
-        let mut ok = self.allowed[ct * self.ntrig + tr];
+        let parts = NodeParts {
+            m,
+            t,
+            tr,
+            at: self.class(t) * self.ntrig + tr,
+        };
+        let mut ok = self.answer_mask(parts);
         while ok != 0 {
             let e = ok.trailing_zeros() as usize;
             ok &= ok - 1;
-            let (keep, set) = self.upd[(ct * self.ntrig + tr) * self.nv + e];
-            f(self.pos((m & keep) | set, t, e));
+            f(self.answer(parts, e));
         }
     }
 
-    /// Number of answers at node `n`.
+    /// Number of answers at the nodes of state `t` and trigger pattern `tr`.
     #[inline]
-    pub fn num_answers(&self, n: usize) -> u32 {
-        let (_, t, tr) = self.node_parts(n);
+    pub fn answers_at(&self, t: u32, tr: usize) -> u32 {
         self.allowed[self.class(t) * self.ntrig + tr].count_ones()
     }
 

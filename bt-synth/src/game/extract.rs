@@ -30,6 +30,10 @@ struct Builder<'a, 'b> {
     reach: Vec<bool>,
     tree: Tree,
     guards: HashMap<BoolExpr, u16>,
+    /// Each guard by the valuations it takes and those it need not care about: most
+    /// states share a few, and building the formula for each would cost more than the
+    /// rest of the table.
+    guard_of: HashMap<(u64, u64), u16>,
     /// The flag of each monitor bit.
     flag_of: Vec<u16>,
 }
@@ -44,6 +48,7 @@ pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[Assump
         reach,
         tree: Tree::default(),
         guards: HashMap::new(),
+        guard_of: HashMap::new(),
         flag_of: Vec::new(),
     };
     let mut root = Vec::new();
@@ -473,10 +478,14 @@ impl Builder<'_, '_> {
     fn move_node(&mut self, k: usize, m: u32, name: &str) -> NodeId {
         let g = self.g;
         let strategy = &self.sol.strategy;
-        let mut rows: Vec<Vec<(u8, u64, u32)>> = vec![Vec::new(); g.ns];
+        // Each state's row, all in one buffer: `rows[start[s]..start[s + 1]]`.
+        let mut rows: Vec<(u8, u64, u32)> = Vec::new();
+        let mut start = Vec::with_capacity(g.ns + 1);
         let mut care = vec![0u64; g.ns];
         let mut value = vec![INF; g.ns];
         for s in 0..g.ns as u32 {
+            let first = rows.len();
+            start.push(first as u32);
             for e in 0..g.nv {
                 let p = g.pos(m, s, e);
                 let a = strategy.act(k, p);
@@ -484,30 +493,39 @@ impl Builder<'_, '_> {
                     continue;
                 }
                 care[s as usize] |= 1 << e;
-                let row = &mut rows[s as usize];
                 let r = strategy.rank(k, p);
                 value[s as usize] = value[s as usize].min(r);
-                match row.iter_mut().find(|o| o.0 == a) {
+                match rows[first..].iter_mut().find(|o| o.0 == a) {
                     Some(o) => {
                         o.1 |= 1 << e;
                         o.2 = o.2.min(r);
                     }
-                    None => row.push((a, 1 << e, r)),
+                    None => rows.push((a, 1 << e, r)),
                 }
             }
-            rows[s as usize].sort_by_key(|o| (o.2, o.0));
+            rows[first..].sort_by_key(|o| (o.2, o.0));
         }
-        let ranks = rows.iter().map(Vec::len).max().unwrap_or(0).max(1) as u8;
+        start.push(rows.len() as u32);
+        let row = |s: usize| &rows[start[s] as usize..start[s + 1] as usize];
+        let ranks = (0..g.ns).map(|s| row(s).len()).max().unwrap_or(0).max(1) as u8;
         let mut entries = vec![Entry::EMPTY; g.ns * ranks as usize];
         let full = g.space.full();
-        for (s, row) in rows.iter().enumerate() {
-            for (r, &(action, mask, _)) in row.iter().enumerate() {
-                let f = g.space.formula(mask, full & !care[s]);
-                let next = self.tree.guards.len() as u16;
-                let guard = *self.guards.entry(f.clone()).or_insert_with(|| {
-                    self.tree.guards.push(f);
-                    next
-                });
+        for s in 0..g.ns {
+            for (r, &(action, mask, _)) in row(s).iter().enumerate() {
+                let dont_care = full & !care[s];
+                let guard = match self.guard_of.get(&(mask, dont_care)) {
+                    Some(&guard) => guard,
+                    None => {
+                        let f = g.space.formula(mask, dont_care);
+                        let next = self.tree.guards.len() as u16;
+                        let guard = *self.guards.entry(f.clone()).or_insert_with(|| {
+                            self.tree.guards.push(f);
+                            next
+                        });
+                        self.guard_of.insert((mask, dont_care), guard);
+                        guard
+                    }
+                };
                 entries[s * ranks as usize + r] = Entry { action, guard };
             }
         }

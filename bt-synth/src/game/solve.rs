@@ -23,6 +23,9 @@ use super::arena::{Arena, Divisor};
 /// No action recorded.
 pub const NO_ACTION: u8 = u8::MAX;
 
+/// A node [`Solver::safety`] did not count (a node has at most 64 answers).
+const UNCOUNTED: u8 = u8::MAX;
+
 /// A winning strategy: per goal (at least one: safety-only games have a single `true`
 /// goal), an action and a rank (the order in which the position was won: each action
 /// leads to lower ranks, or waits for the environment) in every winning position.
@@ -132,8 +135,11 @@ pub struct Solution {
 
 struct Solver<'a, 'b> {
     g: &'b Arena<'a>,
-    /// Per node scratch counters of [`Solver::safety`].
+    /// Per node scratch counters of [`Solver::safety`]: answers outside its `x`, at the
+    /// nodes its candidates' actions lead to ([`UNCOUNTED`] elsewhere).
     cnt: Vec<u8>,
+    /// The nodes whose counter [`Solver::safety`] set, to reset on its next call.
+    counted: Vec<usize>,
     /// Per node counters of [`Solver::attr`]: answers not yet won.
     left: Vec<u8>,
     /// Per node of one monitor value (the same for every value): its number of answers.
@@ -182,11 +188,12 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
     });
     let mut solver = Solver {
         g,
-        cnt: vec![0; g.num_nodes()],
+        cnt: vec![UNCOUNTED; g.num_nodes()],
+        counted: Vec::new(),
         left: vec![0; g.num_nodes()],
         // At most 64 valuations: a node's answers fit a byte.
-        answers: (0..g.ns * g.ntrig)
-            .map(|n| g.num_answers(n) as u8)
+        answers: (0..g.ns as u32)
+            .flat_map(|t| (0..g.ntrig).map(move |tr| g.answers_at(t, tr) as u8))
             .collect(),
         good: vec![0; np],
         strat: Strategy::new(goals, g),
@@ -235,33 +242,42 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
     }
 }
 
+/// The positions of the monitor values `blocks` (`block` positions each), in order.
+fn block_positions(blocks: &[u32], block: usize) -> impl Iterator<Item = usize> + '_ {
+    blocks
+        .iter()
+        .flat_map(move |&m| m as usize * block..(m as usize + 1) * block)
+}
+
 impl Solver<'_, '_> {
     /// The positions of the active blocks, in order.
     fn positions(&self) -> impl Iterator<Item = usize> + '_ {
-        let block = self.g.ns * self.g.nv;
-        self.blocks
-            .iter()
-            .flat_map(move |&m| m as usize * block..(m as usize + 1) * block)
+        block_positions(&self.blocks, self.g.ns * self.g.nv)
     }
 
     /// The positions of `y` whose predecessors may lie in the active blocks: those
     /// inside them, and those outside that a move into their state can lead to.
     fn seeds(&self, y: &[bool]) -> Vec<usize> {
+        let mut out = Vec::new();
+        self.each_seed(y, |p| out.push(p));
+        out
+    }
+
+    /// [`Solver::seeds`], one at a time, in order.
+    fn each_seed(&self, y: &[bool], mut f: impl FnMut(usize)) {
         let g = self.g;
         let block = g.ns * g.nv;
-        let mut out = Vec::new();
         for m in 0..g.nm {
             let base = m * block;
             if self.active[m] {
-                out.extend((base..base + block).filter(|&p| y[p]));
+                (base..base + block).filter(|&p| y[p]).for_each(&mut f);
             } else {
                 for &s in &self.rewriting {
                     let p = base + s as usize * g.nv;
-                    out.extend((p..p + g.nv).filter(|&p| y[p]));
+                    (p..p + g.nv).filter(|&p| y[p]).for_each(&mut f);
                 }
             }
         }
-        out
     }
 
     /// The environment nodes of monitor value `m`.
@@ -494,11 +510,11 @@ impl Solver<'_, '_> {
             let k = goals[i % goals.len()];
             i += 1;
             let mut y = r.to_vec();
-            let here: Vec<usize> = self
-                .positions()
-                .filter(|&p| z[p] && !r[p] && h.is_none_or(|h| h[p]))
-                .collect();
             let mut every_met = true;
+            // Over a copy of the blocks: the loop records strategy entries.
+            let blocks = self.blocks.clone();
+            let here = block_positions(&blocks, g.ns * g.nv)
+                .filter(|&p| z[p] && !r[p] && h.is_none_or(|h| h[p]));
             for p in here {
                 let (m, s, e) = g.decode(p);
                 let met = g
@@ -552,17 +568,24 @@ impl Solver<'_, '_> {
     /// leaves the environment the most answers, so that the strategy leans on the
     /// assumptions no more than it must (it does not park where they forbid most).
     fn cpre_action(&self, p: usize, x: &[bool]) -> Option<u8> {
+        let g = self.g;
         let mut best: Option<(u32, u8)> = None;
-        self.g.actions(p, |a, n| {
-            let mut all = true;
-            let mut freedom = 0;
-            self.g.answers(n, |q| {
-                all &= x[q];
-                freedom += 1;
-            });
-            if all && best.is_none_or(|(f, _)| freedom > f) {
-                best = Some((freedom, a));
+        g.legal_moves(p, |a, n| {
+            let ok = g.answer_mask(n);
+            let freedom = ok.count_ones();
+            // Ties go to the earlier action: a later one must leave strictly more.
+            if best.is_some_and(|(f, _)| freedom <= f) {
+                return;
             }
+            let mut rest = ok;
+            while rest != 0 {
+                let e = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                if !x[g.answer(n, e)] {
+                    return;
+                }
+            }
+            best = Some((freedom, a));
         });
         best.map(|(_, a)| a)
     }
@@ -627,7 +650,6 @@ impl Solver<'_, '_> {
     fn cooperative(&mut self, y: &[bool], x: &[bool]) -> Waits {
         let g = self.g;
         let mut wait = Waits(vec![0; x.len()]);
-        let mut done = y.to_vec();
         // Only a position of `y` at a state that a waiting position's state moves into
         // can lead the search anywhere: leaving the others out changes only the time.
         let mut waits_at = vec![false; g.ns];
@@ -640,11 +662,12 @@ impl Solver<'_, '_> {
                 feeds[t as usize] = true;
             }
         }
-        let mut queue: VecDeque<usize> = self
-            .seeds(y)
-            .into_iter()
-            .filter(|&q| feeds[g.decode(q).1 as usize])
-            .collect();
+        let mut queue: VecDeque<usize> = VecDeque::new();
+        self.each_seed(y, |q| {
+            if feeds[g.decode(q).1 as usize] {
+                queue.push_back(q);
+            }
+        });
         let mut nodes = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop_front() {
             nodes.clear();
@@ -654,9 +677,9 @@ impl Solver<'_, '_> {
                 }
             });
             for &n in &nodes {
+                // A position of `x` is done once in `y` or given its action.
                 g.node_preds(n, |p, a| {
-                    if x[p] && !done[p] {
-                        done[p] = true;
+                    if x[p] && !y[p] && wait.get(p) == NO_ACTION {
                         wait.0[p] = !a;
                         queue.push_back(p);
                     }
@@ -675,15 +698,23 @@ impl Solver<'_, '_> {
         for p in self.positions() {
             x[p] |= cand[p];
         }
-        for &m in &self.blocks {
-            for n in self.nodes_of(m) {
-                let mut c = 0;
-                g.answers(n, |q| c += u8::from(!x[q]));
-                self.cnt[n] = c;
-            }
+        // Only the nodes a candidate's action leads to are counted: a node without a
+        // candidate among its predecessors decides nothing here or in `cooperative`.
+        for n in self.counted.drain(..) {
+            self.cnt[n] = UNCOUNTED;
+        }
+        let cands: Vec<usize> = self.positions().filter(|&p| cand[p] && !fixed[p]).collect();
+        for &p in &cands {
+            g.actions(p, |_, n| {
+                if self.cnt[n] == UNCOUNTED {
+                    let mut c = 0;
+                    g.answers(n, |q| c += u8::from(!x[q]));
+                    self.cnt[n] = c;
+                    self.counted.push(n);
+                }
+            });
         }
         let mut queue = Vec::new();
-        let cands: Vec<usize> = self.positions().filter(|&p| cand[p] && !fixed[p]).collect();
         for p in cands {
             let mut good = 0u8;
             g.actions(p, |_, n| good += u8::from(self.cnt[n] == 0));
@@ -697,7 +728,7 @@ impl Solver<'_, '_> {
         while let Some(q) = queue.pop() {
             lost.clear();
             g.position_preds(q, |n, m| {
-                if self.active[m as usize] {
+                if self.active[m as usize] && self.cnt[n] != UNCOUNTED {
                     self.cnt[n] += 1;
                     if self.cnt[n] == 1 {
                         lost.push(n);

@@ -26,7 +26,8 @@ pub struct Solved {
     /// The tree, when the agent wins without the assumptions becoming vacuous; it
     /// has passed the verifier.
     pub tree: Option<Tree>,
-    /// The game's size.
+    /// The game's size, when there is a tree (nothing reports it otherwise, and
+    /// counting the edges takes a pass over the game).
     pub size: GameSize,
     /// Time the verifier took, in microseconds.
     pub verify_micros: u128,
@@ -48,7 +49,6 @@ pub fn solve_spec_from(
     known: Option<Solution>,
 ) -> Result<Solved> {
     let arena = Arena::new(spec, assumptions)?;
-    let size = size(&arena);
     let mut verify_micros = 0;
     let mut sol = match known {
         Some(sol) => sol,
@@ -57,7 +57,7 @@ pub fn solve_spec_from(
     let mut strong = false;
     let none = |verify_micros| Solved {
         tree: None,
-        size,
+        size: GameSize::default(),
         verify_micros,
     };
     loop {
@@ -74,7 +74,7 @@ pub fn solve_spec_from(
             Verdict::Verified { .. } => {
                 return Ok(Solved {
                     tree: Some(tree),
-                    size,
+                    size: size(&arena),
                     verify_micros,
                 })
             }
@@ -120,8 +120,10 @@ fn size(arena: &Arena<'_>) -> GameSize {
     for p in 0..arena.ns * arena.nv {
         arena.actions(p, |_, _| edges += 1);
     }
-    for n in 0..arena.ns * arena.ntrig {
-        edges += arena.num_answers(n) as usize;
+    for t in 0..arena.ns as u32 {
+        for tr in 0..arena.ntrig {
+            edges += arena.answers_at(t, tr) as usize;
+        }
     }
     GameSize {
         positions,

@@ -6,6 +6,8 @@ mod draw;
 mod explicit;
 mod grid;
 
+use std::sync::OnceLock;
+
 pub use draw::draw_path;
 
 pub use explicit::{ExplicitSpec, Transition, MAX_ACTIONS};
@@ -36,6 +38,9 @@ pub enum Layout {
     },
 }
 
+/// Moves into each state in CSR form: `(start, moves)`.
+type Incoming = (Vec<u32>, Vec<(u32, u8)>);
+
 /// A finite transition system `T = <S, A, tau, s0, AP, lambda>`.
 #[derive(Clone, Debug)]
 pub struct World {
@@ -56,6 +61,9 @@ pub struct World {
     /// `in_moves[in_start[t]..in_start[t + 1]]`; backward searches read them directly.
     in_start: Vec<u32>,
     in_moves: Vec<(u32, u8)>,
+    /// [`World::all_incoming`]'s index, built by its first call (each game of a spec
+    /// asks for the same one).
+    all_in: OnceLock<Incoming>,
     layout: Layout,
 }
 
@@ -111,6 +119,7 @@ impl World {
             num_states,
             in_start,
             in_moves,
+            all_in: OnceLock::new(),
             actions,
             next,
             initial,
@@ -140,6 +149,33 @@ impl World {
                 fill[t as usize] += 1;
             }
         }
+        (start, moves)
+    }
+
+    /// Every move `(s, a)` into each state, self moves included, in CSR form: the moves
+    /// into `t` are `moves[start[t]..start[t + 1]]`, ordered by `s` then `a`.
+    pub(crate) fn all_incoming(&self) -> (&[u32], &[(u32, u8)]) {
+        let (start, moves) = self.all_in.get_or_init(|| {
+            let ns = self.num_states;
+            let mut start = vec![0u32; ns + 1];
+            for s in 0..ns as u32 {
+                for (_, t) in self.moves(s) {
+                    start[t as usize + 1] += 1;
+                }
+            }
+            for t in 0..ns {
+                start[t + 1] += start[t];
+            }
+            let mut fill = start.clone();
+            let mut moves = vec![(0u32, 0u8); start[ns] as usize];
+            for s in 0..ns as u32 {
+                for (a, t) in self.moves(s) {
+                    moves[fill[t as usize] as usize] = (s, a);
+                    fill[t as usize] += 1;
+                }
+            }
+            (start, moves)
+        });
         (start, moves)
     }
 
