@@ -91,7 +91,7 @@ pub struct Arena<'a> {
     /// `2^bits`.
     pub nm: usize,
     /// Label class of each state.
-    pub class_of: Vec<u32>,
+    class_of: Classes,
     /// Label of each class.
     pub class_label: Vec<u64>,
     /// Number of trigger patterns `T` (pattern 0 triggers nothing).
@@ -151,6 +151,32 @@ pub(crate) struct NodeParts {
     t: u32,
     tr: usize,
     at: usize,
+}
+
+/// Each state's label class, a byte each where there are few classes: every step of
+/// every pass reads it, for the state and its neighbours, and a smaller table stays in
+/// the cache.
+enum Classes {
+    Byte(Vec<u8>),
+    Word(Vec<u32>),
+}
+
+impl Classes {
+    fn new(class_of: Vec<u32>, classes: usize) -> Classes {
+        if classes <= 256 {
+            Classes::Byte(class_of.into_iter().map(|c| c as u8).collect())
+        } else {
+            Classes::Word(class_of)
+        }
+    }
+
+    #[inline]
+    fn get(&self, s: usize) -> usize {
+        match self {
+            Classes::Byte(v) => v[s] as usize,
+            Classes::Word(v) => v[s] as usize,
+        }
+    }
 }
 
 /// Division by a divisor fixed when the game is built, by a multiplication (Lemire,
@@ -233,6 +259,7 @@ impl<'a> Arena<'a> {
             })
             .collect();
         let nc = class_label.len();
+        let class_of = Classes::new(class_of, nc);
 
         // A conjunct written twice is one obligation: one bit, one goal.
         let mut seen_parts: std::collections::HashSet<(&str, Vec<&BoolExpr>)> =
@@ -655,12 +682,12 @@ impl<'a> Arena<'a> {
         arena.invite = (0..ns * arena.ntrig)
             .map(|i| {
                 let (t, tr) = (i / arena.ntrig, i % arena.ntrig);
-                let ok = arena.allowed[arena.class_of[t] as usize * arena.ntrig + tr];
+                let ok = arena.allowed[arena.class(t as u32) * arena.ntrig + tr];
                 (0..nv).any(|e| ok >> e & 1 == 1 && !arena.doomed[t * nv + e])
             })
             .collect();
         let s0 = world.initial();
-        let c0 = arena.class_of[s0 as usize] as usize;
+        let c0 = arena.class(s0);
         let a0 = arena.allowed[c0 * arena.ntrig];
         arena.initial = (0..nv)
             .filter(|&e| a0 >> e & 1 == 1)
@@ -706,7 +733,7 @@ impl<'a> Arena<'a> {
     /// The label class of position `p`'s state.
     #[inline]
     pub fn class(&self, s: u32) -> usize {
-        self.class_of[s as usize] as usize
+        self.class_of.get(s as usize)
     }
 
     /// Whether a safety conjunct fails at `p`.
