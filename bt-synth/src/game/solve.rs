@@ -37,8 +37,13 @@ const UNCOUNTED: u8 = u8::MAX;
 /// A layer solved for every goal at once (a reach toward the layers above it, the same
 /// for each goal) keeps its entries in table 0 only: writing them to every table cost
 /// a third of the pass.
+///
+/// A solve that asks only who wins ([`wins`]) keeps no tables: nothing is recorded and
+/// every entry reads as missing.
 #[derive(Clone, Debug, Default)]
 pub struct Strategy {
+    /// Whether entries are recorded.
+    on: bool,
     act: Vec<Vec<u8>>,
     rank: Vec<Vec<u32>>,
     /// Per monitor value: its entries are table 0's for every goal.
@@ -48,11 +53,12 @@ pub struct Strategy {
 }
 
 impl Strategy {
-    fn new(goals: usize, g: &Arena<'_>) -> Strategy {
-        let np = g.num_positions();
+    fn new(goals: usize, g: &Arena<'_>, on: bool) -> Strategy {
+        let np = if on { g.num_positions() } else { 0 };
         let (by_ns, nv_shift) = g.monitor_decoder();
         // One fresh zeroed allocation per table (`vec![row; n]` would copy the first).
         Strategy {
+            on,
             act: (0..goals).map(|_| vec![0; np]).collect(),
             rank: (0..goals).map(|_| vec![0; np]).collect(),
             shared: vec![false; g.nm],
@@ -85,17 +91,26 @@ impl Strategy {
     /// The action for goal `k` at position `p`, or [`NO_ACTION`].
     #[inline]
     pub fn act(&self, k: usize, p: usize) -> u8 {
+        if !self.on {
+            return NO_ACTION;
+        }
         !self.act[self.table(k, p)][p]
     }
 
     /// When `p` was won for goal `k` (`u32::MAX`: never).
     #[inline]
     pub fn rank(&self, k: usize, p: usize) -> u32 {
+        if !self.on {
+            return u32::MAX;
+        }
         !self.rank[self.table(k, p)][p]
     }
 
     #[inline]
     fn set(&mut self, k: usize, p: usize, a: u8, rank: u32) {
+        if !self.on {
+            return;
+        }
         self.act[k][p] = !a;
         self.rank[k][p] = !rank;
     }
@@ -103,6 +118,9 @@ impl Strategy {
     /// [`Strategy::set`] for every goal.
     #[inline]
     fn set_all(&mut self, p: usize, a: u8, rank: u32) {
+        if !self.on {
+            return;
+        }
         let tables = if self.is_shared(p) { 1 } else { self.goals() };
         for k in 0..tables {
             self.set(k, p, a, rank);
@@ -142,6 +160,13 @@ struct Solver<'a, 'b> {
     counted: Vec<usize>,
     /// Per node counters of [`Solver::attr`]: answers not yet won.
     left: Vec<u8>,
+    /// The positions of the active blocks [`Solver::attr`] may still add, as a bitset:
+    /// read at every step, and an eighth of the size of the `within` and `y` it stands
+    /// for (a pass's working set then stays in cache).
+    open: Vec<u64>,
+    /// Whether [`Solver::open`] holds the current call's set (it is loaded lazily: most
+    /// passes have nothing to add).
+    open_ready: bool,
     /// Per node of one monitor value (the same for every value): its number of answers.
     answers: Vec<u8>,
     /// Per position scratch counters.
@@ -168,12 +193,28 @@ pub fn solve(g: &Arena<'_>) -> Solution {
     solve_within(g, None)
 }
 
+/// Whether every initial position is winning: [`solve`] without the strategy, for the
+/// questions that need only the verdict (a part game, a drop test of derive mode).
+pub fn wins(g: &Arena<'_>) -> bool {
+    run(g, None, false).wins
+}
+
+/// The winning region, without the strategy.
+pub fn winning_region(g: &Arena<'_>) -> Vec<bool> {
+    run(g, None, false).win
+}
+
 /// Solve the game with the agent kept inside `allowed` (all positions when `None`).
 ///
 /// [`super::keep::env_wins`] is the region to pass when a strategy found without it
 /// wins only vacuously: inside it the environment can keep its assumptions whatever
 /// the agent does.
 pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
+    run(g, allowed, true)
+}
+
+/// [`solve_within`], with the strategy recorded when `record`.
+fn run(g: &Arena<'_>, allowed: Option<&[bool]>, record: bool) -> Solution {
     let env_ok = allowed;
     let np = g.num_positions();
     let goals = g.goals.len().max(1);
@@ -191,12 +232,14 @@ pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
         cnt: vec![UNCOUNTED; g.num_nodes()],
         counted: Vec::new(),
         left: vec![0; g.num_nodes()],
+        open: vec![0; np.div_ceil(64)],
+        open_ready: false,
         // At most 64 valuations: a node's answers fit a byte.
         answers: (0..g.ns as u32)
             .flat_map(|t| (0..g.ntrig).map(move |tr| g.answers_at(t, tr) as u8))
             .collect(),
         good: vec![0; np],
-        strat: Strategy::new(goals, g),
+        strat: Strategy::new(goals, g, record),
         clock: 0,
         h,
         blocks: (0..g.nm as u32).collect(),
@@ -573,8 +616,9 @@ impl Solver<'_, '_> {
         g.legal_moves(p, |a, n| {
             let ok = g.answer_mask(n);
             let freedom = ok.count_ones();
-            // Ties go to the earlier action: a later one must leave strictly more.
-            if best.is_some_and(|(f, _)| freedom <= f) {
+            // Ties go to the earlier action: a later one must leave strictly more. Where
+            // no strategy is recorded, any action will do.
+            if best.is_some_and(|(f, _)| freedom <= f || !self.strat.on) {
                 return;
             }
             let mut rest = ok;
@@ -602,15 +646,30 @@ impl Solver<'_, '_> {
         let g = self.g;
         let table = goal.unwrap_or(0);
         let seeds = match fresh {
-            Some(new) => new,
+            Some(new) => {
+                if self.open_ready {
+                    for &p in &new {
+                        self.open[p >> 6] &= !(1 << (p & 63));
+                    }
+                }
+                new
+            }
             None => {
                 for &m in &self.blocks {
                     let r = self.nodes_of(m);
                     self.left[r].copy_from_slice(&self.answers);
                 }
+                self.open_ready = false;
                 self.seeds(y)
             }
         };
+        if seeds.is_empty() {
+            return;
+        }
+        if !self.open_ready {
+            self.load_open(y, within);
+            self.open_ready = true;
+        }
         // Each entry carries its rank: reading it back from the table would be a cache
         // miss per step on a large game.
         let mut queue: VecDeque<(usize, u32)> = seeds
@@ -633,7 +692,9 @@ impl Solver<'_, '_> {
             });
             for &n in &won {
                 g.node_preds(n, |p, a| {
-                    if within[p] && !y[p] {
+                    let bit = 1 << (p & 63);
+                    if self.open[p >> 6] & bit != 0 {
+                        self.open[p >> 6] &= !bit;
                         y[p] = true;
                         self.record(goal, p, a);
                         queue.push_back((p, self.clock));
@@ -641,6 +702,22 @@ impl Solver<'_, '_> {
                 });
             }
             self.scratch = won;
+        }
+    }
+
+    /// Set [`Solver::open`] to `within` outside `y`, over the active blocks (the only
+    /// positions a pass adds).
+    fn load_open(&mut self, y: &[bool], within: &[bool]) {
+        let block = self.g.ns * self.g.nv;
+        for &m in &self.blocks {
+            let (lo, hi) = (m as usize * block, (m as usize + 1) * block);
+            self.open[lo >> 6..=(hi - 1) >> 6].fill(0);
+        }
+        for &m in &self.blocks {
+            let (lo, hi) = (m as usize * block, (m as usize + 1) * block);
+            for p in lo..hi {
+                self.open[p >> 6] |= u64::from(within[p] && !y[p]) << (p & 63);
+            }
         }
     }
 

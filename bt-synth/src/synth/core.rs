@@ -7,7 +7,7 @@ use super::{heuristic, labels, mine};
 use std::collections::HashMap;
 
 use crate::error::{Error, ErrorKind, Explanation, PlayStep, Result};
-use crate::game::{arena::Arena, solve::solve};
+use crate::game::{arena::Arena, solve::winning_region};
 use crate::ltl::Prop;
 use crate::ltl::{AssumptionPart, TaskPart};
 use crate::spec::{Mode, Spec};
@@ -212,8 +212,8 @@ fn counter_play(
     let g = Arena::for_task(spec, &task, declared)?;
     let machine = Machine::new(tree);
     let mut memory = machine.initial_memory();
-    let sol = solve(&g);
-    let Some(&start) = g.initial.iter().find(|&&p| !sol.win[p]) else {
+    let win = winning_region(&g);
+    let Some(&start) = g.initial.iter().find(|&&p| !win[p]) else {
         return Ok(None);
     };
     let world = &spec.world;
@@ -256,7 +256,7 @@ fn counter_play(
         };
         let mut next: Option<usize> = None;
         g.answers(n, |q| {
-            if !sol.win[q] && (next.is_none() || g.is_bad(q)) {
+            if !win[q] && (next.is_none() || g.is_bad(q)) {
                 next = Some(q);
             }
         });

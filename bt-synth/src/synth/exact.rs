@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use crate::error::Result;
 use crate::game::keep::env_wins;
-use crate::game::solve::solve_within;
+use crate::game::solve::{solve_within, wins};
 use crate::game::{arena::Arena, extract::extract, solve::solve, Solution};
 use crate::ltl::{AssumptionPart, Conjunct, TaskPart};
 use crate::spec::Spec;
@@ -97,12 +97,21 @@ pub fn solve_spec_from(
 /// Whether the agent wins `spec` with only the task conjuncts `keep` (by index) under
 /// `assumptions`.
 pub fn wins_with(spec: &Spec, keep: &[usize], assumptions: &[AssumptionPart]) -> Result<bool> {
-    Ok(solve(&Arena::for_task(spec, &part(spec, keep), assumptions)?).wins)
+    Ok(wins(&Arena::for_task(
+        spec,
+        &part(spec, keep),
+        assumptions,
+    )?))
 }
 
 /// The task conjuncts `keep` (by index) of `spec`, for [`Arena::for_task`].
 pub fn part(spec: &Spec, keep: &[usize]) -> Vec<Conjunct<TaskPart>> {
     keep.iter().map(|&i| spec.task[i].clone()).collect()
+}
+
+/// Whether the agent wins `spec` under `assumptions`.
+pub fn wins_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
+    Ok(wins(&Arena::new(spec, assumptions)?))
 }
 
 /// The solved game of `spec` under `assumptions`, when the agent wins it.

@@ -8,7 +8,7 @@
 //! conjunct is needed (dropping it loses), and the environment can keep the whole set
 //! whatever the agent does ([`crate::game::keep`]).
 
-use super::exact::{winning, wins_with};
+use super::exact::{winning, wins_under, wins_with};
 use super::{heuristic, with_derived, Derived};
 use crate::error::Result;
 use crate::game::Solution;
@@ -50,10 +50,12 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         return Ok(None);
     };
     // Safety assumptions are the stronger demands: try dropping them first, then
-    // fairness, each while the agent still wins.
+    // fairness, each while the agent still wins. A drop test asks only who wins; the
+    // strategy is solved for once, for the set that remains.
     let mut order: Vec<usize> = (0..pool.len()).collect();
     order.sort_by_key(|&i| !is_safety(&pool[i].kind));
     let mut keep = vec![true; pool.len()];
+    let mut dropped = false;
     for i in order {
         keep[i] = false;
         let rest: Vec<Derived> = pool
@@ -66,9 +68,10 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
             keep[i] = true;
             continue;
         }
-        match winning_under(spec, declared, &rest)? {
-            Some(sol) => solution = sol,
-            None => keep[i] = true,
+        if wins_under(spec, &with_derived(declared, &rest))? {
+            dropped = true;
+        } else {
+            keep[i] = true;
         }
     }
     let derived: Vec<Derived> = pool
@@ -77,6 +80,15 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         .filter(|(_, &k)| k)
         .map(|(d, _)| d)
         .collect();
+    if dropped {
+        // The set the last successful drop test won under.
+        solution = winning_under(spec, declared, &derived)?.ok_or_else(|| {
+            super::internal(
+                spec,
+                "the derived assumptions won the drop test but not the game",
+            )
+        })?;
+    }
     let all = with_derived(declared, &derived);
     // The derived set must be keepable with the declared assumptions. Where the declared
     // liveness assumptions cannot be kept against every agent on their own, that is not
