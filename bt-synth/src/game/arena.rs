@@ -12,7 +12,7 @@ use crate::error::{Error, ErrorKind, Result};
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
 use crate::spec::Spec;
 use crate::synth::envspace::{EnvSpace, MAX_ENV};
-use crate::world::World;
+use crate::world::{LabelClasses, World};
 
 /// Most monitor bits a game may need (positions grow as `2^bits`).
 pub const MAX_BITS: usize = 16;
@@ -91,7 +91,7 @@ pub struct Arena<'a> {
     /// `2^bits`.
     pub nm: usize,
     /// Label class of each state.
-    class_of: Classes,
+    class_of: &'a LabelClasses,
     /// Label of each class.
     pub class_label: Vec<u64>,
     /// Number of trigger patterns `T` (pattern 0 triggers nothing).
@@ -153,32 +153,6 @@ pub(crate) struct NodeParts {
     at: usize,
 }
 
-/// Each state's label class, a byte each where there are few classes: every step of
-/// every pass reads it, for the state and its neighbours, and a smaller table stays in
-/// the cache.
-enum Classes {
-    Byte(Vec<u8>),
-    Word(Vec<u32>),
-}
-
-impl Classes {
-    fn new(class_of: Vec<u32>, classes: usize) -> Classes {
-        if classes <= 256 {
-            Classes::Byte(class_of.into_iter().map(|c| c as u8).collect())
-        } else {
-            Classes::Word(class_of)
-        }
-    }
-
-    #[inline]
-    fn get(&self, s: usize) -> usize {
-        match self {
-            Classes::Byte(v) => v[s] as usize,
-            Classes::Word(v) => v[s] as usize,
-        }
-    }
-}
-
 /// Division by a divisor fixed when the game is built, by a multiplication (Lemire,
 /// Kaser and Kurz, "Faster remainder by direct computation", 2019): position and node
 /// indices are decoded in every step of every fixpoint, and a hardware divide costs
@@ -236,30 +210,9 @@ impl<'a> Arena<'a> {
         let nv = space.size();
         let ns = world.num_states();
 
-        // Label classes.
-        let mut class_ids: HashMap<u64, u32> = HashMap::new();
-        let mut class_label = Vec::new();
-        // Neighbouring states mostly share a label: remember the last one rather than
-        // hash every state's.
-        let mut last: Option<(u64, u32)> = None;
-        let class_of: Vec<u32> = (0..ns as u32)
-            .map(|s| {
-                let l = world.label(s);
-                if let Some((ll, c)) = last {
-                    if ll == l {
-                        return c;
-                    }
-                }
-                let c = *class_ids.entry(l).or_insert_with(|| {
-                    class_label.push(l);
-                    class_label.len() as u32 - 1
-                });
-                last = Some((l, c));
-                c
-            })
-            .collect();
+        let class_of = world.label_classes();
+        let class_label = class_of.labels().to_vec();
         let nc = class_label.len();
-        let class_of = Classes::new(class_of, nc);
 
         // A conjunct written twice is one obligation: one bit, one goal.
         let mut seen_parts: std::collections::HashSet<(&str, Vec<&BoolExpr>)> =
@@ -733,7 +686,7 @@ impl<'a> Arena<'a> {
     /// The label class of position `p`'s state.
     #[inline]
     pub fn class(&self, s: u32) -> usize {
-        self.class_of.get(s as usize)
+        self.class_of.of(s)
     }
 
     /// Whether a safety conjunct fails at `p`.

@@ -676,6 +676,7 @@ impl Solver<'_, '_> {
             .into_iter()
             .map(|q| (q, self.strat.rank(table, q)))
             .collect();
+        let mut joined = false;
         while let Some((q, below)) = queue.pop_front() {
             // The number of moves the agent can guarantee: one more than the answer
             // that completed the node (answers join in order of rank).
@@ -695,13 +696,22 @@ impl Solver<'_, '_> {
                     let bit = 1 << (p & 63);
                     if self.open[p >> 6] & bit != 0 {
                         self.open[p >> 6] &= !bit;
-                        y[p] = true;
+                        joined = true;
                         self.record(goal, p, a);
                         queue.push_back((p, self.clock));
                     }
                 });
             }
             self.scratch = won;
+        }
+        // `y` gains what left `open`: one pass in order, not a write per step.
+        if joined {
+            let block = g.ns * g.nv;
+            for &m in &self.blocks {
+                for p in m as usize * block..(m as usize + 1) * block {
+                    y[p] |= within[p] && self.open[p >> 6] >> (p & 63) & 1 == 0;
+                }
+            }
         }
     }
 

@@ -7,6 +7,7 @@ use std::collections::HashMap;
 use super::envspace::{EnvMask, EnvSpace};
 use crate::ltl::{AssumptionPart, BoolExpr, TaskPart};
 use crate::spec::Spec;
+use crate::world::LabelClasses;
 
 /// How a race conjunct `G(q -> p)` (with `q` environmental) is handled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,7 +61,7 @@ pub struct Constraints {
     /// Distinct labels.
     pub infos: Vec<LabelInfo>,
     /// Index into `infos` of each state's label.
-    pub label_of: Vec<u32>,
+    label_of: LabelClasses,
     /// `masks[guard[s * actions + a]]`: the valuations under which action `a` in `s` is
     /// safe (0 where unavailable or where it enters a forbidden state). Indices into a
     /// few distinct masks keep this table small, which the backward searches feel.
@@ -74,25 +75,20 @@ impl Constraints {
     /// Analyse `spec` with race conjuncts handled as `races` says (indexed by conjunct).
     pub fn new(spec: &Spec, space: EnvSpace, handling: &Handling) -> Constraints {
         let world = &spec.world;
-        let mut index: HashMap<u64, u32> = HashMap::new();
-        let mut infos = Vec::new();
-        let mut label_of = Vec::with_capacity(world.num_states());
-        for s in 0..world.num_states() as u32 {
-            let label = world.label(s);
-            let id = *index.entry(label).or_insert_with(|| {
-                infos.push(label_info(spec, &space, label, handling));
-                infos.len() as u32 - 1
-            });
-            label_of.push(id);
-        }
+        let label_of = world.label_classes().clone();
+        let mut infos: Vec<LabelInfo> = label_of
+            .labels()
+            .iter()
+            .map(|&label| label_info(spec, &space, label, handling))
+            .collect();
         drop_dead_invariants(spec, &space, &mut infos);
         let na = world.num_actions();
         let mut guard = vec![0u8; world.num_states() * na];
         let mut masks: Vec<EnvMask> = vec![0];
         for s in 0..world.num_states() as u32 {
-            let here = &infos[label_of[s as usize] as usize];
+            let here = &infos[label_of.of(s)];
             for (a, t) in world.moves(s) {
-                let there = &infos[label_of[t as usize] as usize];
+                let there = &infos[label_of.of(t)];
                 // `G(q -> G p)`: once in a `p` state the trigger may have held, so never
                 // leave `p` again (states without `p` are only those where `q` cannot hold).
                 if there.forbidden_by.is_some() || here.invariant & !there.invariant != 0 {
@@ -127,7 +123,7 @@ impl Constraints {
 
     /// The label information of state `s`.
     pub fn info(&self, s: u32) -> &LabelInfo {
-        &self.infos[self.label_of[s as usize] as usize]
+        &self.infos[self.label_of.of(s)]
     }
 
     /// The valuations possible in `s`.
@@ -332,18 +328,16 @@ impl Constraints {
             .iter()
             .map(|i| self.space.mask(f, i.label) & i.possible != 0)
             .collect();
-        self.label_of
-            .iter()
-            .map(|&l| by_label[l as usize])
+        (0..self.label_of.num_states())
+            .map(|s| by_label[self.label_of.of(s as u32)])
             .collect()
     }
 
     /// The states whose labels satisfy the agent formula `f` (evaluated once per label).
     pub fn states_where(&self, f: &BoolExpr) -> Vec<bool> {
         let by_label: Vec<bool> = self.infos.iter().map(|i| f.eval(i.label, 0)).collect();
-        self.label_of
-            .iter()
-            .map(|&l| by_label[l as usize])
+        (0..self.label_of.num_states())
+            .map(|s| by_label[self.label_of.of(s as u32)])
             .collect()
     }
 }

@@ -2,11 +2,14 @@
 //! deterministic actions with the null action `stay` at index 0 in every state, labels
 //! as bitsets, successors and predecessors.
 
+mod classes;
 mod draw;
 mod explicit;
 mod grid;
 
 use std::sync::OnceLock;
+
+pub(crate) use classes::LabelClasses;
 
 pub use draw::draw_path;
 
@@ -64,6 +67,8 @@ pub struct World {
     /// [`World::all_incoming`]'s index, built by its first call (each game of a spec
     /// asks for the same one).
     all_in: OnceLock<Incoming>,
+    /// [`World::label_classes`], built by its first call.
+    classes: OnceLock<LabelClasses>,
     layout: Layout,
 }
 
@@ -120,6 +125,7 @@ impl World {
             in_start,
             in_moves,
             all_in: OnceLock::new(),
+            classes: OnceLock::new(),
             actions,
             next,
             initial,
@@ -150,6 +156,11 @@ impl World {
             }
         }
         (start, moves)
+    }
+
+    /// The states grouped by label.
+    pub(crate) fn label_classes(&self) -> &LabelClasses {
+        self.classes.get_or_init(|| LabelClasses::new(&self.labels))
     }
 
     /// Every move `(s, a)` into each state, self moves included, in CSR form: the moves
