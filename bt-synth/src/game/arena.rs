@@ -143,6 +143,14 @@ pub struct Arena<'a> {
     by_ntrig: Divisor,
 }
 
+/// A hint that `x` will be read soon.
+#[inline]
+pub(crate) fn prefetch<T>(x: Option<&T>) {
+    if let Some(x) = x {
+        mem_prefetch::prefetch_read_data::<T, 3>(x);
+    }
+}
+
 /// An environment node by its parts: the monitor value `m`, the state `t` the agent
 /// moved to, the trigger pattern `tr`, and `at = class(t) * T + tr`.
 #[derive(Clone, Copy, Debug)]
@@ -651,6 +659,26 @@ impl<'a> Arena<'a> {
             })
             .collect();
         Ok(arena)
+    }
+
+    /// Ask the cache for what [`Arena::position_preds`] and [`Arena::node_preds`] will
+    /// read for position `q`, whose incoming moves' index [`Arena::prefetch_index`]
+    /// asked for earlier: a backward search is a chain of dependent loads at scattered
+    /// states, and prefetching the entries a few queue places ahead halves its time on
+    /// a game larger than the cache. `counters` is the caller's per-node table.
+    #[inline]
+    pub(crate) fn prefetch_preds<T>(&self, q: usize, counters: &[T]) {
+        let (m, t, _) = self.decode(q);
+        let t = t as usize;
+        prefetch(counters.get((m as usize * self.ns + t) * self.ntrig));
+        prefetch(self.invite.get(t * self.ntrig));
+        prefetch(self.inc.get(self.inc_start[t] as usize));
+    }
+
+    /// Ask the cache for the index of the moves into `q`'s state.
+    #[inline]
+    pub(crate) fn prefetch_index(&self, q: usize) {
+        prefetch(self.inc_start.get(self.decode(q).1 as usize));
     }
 
     /// Number of positions.

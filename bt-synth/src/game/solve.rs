@@ -23,6 +23,10 @@ use super::arena::{Arena, Divisor};
 /// No action recorded.
 pub const NO_ACTION: u8 = u8::MAX;
 
+/// How many queue places ahead a backward search prefetches what it will read
+/// ([`Arena::prefetch_preds`]); the index of incoming moves twice as far.
+const LOOKAHEAD: usize = 8;
+
 /// A node [`Solver::safety`] did not count (a node has at most 64 answers).
 const UNCOUNTED: u8 = u8::MAX;
 
@@ -678,6 +682,12 @@ impl Solver<'_, '_> {
             .collect();
         let mut joined = false;
         while let Some((q, below)) = queue.pop_front() {
+            if let Some(&(ahead, _)) = queue.get(LOOKAHEAD) {
+                g.prefetch_preds(ahead, &self.left);
+            }
+            if let Some(&(ahead, _)) = queue.get(2 * LOOKAHEAD) {
+                g.prefetch_index(ahead);
+            }
             // The number of moves the agent can guarantee: one more than the answer
             // that completed the node (answers join in order of rank).
             self.clock = if below == u32::MAX { 0 } else { below } + 1;
