@@ -12,7 +12,7 @@ use crate::error::{Error, ErrorKind, Result};
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
 use crate::spec::Spec;
 use crate::synth::envspace::{EnvSpace, MAX_ENV};
-use crate::world::{LabelClasses, World};
+use crate::world::{prefetch, LabelClasses, World};
 
 /// Most monitor bits a game may need (positions grow as `2^bits`).
 pub const MAX_BITS: usize = 16;
@@ -141,14 +141,6 @@ pub struct Arena<'a> {
     nv_shift: u32,
     by_ns: Divisor,
     by_ntrig: Divisor,
-}
-
-/// A hint that `x` will be read soon.
-#[inline]
-pub(crate) fn prefetch<T>(x: Option<&T>) {
-    if let Some(x) = x {
-        mem_prefetch::prefetch_read_data::<T, 3>(x);
-    }
 }
 
 /// An environment node by its parts: the monitor value `m`, the state `t` the agent

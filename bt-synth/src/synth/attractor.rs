@@ -9,7 +9,7 @@
 use super::constraints::Constraints;
 use super::envspace::EnvMask;
 use crate::ltl::BoolExpr;
-use crate::world::{World, STAY};
+use crate::world::{prefetch, World, STAY};
 
 /// A liveness promise of the environment, usable to justify waiting.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -35,6 +35,10 @@ pub struct Candidate {
 
 /// Unreached.
 pub const INF: u32 = u32::MAX;
+
+/// How many queue places ahead [`attract`] asks the cache for what a state's origins
+/// hold (their moves twice as far, the moves' index four times).
+const LOOKAHEAD: usize = 4;
 
 /// The attractor of `target` within `arena`: each state's rank, [`INF`] outside.
 /// With `collect`, unjustified waits are allowed and recorded instead of refused.
@@ -62,6 +66,21 @@ pub fn attract(
     while head < queue.len() {
         let t = queue[head];
         head += 1;
+        // Ask the cache ahead for what the coming entries read: their moves' index, the
+        // moves, then what each move's origin holds.
+        if let Some(&ahead) = queue.get(head + 4 * LOOKAHEAD) {
+            world.prefetch_index(ahead);
+        }
+        if let Some(&ahead) = queue.get(head + 2 * LOOKAHEAD) {
+            world.prefetch_moves_into(ahead);
+        }
+        if let Some(&ahead) = queue.get(head + LOOKAHEAD) {
+            for &(s, a) in world.moves_into(ahead) {
+                prefetch(level.get(s as usize));
+                prefetch(need.get(s as usize));
+                c.prefetch(s, a);
+            }
+        }
         let next = level[t as usize] + 1;
         for &(s, a) in world.moves_into(t) {
             let su = s as usize;

@@ -136,6 +136,13 @@ impl Constraints {
         self.info(s).forbidden_by.is_none()
     }
 
+    /// Ask the cache for what [`Constraints::guard`] and [`Constraints::possible`] read.
+    #[inline]
+    pub(crate) fn prefetch(&self, s: u32, a: u8) {
+        crate::world::prefetch(self.guard.get(s as usize * self.actions + a as usize));
+        self.label_of.prefetch(s);
+    }
+
     /// The guard of action `a` in state `s`.
     pub fn guard(&self, s: u32, a: u8) -> EnvMask {
         self.masks[self.guard[s as usize * self.actions + a as usize] as usize]

@@ -62,6 +62,15 @@ impl LabelClasses {
         }
     }
 
+    /// Ask the cache for state `s`'s class.
+    #[inline]
+    pub(crate) fn prefetch(&self, s: u32) {
+        match &self.of {
+            Ids::Byte(v) => super::prefetch(v.get(s as usize)),
+            Ids::Word(v) => super::prefetch(v.get(s as usize)),
+        }
+    }
+
     /// Number of states.
     pub(crate) fn num_states(&self) -> usize {
         match &self.of {

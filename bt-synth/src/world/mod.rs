@@ -16,6 +16,16 @@ pub use draw::draw_path;
 pub use explicit::{ExplicitSpec, Transition, MAX_ACTIONS};
 pub use grid::{Direction, DirectionSet, GridSpec, GRID_ACTIONS, MAX_GRID_CELLS};
 
+/// A hint that `x` will be read soon: the backward searches are chains of dependent
+/// loads at scattered states, and asking for an entry a few queue places ahead hides
+/// most of the wait on a world larger than the cache.
+#[inline]
+pub(crate) fn prefetch<T>(x: Option<&T>) {
+    if let Some(x) = x {
+        mem_prefetch::prefetch_read_data::<T, 3>(x);
+    }
+}
+
 /// Marks an action that is not available in a state.
 pub const NO_STATE: u32 = u32::MAX;
 
@@ -188,6 +198,19 @@ impl World {
             (start, moves)
         });
         (start, moves)
+    }
+
+    /// Ask the cache for the index of [`World::moves_into`]`(t)`.
+    #[inline]
+    pub(crate) fn prefetch_index(&self, t: u32) {
+        prefetch(self.in_start.get(t as usize));
+    }
+
+    /// Ask the cache for [`World::moves_into`]`(t)`, whose index
+    /// [`World::prefetch_index`] asked for earlier.
+    #[inline]
+    pub(crate) fn prefetch_moves_into(&self, t: u32) {
+        prefetch(self.in_moves.get(self.in_start[t as usize] as usize));
     }
 
     /// Every move `(s, a)` into `t` from another state.
