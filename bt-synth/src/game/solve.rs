@@ -110,6 +110,19 @@ impl Strategy {
         !self.rank[self.table(k, p)][p]
     }
 
+    /// The highest rank of goal `k` among the positions of `among` in `set` (0 if none).
+    fn highest_rank(&self, k: usize, among: impl Iterator<Item = usize>, set: &[bool]) -> u32 {
+        if !self.on {
+            return 0;
+        }
+        among
+            .filter(|&p| set[p])
+            .map(|p| self.rank(k, p))
+            .filter(|&r| r != u32::MAX)
+            .max()
+            .unwrap_or(0)
+    }
+
     #[inline]
     fn set(&mut self, k: usize, p: usize, a: u8, rank: u32) {
         if !self.on {
@@ -264,16 +277,21 @@ fn run(g: &Arena<'_>, allowed: Option<&[bool]>, record: bool) -> Solution {
         scratch: Vec::new(),
     };
     let doomed: Vec<bool> = g.doomed.repeat(g.nm);
+    // Safe positions (or doomed ones) inside `allowed`, a monitor value at a time.
     let mut universe = vec![false; np];
-    for m in 0..g.nm as u32 {
-        for s in 0..g.ns as u32 {
-            let c = g.class(s);
-            let inv = m & g.inv_fail[c] != 0;
-            for e in 0..g.nv {
-                let p = g.pos(m, s, e);
-                universe[p] =
-                    doomed[p] || (!inv && !g.bad_ce[c * g.nv + e] && env_ok.is_none_or(|w| w[p]));
+    let nv = g.nv;
+    for (m, block) in universe.chunks_exact_mut(g.ns * nv).enumerate() {
+        for (s, here) in block.chunks_exact_mut(nv).enumerate() {
+            let c = g.class(s as u32);
+            if m as u32 & g.inv_fail[c] == 0 {
+                for (u, &bad) in here.iter_mut().zip(&g.bad_ce[c * nv..(c + 1) * nv]) {
+                    *u = !bad;
+                }
             }
+        }
+        let at = m * g.ns * nv;
+        for (i, u) in block.iter_mut().enumerate() {
+            *u = g.doomed[i] || (*u && env_ok.is_none_or(|w| w[at + i]));
         }
     }
     // Doomed positions are won whatever the agent does there.
@@ -381,13 +399,24 @@ impl Solver<'_, '_> {
             let blocks: Vec<u32> = (0..g.nm as u32)
                 .filter(|m| m & done_mask == layer)
                 .collect();
-            self.focus(blocks, won_rank.clone());
+            self.focus(blocks.clone(), won_rank.clone());
+            let block = g.ns * g.nv;
+            let ranges = || {
+                blocks
+                    .iter()
+                    .map(move |&m| m as usize * block..(m as usize + 1) * block)
+            };
             let mut inside = vec![false; np];
-            for p in self.positions() {
-                inside[p] = universe[p];
+            for r in ranges() {
+                inside[r.clone()].copy_from_slice(&universe[r]);
             }
             let z = if layer == done_mask {
-                let here: Vec<bool> = (0..np).map(|p| base[p] && inside[p]).collect();
+                let mut here = vec![false; np];
+                for r in ranges() {
+                    for p in r {
+                        here[p] = base[p] && inside[p];
+                    }
+                }
                 self.gr1_goals(&here, &inside, None, &others)
             } else {
                 for &m in &self.blocks {
@@ -395,17 +424,11 @@ impl Solver<'_, '_> {
                 }
                 self.reach(&win, &inside, None)
             };
-            let layer_positions: Vec<usize> = self.positions().collect();
-            for p in layer_positions {
+            for p in ranges().flatten() {
                 win[p] |= z[p] && inside[p];
-                if win[p] {
-                    for (k, top) in won_rank.iter_mut().enumerate() {
-                        let r = self.strat.rank(k, p);
-                        if r != u32::MAX {
-                            *top = (*top).max(r);
-                        }
-                    }
-                }
+            }
+            for (k, top) in won_rank.iter_mut().enumerate() {
+                *top = (*top).max(self.strat.highest_rank(k, ranges().flatten(), &win));
             }
         }
         let all: Vec<u32> = (0..g.nm as u32).collect();
