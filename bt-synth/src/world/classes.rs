@@ -84,3 +84,34 @@ impl LabelClasses {
         &self.labels
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::LabelClasses;
+
+    /// Classes are numbered in order of first appearance, a byte per state up to 256
+    /// classes and a word per state past that, and both read back the same way.
+    #[test]
+    fn classes_number_labels_in_order_of_first_appearance_at_any_count() {
+        for distinct in [1u64, 3, 256, 257, 1000] {
+            // Runs of equal labels (the cached path) and returns to earlier labels.
+            let labels: Vec<u64> = (0..3 * distinct)
+                .map(|i| (i / 2) % distinct * 7 + 1)
+                .collect();
+            let classes = LabelClasses::new(&labels);
+            assert_eq!(classes.num_states(), labels.len());
+            assert_eq!(classes.labels().len(), distinct as usize);
+            for (s, &l) in labels.iter().enumerate() {
+                assert_eq!(classes.labels()[classes.of(s as u32)], l, "state {s}");
+            }
+            let firsts: Vec<u64> = classes.labels().to_vec();
+            let mut seen = Vec::new();
+            for &l in &labels {
+                if !seen.contains(&l) {
+                    seen.push(l);
+                }
+            }
+            assert_eq!(firsts, seen);
+        }
+    }
+}
