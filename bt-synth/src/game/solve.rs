@@ -324,24 +324,40 @@ impl Solver<'_, '_> {
     /// inside them, and those outside that a move into their state can lead to.
     fn seeds(&self, y: &[bool]) -> Vec<usize> {
         let mut out = Vec::new();
-        self.each_seed(y, |p| out.push(p));
+        let block = self.g.ns * self.g.nv;
+        for m in 0..self.g.nm {
+            let base = m * block;
+            if self.active[m] {
+                out.extend((base..base + block).filter(|&p| y[p]));
+            } else {
+                self.seeds_at(y, m, &self.rewriting, |p| out.push(p));
+            }
+        }
         out
     }
 
-    /// [`Solver::seeds`], one at a time, in order.
-    fn each_seed(&self, y: &[bool], mut f: impl FnMut(usize)) {
-        let g = self.g;
-        let block = g.ns * g.nv;
-        for m in 0..g.nm {
-            let base = m * block;
-            if self.active[m] {
-                (base..base + block).filter(|&p| y[p]).for_each(&mut f);
-            } else {
-                for &s in &self.rewriting {
-                    let p = base + s as usize * g.nv;
-                    (p..p + g.nv).filter(|&p| y[p]).for_each(&mut f);
-                }
-            }
+    /// [`Solver::seeds`] at the states `at` only (ascending; `of` marks them), one at a
+    /// time, in order.
+    fn seeds_among(&self, y: &[bool], at: &[u32], of: &[bool], mut f: impl FnMut(usize)) {
+        let rewriting: Vec<u32> = self
+            .rewriting
+            .iter()
+            .copied()
+            .filter(|&s| of[s as usize])
+            .collect();
+        for m in 0..self.g.nm {
+            let states = if self.active[m] { at } else { &rewriting };
+            self.seeds_at(y, m, states, &mut f);
+        }
+    }
+
+    /// The positions of `y` with monitor value `m` at the states `states`, in order.
+    fn seeds_at(&self, y: &[bool], m: usize, states: &[u32], mut f: impl FnMut(usize)) {
+        let nv = self.g.nv;
+        let base = m * self.g.ns * nv;
+        for &s in states {
+            let p = base + s as usize * nv;
+            (p..p + nv).filter(|&p| y[p]).for_each(&mut f);
         }
     }
 
@@ -782,12 +798,9 @@ impl Solver<'_, '_> {
                 feeds[t as usize] = true;
             }
         }
+        let fed: Vec<u32> = (0..g.ns as u32).filter(|&t| feeds[t as usize]).collect();
         let mut queue: VecDeque<usize> = VecDeque::new();
-        self.each_seed(y, |q| {
-            if feeds[g.decode(q).1 as usize] {
-                queue.push_back(q);
-            }
-        });
+        self.seeds_among(y, &fed, &feeds, |q| queue.push_back(q));
         let mut nodes = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop_front() {
             nodes.clear();
