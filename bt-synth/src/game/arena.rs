@@ -93,7 +93,7 @@ pub struct Arena<'a> {
     /// Label class of each state.
     class_of: &'a LabelClasses,
     /// Label of each class.
-    pub class_label: Vec<u64>,
+    pub class_label: &'a [u64],
     /// Number of trigger patterns `T` (pattern 0 triggers nothing).
     pub ntrig: usize,
     /// Each pattern: bit `k` set when the `k`-th transition assumption (`G(b -> X c)` or
@@ -211,7 +211,7 @@ impl<'a> Arena<'a> {
         let ns = world.num_states();
 
         let class_of = world.label_classes();
-        let class_label = class_of.labels().to_vec();
+        let class_label = class_of.labels();
         let nc = class_label.len();
 
         // A conjunct written twice is one obligation: one bit, one goal.

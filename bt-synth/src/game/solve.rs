@@ -307,11 +307,19 @@ fn run(g: &Arena<'_>, allowed: Option<&[bool]>, record: bool) -> Solution {
     }
 }
 
-/// The positions of the monitor values `blocks` (`block` positions each), in order.
-fn block_positions(blocks: &[u32], block: usize) -> impl Iterator<Item = usize> + '_ {
+/// The position ranges of the monitor values `blocks` (`block` positions each), in order.
+fn block_ranges(
+    blocks: &[u32],
+    block: usize,
+) -> impl Iterator<Item = std::ops::Range<usize>> + Clone + '_ {
     blocks
         .iter()
-        .flat_map(move |&m| m as usize * block..(m as usize + 1) * block)
+        .map(move |&m| m as usize * block..(m as usize + 1) * block)
+}
+
+/// The positions of the monitor values `blocks` (`block` positions each), in order.
+fn block_positions(blocks: &[u32], block: usize) -> impl Iterator<Item = usize> + '_ {
+    block_ranges(blocks, block).flatten()
 }
 
 impl Solver<'_, '_> {
@@ -416,12 +424,7 @@ impl Solver<'_, '_> {
                 .filter(|m| m & done_mask == layer)
                 .collect();
             self.focus(blocks.clone(), won_rank.clone());
-            let block = g.ns * g.nv;
-            let ranges = || {
-                blocks
-                    .iter()
-                    .map(move |&m| m as usize * block..(m as usize + 1) * block)
-            };
+            let ranges = || block_ranges(&blocks, g.ns * g.nv);
             let mut inside = vec![false; np];
             for r in ranges() {
                 inside[r.clone()].copy_from_slice(&universe[r]);
@@ -755,11 +758,8 @@ impl Solver<'_, '_> {
         }
         // `y` gains what left `open`: one pass in order, not a write per step.
         if joined {
-            let block = g.ns * g.nv;
-            for &m in &self.blocks {
-                for p in m as usize * block..(m as usize + 1) * block {
-                    y[p] |= within[p] && self.open[p >> 6] >> (p & 63) & 1 == 0;
-                }
+            for p in self.positions() {
+                y[p] |= within[p] && self.open[p >> 6] >> (p & 63) & 1 == 0;
             }
         }
     }
@@ -768,15 +768,11 @@ impl Solver<'_, '_> {
     /// positions a pass adds).
     fn load_open(&mut self, y: &[bool], within: &[bool]) {
         let block = self.g.ns * self.g.nv;
-        for &m in &self.blocks {
-            let (lo, hi) = (m as usize * block, (m as usize + 1) * block);
-            self.open[lo >> 6..=(hi - 1) >> 6].fill(0);
+        for r in block_ranges(&self.blocks, block) {
+            self.open[r.start >> 6..=(r.end - 1) >> 6].fill(0);
         }
-        for &m in &self.blocks {
-            let (lo, hi) = (m as usize * block, (m as usize + 1) * block);
-            for p in lo..hi {
-                self.open[p >> 6] |= u64::from(within[p] && !y[p]) << (p & 63);
-            }
+        for p in block_positions(&self.blocks, block) {
+            self.open[p >> 6] |= u64::from(within[p] && !y[p]) << (p & 63);
         }
     }
 

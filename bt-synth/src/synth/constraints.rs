@@ -3,6 +3,7 @@
 //! `R_□`, `R_○` and, for races, the constraint function).
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use super::envspace::{EnvMask, EnvSpace};
 use crate::ltl::{AssumptionPart, BoolExpr, TaskPart};
@@ -61,7 +62,7 @@ pub struct Constraints {
     /// Distinct labels.
     pub infos: Vec<LabelInfo>,
     /// Index into `infos` of each state's label.
-    label_of: LabelClasses,
+    label_of: Arc<LabelClasses>,
     /// `masks[guard[s * actions + a]]`: the valuations under which action `a` in `s` is
     /// safe (0 where unavailable or where it enters a forbidden state). Indices into a
     /// few distinct masks keep this table small, which the backward searches feel.

@@ -7,7 +7,7 @@ mod draw;
 mod explicit;
 mod grid;
 
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 pub(crate) use classes::LabelClasses;
 
@@ -77,8 +77,9 @@ pub struct World {
     /// [`World::all_incoming`]'s index, built by its first call (each game of a spec
     /// asks for the same one).
     all_in: OnceLock<Incoming>,
-    /// [`World::label_classes`], built by its first call.
-    classes: OnceLock<LabelClasses>,
+    /// [`World::label_classes`], built by its first call and shared (not copied) by
+    /// the planner's analyses.
+    classes: OnceLock<Arc<LabelClasses>>,
     layout: Layout,
 }
 
@@ -129,7 +130,7 @@ impl World {
                 }
             }
         }
-        let (in_start, in_moves) = Self::incoming(num_states, na, &next);
+        let (in_start, in_moves) = Self::incoming(num_states, na, &next, false);
         World {
             num_states,
             in_start,
@@ -147,10 +148,13 @@ impl World {
         }
     }
 
-    fn incoming(num_states: usize, na: usize, next: &[u32]) -> (Vec<u32>, Vec<(u32, u8)>) {
+    /// Every move `(s, a)` into each state in CSR form, ordered by `s` then `a`; self
+    /// moves only `with_self`.
+    fn incoming(num_states: usize, na: usize, next: &[u32], with_self: bool) -> Incoming {
+        let counts = |i: usize, t: u32| t != NO_STATE && (with_self || t as usize != i / na);
         let mut start = vec![0u32; num_states + 1];
         for (i, &t) in next.iter().enumerate() {
-            if t != NO_STATE && t as usize != i / na {
+            if counts(i, t) {
                 start[t as usize + 1] += 1;
             }
         }
@@ -160,7 +164,7 @@ impl World {
         let mut fill = start.clone();
         let mut moves = vec![(0u32, 0u8); start[num_states] as usize];
         for (i, &t) in next.iter().enumerate() {
-            if t != NO_STATE && t as usize != i / na {
+            if counts(i, t) {
                 moves[fill[t as usize] as usize] = ((i / na) as u32, (i % na) as u8);
                 fill[t as usize] += 1;
             }
@@ -169,34 +173,17 @@ impl World {
     }
 
     /// The states grouped by label.
-    pub(crate) fn label_classes(&self) -> &LabelClasses {
-        self.classes.get_or_init(|| LabelClasses::new(&self.labels))
+    pub(crate) fn label_classes(&self) -> &Arc<LabelClasses> {
+        self.classes
+            .get_or_init(|| Arc::new(LabelClasses::new(&self.labels)))
     }
 
     /// Every move `(s, a)` into each state, self moves included, in CSR form: the moves
     /// into `t` are `moves[start[t]..start[t + 1]]`, ordered by `s` then `a`.
     pub(crate) fn all_incoming(&self) -> (&[u32], &[(u32, u8)]) {
-        let (start, moves) = self.all_in.get_or_init(|| {
-            let ns = self.num_states;
-            let mut start = vec![0u32; ns + 1];
-            for s in 0..ns as u32 {
-                for (_, t) in self.moves(s) {
-                    start[t as usize + 1] += 1;
-                }
-            }
-            for t in 0..ns {
-                start[t + 1] += start[t];
-            }
-            let mut fill = start.clone();
-            let mut moves = vec![(0u32, 0u8); start[ns] as usize];
-            for s in 0..ns as u32 {
-                for (a, t) in self.moves(s) {
-                    moves[fill[t as usize] as usize] = (s, a);
-                    fill[t as usize] += 1;
-                }
-            }
-            (start, moves)
-        });
+        let (start, moves) = self
+            .all_in
+            .get_or_init(|| Self::incoming(self.num_states, self.actions.len(), &self.next, true));
         (start, moves)
     }
 
