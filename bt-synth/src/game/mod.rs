@@ -11,13 +11,15 @@
 //!
 //! [`arena`] builds this graph (implicitly: edges are computed, not stored), [`solve`]
 //! computes the winning region and a winning strategy with nested fixpoints, and
-//! [`extract`] turns the strategy into a behavior tree of the paper's form.
+//! [`extract`] turns the strategy into a behavior tree of the paper's form; the sets of
+//! positions the solver works with are [`bits`].
 //!
 //! The agent never wins by leaving the environment no legal valuation: an action
 //! after which the declared assumptions allow no `e'` is not an action the agent may
 //! take (a tree that wins that way only meets the task vacuously).
 
 pub mod arena;
+pub mod bits;
 pub mod extract;
 pub mod keep;
 pub mod solve;

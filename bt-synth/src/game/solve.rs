@@ -19,6 +19,7 @@
 use std::collections::VecDeque;
 
 use super::arena::{Arena, Divisor};
+use super::bits::{ones_of, words_of, Bits};
 
 /// No action recorded.
 pub const NO_ACTION: u8 = u8::MAX;
@@ -110,13 +111,12 @@ impl Strategy {
         !self.rank[self.table(k, p)][p]
     }
 
-    /// The highest rank of goal `k` among the positions of `among` in `set` (0 if none).
-    fn highest_rank(&self, k: usize, among: impl Iterator<Item = usize>, set: &[bool]) -> u32 {
+    /// The highest rank of goal `k` among the positions `among` (0 if none).
+    fn highest_rank(&self, k: usize, among: impl Iterator<Item = usize>) -> u32 {
         if !self.on {
             return 0;
         }
         among
-            .filter(|&p| set[p])
             .map(|p| self.rank(k, p))
             .filter(|&r| r != u32::MAX)
             .max()
@@ -161,7 +161,7 @@ impl Waits {
 #[derive(Clone, Debug)]
 pub struct Solution {
     /// The winning region.
-    pub win: Vec<bool>,
+    pub win: Bits,
     /// Whether every initial position is winning (and there is one).
     pub wins: bool,
     /// A winning strategy on `win`.
@@ -190,7 +190,7 @@ struct Solver<'a, 'b> {
     good: Vec<u8>,
     strat: Strategy,
     clock: u32,
-    h: Option<Vec<bool>>,
+    h: Option<Bits>,
     /// The monitor values the current computation ranges over (all of them, or one
     /// layer's): every pass touches only their blocks of positions and nodes.
     blocks: Vec<u32>,
@@ -217,7 +217,7 @@ pub fn wins(g: &Arena<'_>) -> bool {
 }
 
 /// The winning region, without the strategy.
-pub fn winning_region(g: &Arena<'_>) -> Vec<bool> {
+pub fn winning_region(g: &Arena<'_>) -> Bits {
     run(g, None, false).win
 }
 
@@ -226,23 +226,21 @@ pub fn winning_region(g: &Arena<'_>) -> Vec<bool> {
 /// [`super::keep::env_wins`] is the region to pass when a strategy found without it
 /// wins only vacuously: inside it the environment can keep its assumptions whatever
 /// the agent does.
-pub fn solve_within(g: &Arena<'_>, allowed: Option<&[bool]>) -> Solution {
+pub fn solve_within(g: &Arena<'_>, allowed: Option<&Bits>) -> Solution {
     run(g, allowed, true)
 }
 
 /// [`solve_within`], with the strategy recorded when `record`.
-fn run(g: &Arena<'_>, allowed: Option<&[bool]>, record: bool) -> Solution {
+fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
     let env_ok = allowed;
     let np = g.num_positions();
     let goals = g.goals.len().max(1);
     let h = (!g.stay.is_empty()).then(|| {
-        (0..np)
-            .map(|p| {
-                let (m, s, e) = g.decode(p);
-                let c = g.class(s);
-                g.stay.iter().all(|cond| cond.holds(c, e, m))
-            })
-            .collect()
+        Bits::from_fn(np, |p| {
+            let (m, s, e) = g.decode(p);
+            let c = g.class(s);
+            g.stay.iter().all(|cond| cond.holds(c, e, m))
+        })
     });
     let mut solver = Solver {
         g,
@@ -276,26 +274,28 @@ fn run(g: &Arena<'_>, allowed: Option<&[bool]>, record: bool) -> Solution {
         },
         scratch: Vec::new(),
     };
-    let doomed: Vec<bool> = g.doomed.repeat(g.nm);
     // Safe positions (or doomed ones) inside `allowed`, a monitor value at a time.
-    let mut universe = vec![false; np];
     let nv = g.nv;
-    for (m, block) in universe.chunks_exact_mut(g.ns * nv).enumerate() {
-        for (s, here) in block.chunks_exact_mut(nv).enumerate() {
+    let mut universe = Bits::new(np);
+    let mut doomed = Bits::new(np);
+    for m in 0..g.nm {
+        let at = m * g.ns * nv;
+        for s in 0..g.ns {
             let c = g.class(s as u32);
-            if m as u32 & g.inv_fail[c] == 0 {
-                for (u, &bad) in here.iter_mut().zip(&g.bad_ce[c * nv..(c + 1) * nv]) {
-                    *u = !bad;
+            let safe = m as u32 & g.inv_fail[c] == 0;
+            for e in 0..nv {
+                let (i, p) = (s * nv + e, at + s * nv + e);
+                if g.doomed[i] {
+                    doomed.insert(p);
+                    universe.insert(p);
+                } else if safe && !g.bad_ce[c * nv + e] && env_ok.is_none_or(|w| w[p]) {
+                    universe.insert(p);
                 }
             }
         }
-        let at = m * g.ns * nv;
-        for (i, u) in block.iter_mut().enumerate() {
-            *u = g.doomed[i] || (*u && env_ok.is_none_or(|w| w[at + i]));
-        }
     }
     // Doomed positions are won whatever the agent does there.
-    for p in (0..np).filter(|&p| doomed[p]) {
+    for p in doomed.ones() {
         solver.record_all(p, crate::world::STAY);
     }
     let win = solver.top(&universe, &doomed);
@@ -317,26 +317,27 @@ fn block_ranges(
         .map(move |&m| m as usize * block..(m as usize + 1) * block)
 }
 
-/// The positions of the monitor values `blocks` (`block` positions each), in order.
-fn block_positions(blocks: &[u32], block: usize) -> impl Iterator<Item = usize> + '_ {
-    block_ranges(blocks, block).flatten()
-}
-
 impl Solver<'_, '_> {
-    /// The positions of the active blocks, in order.
-    fn positions(&self) -> impl Iterator<Item = usize> + '_ {
-        block_positions(&self.blocks, self.g.ns * self.g.nv)
+    /// The position ranges of the active blocks, in order.
+    fn ranges(&self) -> impl Iterator<Item = std::ops::Range<usize>> + Clone + '_ {
+        block_ranges(&self.blocks, self.g.ns * self.g.nv)
+    }
+
+    /// The positions of `a` outside `b` in the active blocks, in order.
+    fn ones_minus<'s>(&'s self, a: &'s Bits, b: &'s Bits) -> impl Iterator<Item = usize> + 's {
+        self.ranges()
+            .flat_map(move |r| ones_of(r, move |w| a.words()[w] & !b.words()[w]))
     }
 
     /// The positions of `y` whose predecessors may lie in the active blocks: those
     /// inside them, and those outside that a move into their state can lead to.
-    fn seeds(&self, y: &[bool]) -> Vec<usize> {
+    fn seeds(&self, y: &Bits) -> Vec<usize> {
         let mut out = Vec::new();
         let block = self.g.ns * self.g.nv;
         for m in 0..self.g.nm {
             let base = m * block;
             if self.active[m] {
-                out.extend((base..base + block).filter(|&p| y[p]));
+                out.extend(y.ones_in(base..base + block));
             } else {
                 self.seeds_at(y, m, &self.rewriting, |p| out.push(p));
             }
@@ -346,7 +347,7 @@ impl Solver<'_, '_> {
 
     /// [`Solver::seeds`] at the states `at` only (ascending; `of` marks them), one at a
     /// time, in order.
-    fn seeds_among(&self, y: &[bool], at: &[u32], of: &[bool], mut f: impl FnMut(usize)) {
+    fn seeds_among(&self, y: &Bits, at: &[u32], of: &[bool], mut f: impl FnMut(usize)) {
         let rewriting: Vec<u32> = self
             .rewriting
             .iter()
@@ -360,7 +361,7 @@ impl Solver<'_, '_> {
     }
 
     /// The positions of `y` with monitor value `m` at the states `states`, in order.
-    fn seeds_at(&self, y: &[bool], m: usize, states: &[u32], mut f: impl FnMut(usize)) {
+    fn seeds_at(&self, y: &Bits, m: usize, states: &[u32], mut f: impl FnMut(usize)) {
         let nv = self.g.nv;
         let base = m * self.g.ns * nv;
         for &s in states {
@@ -390,7 +391,7 @@ impl Solver<'_, '_> {
     /// with all of them set down, each lower layer a reachability game toward the
     /// winning positions above it. Much smaller games than the whole product; used
     /// where no `FG` condition spans the layers.
-    fn layered(&mut self, universe: &[bool], base: &[bool]) -> Option<Vec<bool>> {
+    fn layered(&mut self, universe: &Bits, base: &Bits) -> Option<Bits> {
         let g = self.g;
         let done: Vec<usize> = (0..g.bits.len())
             .filter(|&b| matches!(g.bits[b], super::arena::BitKind::Done(_)))
@@ -402,7 +403,7 @@ impl Solver<'_, '_> {
         let mut codes: Vec<u32> = (0..1u32 << done.len()).collect();
         codes.sort_by_key(|c| std::cmp::Reverse(c.count_ones()));
         let np = universe.len();
-        let mut win = base.to_vec();
+        let mut win = base.clone();
         // The highest rank per table among the layers solved so far (the positions won
         // in layers not yet solved are doomed ones, of rank 0).
         let mut won_rank = vec![0; self.strat.goals()];
@@ -425,16 +426,14 @@ impl Solver<'_, '_> {
                 .collect();
             self.focus(blocks.clone(), won_rank.clone());
             let ranges = || block_ranges(&blocks, g.ns * g.nv);
-            let mut inside = vec![false; np];
+            let mut inside = Bits::new(np);
             for r in ranges() {
-                inside[r.clone()].copy_from_slice(&universe[r]);
+                inside.assign_in(r, |w, _| universe.words()[w]);
             }
             let z = if layer == done_mask {
-                let mut here = vec![false; np];
+                let mut here = Bits::new(np);
                 for r in ranges() {
-                    for p in r {
-                        here[p] = base[p] && inside[p];
-                    }
+                    here.assign_in(r, |w, _| base.words()[w] & inside.words()[w]);
                 }
                 self.gr1_goals(&here, &inside, None, &others)
             } else {
@@ -443,11 +442,12 @@ impl Solver<'_, '_> {
                 }
                 self.reach(&win, &inside, None)
             };
-            for p in ranges().flatten() {
-                win[p] |= z[p] && inside[p];
+            for r in ranges() {
+                win.assign_in(r, |w, old| old | (z.words()[w] & inside.words()[w]));
             }
             for (k, top) in won_rank.iter_mut().enumerate() {
-                *top = (*top).max(self.strat.highest_rank(k, ranges().flatten(), &win));
+                let won = ranges().flat_map(|r| win.ones_in(r));
+                *top = (*top).max(self.strat.highest_rank(k, won));
             }
         }
         let all: Vec<u32> = (0..g.nm as u32).collect();
@@ -456,7 +456,7 @@ impl Solver<'_, '_> {
     }
 
     /// The winning region; `base` is won already (the doomed positions).
-    fn top(&mut self, universe: &[bool], base: &[bool]) -> Vec<bool> {
+    fn top(&mut self, universe: &Bits, base: &Bits) -> Bits {
         if let Some(win) = self.layered(universe, base) {
             return win;
         }
@@ -464,19 +464,16 @@ impl Solver<'_, '_> {
         let Some((ce, broke)) = g.persist.clone() else {
             return self.psi(base, universe);
         };
-        let mut zc = universe.to_vec();
+        let mut zc = universe.clone();
         loop {
-            let mut t = base.to_vec();
+            let mut t = base.clone();
             self.clock = 0;
-            for p in 0..zc.len() {
-                if !zc[p] {
-                    continue;
-                }
+            for p in zc.ones() {
                 let (m, s, e) = g.decode(p);
                 let c_holds = ce[g.class(s)] >> e & 1 == 1 && m & broke == 0;
                 if !c_holds {
                     if let Some(a) = self.cpre_action(p, &zc) {
-                        t[p] = true;
+                        t.insert(p);
                         self.record_all(p, a);
                     }
                 }
@@ -489,12 +486,12 @@ impl Solver<'_, '_> {
         }
     }
 
-    fn psi(&mut self, t: &[bool], universe: &[bool]) -> Vec<bool> {
-        let Some(h) = self.h.clone() else {
+    fn psi(&mut self, t: &Bits, universe: &Bits) -> Bits {
+        let Some(mut hu) = self.h.clone() else {
             return self.gr1(t, universe, None);
         };
-        let hu: Vec<bool> = h.iter().zip(universe).map(|(a, b)| *a && *b).collect();
-        let mut v = t.to_vec();
+        hu.assign_in(0..universe.len(), |w, h| h & universe.words()[w]);
+        let mut v = t.clone();
         loop {
             let r = self.reach(&v, universe, None);
             let z = self.gr1(&r, universe, Some(&hu));
@@ -507,9 +504,9 @@ impl Solver<'_, '_> {
 
     /// Positions of `universe` that can force a visit to `target`, or a wait in `!a_i`
     /// for ever. `goal`: the strategy table to write, or all of them.
-    fn reach(&mut self, target: &[bool], universe: &[bool], goal: Option<usize>) -> Vec<bool> {
+    fn reach(&mut self, target: &Bits, universe: &Bits, goal: Option<usize>) -> Bits {
         let g = self.g;
-        let mut y = target.to_vec();
+        let mut y = target.clone();
         // Later rounds only add what the waits won: the attractor's counters carry on.
         let mut fresh: Option<Vec<usize>> = None;
         loop {
@@ -518,13 +515,13 @@ impl Solver<'_, '_> {
             let mut grew = false;
             for i in 0..g.fair.len() {
                 let a_ce = &g.fair[i].1;
-                let mut cand = vec![false; y.len()];
+                let mut cand = Bits::new(y.len());
                 let mut any = false;
-                for p in self.positions() {
-                    if universe[p] && !y[p] {
-                        let (_, s, e) = g.decode(p);
-                        cand[p] = a_ce[g.class(s)] >> e & 1 == 0;
-                        any |= cand[p];
+                for p in self.ones_minus(universe, &y) {
+                    let (_, s, e) = g.decode(p);
+                    if a_ce[g.class(s)] >> e & 1 == 0 {
+                        cand.insert(p);
+                        any = true;
                     }
                 }
                 if !any {
@@ -536,9 +533,9 @@ impl Solver<'_, '_> {
                     let x = self.safety(&y, &cand);
                     let wait = self.cooperative(&y, &x);
                     let mut dropped = false;
-                    for p in self.positions() {
-                        if x[p] && !y[p] && wait.get(p) == NO_ACTION {
-                            cand[p] = false;
+                    for p in self.ones_minus(&x, &y) {
+                        if wait.get(p) == NO_ACTION {
+                            cand.remove(p);
                             dropped = true;
                         }
                     }
@@ -550,20 +547,20 @@ impl Solver<'_, '_> {
                 let table = goal.unwrap_or(0);
                 let strat = &self.strat;
                 self.clock = self
-                    .positions()
-                    .filter(|&p| y[p])
+                    .ranges()
+                    .flat_map(|r| y.ones_in(r))
                     .map(|p| strat.rank(table, p))
                     .filter(|&r| r != u32::MAX)
                     .max()
                     .unwrap_or(0)
                     .max(self.base_rank[table])
                     + 1;
-                let joined: Vec<usize> = self.positions().filter(|&p| x[p] && !y[p]).collect();
+                let joined: Vec<usize> = self.ones_minus(&x, &y).collect();
                 for p in joined {
                     self.record(goal, p, wait.get(p));
                     new.push(p);
                     grew = true;
-                    y[p] = true;
+                    y.insert(p);
                 }
             }
             if !grew {
@@ -575,21 +572,15 @@ impl Solver<'_, '_> {
 
     /// `nu Z. AND_k ...`: reach `r`, or stay in `h` (all of `universe` when `None`)
     /// visiting every goal in turn.
-    fn gr1(&mut self, r: &[bool], universe: &[bool], h: Option<&[bool]>) -> Vec<bool> {
+    fn gr1(&mut self, r: &Bits, universe: &Bits, h: Option<&Bits>) -> Bits {
         let all: Vec<usize> = (0..self.g.goals.len().max(1)).collect();
         self.gr1_goals(r, universe, h, &all)
     }
 
     /// [`Solver::gr1`] over the goals `goals` (indices; a missing goal is `true`).
-    fn gr1_goals(
-        &mut self,
-        r: &[bool],
-        universe: &[bool],
-        h: Option<&[bool]>,
-        goals: &[usize],
-    ) -> Vec<bool> {
+    fn gr1_goals(&mut self, r: &Bits, universe: &Bits, h: Option<&Bits>, goals: &[usize]) -> Bits {
         let g = self.g;
-        let mut z = universe.to_vec();
+        let mut z = universe.clone();
         // `z` is the fixpoint once every goal's reach has returned it unchanged: a goal
         // whose last reach was computed on the current `z` and kept it need not be
         // computed again (its strategy table would come out the same).
@@ -598,12 +589,15 @@ impl Solver<'_, '_> {
         while unchanged < goals.len() {
             let k = goals[i % goals.len()];
             i += 1;
-            let mut y = r.to_vec();
+            let mut y = r.clone();
             let mut every_met = true;
             // Over a copy of the blocks: the loop records strategy entries.
             let blocks = self.blocks.clone();
-            let here = block_positions(&blocks, g.ns * g.nv)
-                .filter(|&p| z[p] && !r[p] && h.is_none_or(|h| h[p]));
+            let here = block_ranges(&blocks, g.ns * g.nv).flat_map(|range| {
+                ones_of(range, |w| {
+                    z.words()[w] & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
+                })
+            });
             for p in here {
                 let (m, s, e) = g.decode(p);
                 let met = g
@@ -613,7 +607,7 @@ impl Solver<'_, '_> {
                 every_met &= met;
                 if met {
                     if let Some(a) = self.cpre_action(p, &z) {
-                        y[p] = true;
+                        y.insert(p);
                         self.strat.set(k, p, a, 0);
                     }
                 }
@@ -624,10 +618,10 @@ impl Solver<'_, '_> {
             // one can neither force its way into `y` nor wait inside `z`: the reach
             // would add nothing.
             let y = if !every_met {
-                let u: Vec<bool> = match h {
-                    Some(h) => z.iter().zip(h).map(|(a, b)| *a && *b).collect(),
-                    None => z.clone(),
-                };
+                let mut u = z.clone();
+                if let Some(h) = h {
+                    u.assign_in(0..u.len(), |w, z| z & h.words()[w]);
+                }
                 self.reach(&y, &u, Some(k))
             } else {
                 y
@@ -656,7 +650,7 @@ impl Solver<'_, '_> {
     /// An action at `p` after which every answer is in `x`: of those, the one that
     /// leaves the environment the most answers, so that the strategy leans on the
     /// assumptions no more than it must (it does not park where they forbid most).
-    fn cpre_action(&self, p: usize, x: &[bool]) -> Option<u8> {
+    fn cpre_action(&self, p: usize, x: &Bits) -> Option<u8> {
         let g = self.g;
         let mut best: Option<(u32, u8)> = None;
         g.legal_moves(p, |a, n| {
@@ -684,8 +678,8 @@ impl Solver<'_, '_> {
     /// `fresh`: continue the previous call, whose `y` has since grown by these.
     fn attr(
         &mut self,
-        y: &mut [bool],
-        within: &[bool],
+        y: &mut Bits,
+        within: &Bits,
         goal: Option<usize>,
         fresh: Option<Vec<usize>>,
     ) {
@@ -758,34 +752,35 @@ impl Solver<'_, '_> {
         }
         // `y` gains what left `open`: one pass in order, not a write per step.
         if joined {
-            for p in self.positions() {
-                y[p] |= within[p] && self.open[p >> 6] >> (p & 63) & 1 == 0;
+            let open = &self.open;
+            for r in block_ranges(&self.blocks, self.g.ns * self.g.nv) {
+                y.assign_in(r, |w, y| y | (within.words()[w] & !open[w]));
             }
         }
     }
 
     /// Set [`Solver::open`] to `within` outside `y`, over the active blocks (the only
     /// positions a pass adds).
-    fn load_open(&mut self, y: &[bool], within: &[bool]) {
+    fn load_open(&mut self, y: &Bits, within: &Bits) {
         let block = self.g.ns * self.g.nv;
         for r in block_ranges(&self.blocks, block) {
-            self.open[r.start >> 6..=(r.end - 1) >> 6].fill(0);
-        }
-        for p in block_positions(&self.blocks, block) {
-            self.open[p >> 6] |= u64::from(within[p] && !y[p]) << (p & 63);
+            for (w, mask) in words_of(r) {
+                let open = within.words()[w] & !y.words()[w];
+                self.open[w] = (self.open[w] & !mask) | (open & mask);
+            }
         }
     }
 
     /// For each position of `x` outside `y`: an action that keeps the play in `x` and
     /// after which the environment can answer toward `y` (following such actions), or
     /// [`NO_ACTION`]. Relies on `self.cnt` as [`Solver::safety`] left it for `x`.
-    fn cooperative(&mut self, y: &[bool], x: &[bool]) -> Waits {
+    fn cooperative(&mut self, y: &Bits, x: &Bits) -> Waits {
         let g = self.g;
         let mut wait = Waits(vec![0; x.len()]);
         // Only a position of `y` at a state that a waiting position's state moves into
         // can lead the search anywhere: leaving the others out changes only the time.
         let mut waits_at = vec![false; g.ns];
-        for p in self.positions().filter(|&p| x[p] && !y[p]) {
+        for p in self.ones_minus(x, y) {
             waits_at[g.decode(p).1 as usize] = true;
         }
         let mut feeds = vec![false; g.ns];
@@ -820,19 +815,17 @@ impl Solver<'_, '_> {
     }
 
     /// `nu X. fixed | (cand & CPre(X))`.
-    fn safety(&mut self, fixed: &[bool], cand: &[bool]) -> Vec<bool> {
+    fn safety(&mut self, fixed: &Bits, cand: &Bits) -> Bits {
         let g = self.g;
         // `cand` is empty outside the active blocks.
-        let mut x = fixed.to_vec();
-        for p in self.positions() {
-            x[p] |= cand[p];
-        }
+        let mut x = fixed.clone();
+        x.assign_in(0..x.len(), |w, x| x | cand.words()[w]);
         // Only the nodes a candidate's action leads to are counted: a node without a
         // candidate among its predecessors decides nothing here or in `cooperative`.
         for n in self.counted.drain(..) {
             self.cnt[n] = UNCOUNTED;
         }
-        let cands: Vec<usize> = self.positions().filter(|&p| cand[p] && !fixed[p]).collect();
+        let cands: Vec<usize> = self.ones_minus(cand, fixed).collect();
         for &p in &cands {
             g.actions(p, |_, n| {
                 if self.cnt[n] == UNCOUNTED {
@@ -849,7 +842,7 @@ impl Solver<'_, '_> {
             g.actions(p, |_, n| good += u8::from(self.cnt[n] == 0));
             self.good[p] = good;
             if good == 0 {
-                x[p] = false;
+                x.remove(p);
                 queue.push(p);
             }
         }
@@ -869,7 +862,7 @@ impl Solver<'_, '_> {
                     if x[p] && cand[p] && !fixed[p] {
                         self.good[p] -= 1;
                         if self.good[p] == 0 {
-                            x[p] = false;
+                            x.remove(p);
                             queue.push(p);
                         }
                     }

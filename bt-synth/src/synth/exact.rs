@@ -4,6 +4,7 @@
 use std::time::Instant;
 
 use crate::error::Result;
+use crate::game::bits::Bits;
 use crate::game::keep::env_wins;
 use crate::game::solve::{solve_within, wins};
 use crate::game::{arena::Arena, extract::extract, solve::solve, Solution};
@@ -80,7 +81,7 @@ pub fn solve_spec_from(
             }
             Verdict::Vacuous { .. } if !strong => {
                 strong = true;
-                let allowed = env_wins(&arena);
+                let allowed = Bits::from_bools(&env_wins(&arena));
                 sol = solve_within(&arena, Some(&allowed));
             }
             Verdict::Vacuous { .. } => return Ok(none(verify_micros)),
