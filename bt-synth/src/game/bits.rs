@@ -118,6 +118,19 @@ impl Bits {
         }
     }
 
+    /// Add the positions of `src` shifted up by `at` (they must fit).
+    pub fn or_shifted(&mut self, src: &Bits, at: usize) {
+        let (q, r) = (at >> 6, at & 63);
+        for (i, &w) in src.words.iter().enumerate().filter(|(_, &w)| w != 0) {
+            self.words[q + i] |= w << r;
+            if r != 0 {
+                if let Some(next) = self.words.get_mut(q + i + 1) {
+                    *next |= w >> (64 - r);
+                }
+            }
+        }
+    }
+
     /// The set's words.
     #[inline]
     pub fn words(&self) -> &[u64] {
@@ -166,5 +179,11 @@ mod tests {
             }
         }
         assert_eq!(bits.ones().count(), marks.iter().filter(|&&m| m).count());
+        for at in [0, 1, 63, 64, 100] {
+            let mut shifted = Bits::new(len + at);
+            shifted.or_shifted(&bits, at);
+            let want: Vec<usize> = bits.ones().map(|p| p + at).collect();
+            assert_eq!(shifted.ones().collect::<Vec<_>>(), want, "shifted by {at}");
+        }
     }
 }

@@ -244,16 +244,23 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
     });
     let mut solver = Solver {
         g,
-        cnt: vec![UNCOUNTED; g.num_nodes()],
+        // Allocated by the first `safety` (a game without `GF` assumptions has none).
+        cnt: Vec::new(),
         counted: Vec::new(),
         left: vec![0; g.num_nodes()],
         open: vec![0; np.div_ceil(64)],
         open_ready: false,
         // At most 64 valuations: a node's answers fit a byte.
-        answers: (0..g.ns as u32)
-            .flat_map(|t| (0..g.ntrig).map(move |tr| g.answers_at(t, tr) as u8))
-            .collect(),
-        good: vec![0; np],
+        answers: {
+            let per_class: Vec<u8> = g.allowed.iter().map(|a| a.count_ones() as u8).collect();
+            let mut out = Vec::with_capacity(g.ns * g.ntrig);
+            for t in 0..g.ns as u32 {
+                let c = g.class(t);
+                out.extend_from_slice(&per_class[c * g.ntrig..(c + 1) * g.ntrig]);
+            }
+            out
+        },
+        good: Vec::new(),
         strat: Strategy::new(goals, g, record),
         clock: 0,
         h,
@@ -274,26 +281,33 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
         },
         scratch: Vec::new(),
     };
-    // Safe positions (or doomed ones) inside `allowed`, a monitor value at a time.
+    // Safe positions (or doomed ones) inside `allowed`: one monitor value's pattern,
+    // laid over every block, less the states where a triggered `G(q -> G p)` fails.
     let nv = g.nv;
+    let block = g.ns * nv;
+    // `nv` is a power of two.
+    let shift = nv.trailing_zeros();
+    let safe_here = Bits::from_fn(block, |i| {
+        !g.bad_ce[g.class((i >> shift) as u32) * nv + (i & (nv - 1))]
+    });
+    let doomed_here = Bits::from_bools(&g.doomed);
     let mut universe = Bits::new(np);
     let mut doomed = Bits::new(np);
     for m in 0..g.nm {
-        let at = m * g.ns * nv;
-        for s in 0..g.ns {
-            let c = g.class(s as u32);
-            let safe = m as u32 & g.inv_fail[c] == 0;
-            for e in 0..nv {
-                let (i, p) = (s * nv + e, at + s * nv + e);
-                if g.doomed[i] {
-                    doomed.insert(p);
-                    universe.insert(p);
-                } else if safe && !g.bad_ce[c * nv + e] && env_ok.is_none_or(|w| w[p]) {
-                    universe.insert(p);
-                }
+        let at = m * block;
+        universe.or_shifted(&safe_here, at);
+        doomed.or_shifted(&doomed_here, at);
+        if g.inv_fail.iter().any(|&f| m as u32 & f != 0) {
+            for s in (0..g.ns as u32).filter(|&s| m as u32 & g.inv_fail[g.class(s)] != 0) {
+                let p = at + s as usize * nv;
+                (p..p + nv).for_each(|p| universe.remove(p));
             }
         }
     }
+    if let Some(allowed) = env_ok {
+        universe.assign_in(0..np, |w, u| u & allowed.words()[w]);
+    }
+    universe.assign_in(0..np, |w, u| u | doomed.words()[w]);
     // Doomed positions are won whatever the agent does there.
     for p in doomed.ones() {
         solver.record_all(p, crate::world::STAY);
@@ -817,6 +831,10 @@ impl Solver<'_, '_> {
     /// `nu X. fixed | (cand & CPre(X))`.
     fn safety(&mut self, fixed: &Bits, cand: &Bits) -> Bits {
         let g = self.g;
+        if self.cnt.is_empty() {
+            self.cnt = vec![UNCOUNTED; g.num_nodes()];
+            self.good = vec![0; fixed.len()];
+        }
         // `cand` is empty outside the active blocks.
         let mut x = fixed.clone();
         x.assign_in(0..x.len(), |w, x| x | cand.words()[w]);
