@@ -12,7 +12,7 @@ use crate::error::{Error, ErrorKind, Result};
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
 use crate::spec::Spec;
 use crate::synth::envspace::{EnvSpace, MAX_ENV};
-use crate::world::{prefetch, LabelClasses, World};
+use crate::world::{prefetch, InMove, LabelClasses, World};
 
 /// Most monitor bits a game may need (positions grow as `2^bits`).
 pub const MAX_BITS: usize = 16;
@@ -127,7 +127,7 @@ pub struct Arena<'a> {
     pub persist: Option<(Vec<u64>, u32)>,
     /// Every move into `t`, self moves included: `inc[inc_start[t]..inc_start[t + 1]]`.
     inc_start: &'a [u32],
-    inc: &'a [(u32, u8)],
+    inc: &'a [InMove],
     /// The initial positions (one per valuation the `G b` allow at the start).
     pub initial: Vec<usize>,
     /// `[s * V + e]`: whatever the agent does, the assumptions leave the environment no
@@ -826,8 +826,17 @@ impl<'a> Arena<'a> {
         }
         let lo = self.inc_start[t as usize] as usize;
         let hi = self.inc_start[t as usize + 1] as usize;
-        for &(s, a) in &self.inc[lo..hi] {
-            let cs = self.class(s);
+        for &InMove {
+            from: s,
+            class,
+            act: a,
+        } in &self.inc[lo..hi]
+        {
+            let cs = if class == InMove::LOOK_UP {
+                self.class(s)
+            } else {
+                class as usize
+            };
             for e in 0..self.nv {
                 if self.trig_of[cs * self.nv + e] as usize == tr
                     && (!legal || self.nr_trig[cs * self.nv + e] & self.nr_fail[ct] == 0)

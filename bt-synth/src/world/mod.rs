@@ -54,6 +54,24 @@ pub enum Layout {
 /// Moves into each state in CSR form: `(start, moves)`.
 type Incoming = (Vec<u32>, Vec<(u32, u8)>);
 
+/// A move into a state, as the game's backward searches read it: the origin, the
+/// action, and the origin's label class, so that a search step need not look the class
+/// up in a table of its own (a dependent load at a scattered state).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct InMove {
+    /// The origin.
+    pub from: u32,
+    /// The origin's label class, or [`InMove::LOOK_UP`] where it does not fit.
+    pub class: u16,
+    /// The action.
+    pub act: u8,
+}
+
+impl InMove {
+    /// A class id too large for [`InMove::class`]: read it from the label classes.
+    pub const LOOK_UP: u16 = u16::MAX;
+}
+
 /// A finite transition system `T = <S, A, tau, s0, AP, lambda>`.
 #[derive(Clone, Debug)]
 pub struct World {
@@ -76,7 +94,7 @@ pub struct World {
     in_moves: Vec<(u32, u8)>,
     /// [`World::all_incoming`]'s index, built by its first call (each game of a spec
     /// asks for the same one).
-    all_in: OnceLock<Incoming>,
+    all_in: OnceLock<(Vec<u32>, Vec<InMove>)>,
     /// [`World::label_classes`], built by its first call and shared (not copied) by
     /// the planner's analyses.
     classes: OnceLock<Arc<LabelClasses>>,
@@ -178,12 +196,26 @@ impl World {
             .get_or_init(|| Arc::new(LabelClasses::new(&self.labels)))
     }
 
-    /// Every move `(s, a)` into each state, self moves included, in CSR form: the moves
-    /// into `t` are `moves[start[t]..start[t + 1]]`, ordered by `s` then `a`.
-    pub(crate) fn all_incoming(&self) -> (&[u32], &[(u32, u8)]) {
-        let (start, moves) = self
-            .all_in
-            .get_or_init(|| Self::incoming(self.num_states, self.actions.len(), &self.next, true));
+    /// Every move into each state, self moves included, in CSR form: the moves into `t`
+    /// are `moves[start[t]..start[t + 1]]`, ordered by origin then action.
+    pub(crate) fn all_incoming(&self) -> (&[u32], &[InMove]) {
+        let (start, moves) = self.all_in.get_or_init(|| {
+            let (start, moves) =
+                Self::incoming(self.num_states, self.actions.len(), &self.next, true);
+            let classes = self.label_classes();
+            let moves = moves
+                .into_iter()
+                .map(|(from, act)| InMove {
+                    from,
+                    class: u16::try_from(classes.of(from))
+                        .ok()
+                        .filter(|&c| c != InMove::LOOK_UP)
+                        .unwrap_or(InMove::LOOK_UP),
+                    act,
+                })
+                .collect();
+            (start, moves)
+        });
         (start, moves)
     }
 
@@ -297,6 +329,53 @@ impl World {
         match &self.layout {
             Layout::Grid { cols, .. } => format!("({},{})", s as usize / cols, s as usize % cols),
             Layout::Explicit { names } => names[s as usize].clone(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{InMove, Layout, World};
+
+    /// The incoming moves carry each origin's label class where it fits in 16 bits and
+    /// say "look it up" past that, in the order of origin then action.
+    #[test]
+    fn incoming_moves_carry_the_origins_class() {
+        // A ring of states with distinct labels (more classes than 16 bits hold), each
+        // with `stay` and a step to the next state.
+        let n = 70_000usize;
+        let next: Vec<u32> = (0..n)
+            .flat_map(|s| [s as u32, ((s + 1) % n) as u32])
+            .collect();
+        let props: Vec<String> = (0..17).map(|i| format!("p{i}")).collect();
+        let labels: Vec<u64> = (0..n as u64).collect();
+        let names = (0..n).map(|s| format!("s{s}")).collect();
+        let world = World::from_parts(
+            vec!["stay".into(), "step".into()],
+            next,
+            0,
+            props,
+            labels,
+            Layout::Explicit { names },
+        );
+        let classes = world.label_classes().clone();
+        let (start, moves) = world.all_incoming();
+        for t in [0usize, 1, 65_534, 65_535, 65_536, n - 1] {
+            let into = &moves[start[t] as usize..start[t + 1] as usize];
+            let prev = (t + n - 1) % n;
+            let mut want = vec![(t as u32, 0u8), (prev as u32, 1u8)];
+            want.sort();
+            let got: Vec<(u32, u8)> = into.iter().map(|m| (m.from, m.act)).collect();
+            assert_eq!(got, want, "moves into {t}");
+            for m in into {
+                let class = classes.of(m.from);
+                let want = if class < usize::from(InMove::LOOK_UP) {
+                    class as u16
+                } else {
+                    InMove::LOOK_UP
+                };
+                assert_eq!(m.class, want, "origin {}", m.from);
+            }
         }
     }
 }
