@@ -594,6 +594,9 @@ impl Solver<'_, '_> {
     /// [`Solver::gr1`] over the goals `goals` (indices; a missing goal is `true`).
     fn gr1_goals(&mut self, r: &Bits, universe: &Bits, h: Option<&Bits>, goals: &[usize]) -> Bits {
         let g = self.g;
+        if let Some(x) = self.gr1_safety(r, universe, h, goals) {
+            return x;
+        }
         let mut z = universe.clone();
         // `z` is the fixpoint once every goal's reach has returned it unchanged: a goal
         // whose last reach was computed on the current `z` and kept it need not be
@@ -648,6 +651,52 @@ impl Solver<'_, '_> {
             }
         }
         z
+    }
+
+    /// [`Solver::gr1_goals`] where every goal holds at every position in play (a task
+    /// without Büchi goals, or the layer where every `F p` is met): then the fixpoint
+    /// is the safety game `nu X. r | (h & CPre(X))`, solved in one linear pass rather
+    /// than a round of one-step checks over the whole block per goal until nothing
+    /// changes. Each goal's strategy is what those rounds would end with: at every
+    /// position the action [`Solver::cpre_action`] picks into the fixpoint. `None` where
+    /// some goal fails somewhere.
+    fn gr1_safety(
+        &mut self,
+        r: &Bits,
+        universe: &Bits,
+        h: Option<&Bits>,
+        goals: &[usize],
+    ) -> Option<Bits> {
+        let g = self.g;
+        let mut cand = universe.clone();
+        cand.assign_in(0..cand.len(), |w, u| {
+            u & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
+        });
+        let every_met = goals.iter().all(|&k| {
+            g.goals.get(k).is_none_or(|goal| {
+                self.ranges().all(|range| {
+                    cand.ones_in(range).all(|p| {
+                        let (m, s, e) = g.decode(p);
+                        goal.cond.holds(g.class(s), e, m)
+                    })
+                })
+            })
+        });
+        if !every_met {
+            return None;
+        }
+        let x = self.safety(r, &cand);
+        if self.strat.on {
+            let won: Vec<usize> = self.ones_minus(&x, r).collect();
+            for p in won {
+                if let Some(a) = self.cpre_action(p, &x) {
+                    for &k in goals {
+                        self.strat.set(k, p, a, 0);
+                    }
+                }
+            }
+        }
+        Some(x)
     }
 
     fn record(&mut self, goal: Option<usize>, p: usize, a: u8) {
