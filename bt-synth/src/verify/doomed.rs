@@ -125,6 +125,9 @@ pub(super) fn doomed(world: &World, env: &EnvSpace, assume: &Assumptions<'_>) ->
     {
         return Vec::new();
     }
+    if steady(world, env, assume) {
+        return Vec::new();
+    }
     let steps = Steps::new(world, env, assume);
     // `b` per label, not per position: labels repeat.
     let holds: Vec<Vec<bool>> = assume
@@ -167,4 +170,33 @@ pub(super) fn doomed(world: &World, env: &EnvSpace, assume: &Assumptions<'_>) ->
         }
         z = next;
     }
+}
+
+/// Whether one valuation, held for ever, keeps every assumption wherever the agent goes:
+/// every `G b` and `GF b` holds with it at every label, and so does the `c` of every
+/// `G(b -> X c)`. Then the environment can keep its assumptions from every position, and
+/// nothing is doomed: the search below would find as much, at the cost of a pass over
+/// every step of the world. (The verifier's own check: it shares nothing with
+/// synthesis's.)
+fn steady(world: &World, env: &EnvSpace, assume: &Assumptions<'_>) -> bool {
+    let mut labels: Vec<u64> = Vec::new();
+    let mut last = None;
+    for s in 0..world.num_states() as u32 {
+        let l = world.label(s);
+        if last != Some(l) && !labels.contains(&l) {
+            labels.push(l);
+            // Worlds with many labels take the search (the list is scanned per state).
+            if labels.len() > 64 {
+                return false;
+            }
+        }
+        last = Some(l);
+    }
+    env.bits.iter().any(|&e| {
+        labels.iter().all(|&l| {
+            assume.allows_state(l, e)
+                && assume.recurrent.iter().all(|b| b.eval(l, e))
+                && assume.step.iter().all(|(_, c)| c.eval(l, e))
+        })
+    })
 }

@@ -599,3 +599,25 @@ fn verdicts_serialize_with_a_tag() {
     assert!(json["stats"]["product_states"].as_u64().unwrap() > 0);
     assert!(v.summary().starts_with("counterexample: `F goal`"));
 }
+
+/// The doomed search is skipped only where one valuation held for ever keeps every
+/// assumption; where none does, it still finds the positions the environment has
+/// doomed itself at.
+#[test]
+fn doomed_positions_are_searched_unless_one_valuation_keeps_everything() {
+    use super::doomed::doomed;
+    use super::env::{Assumptions, EnvSpace};
+    // `!busy` held for ever keeps both: nothing doomed, without a search.
+    let s = spec("F goal", &["G(busy -> X !busy)", "GF !busy"]);
+    let parts = declared(&s);
+    let env = EnvSpace::new(vec![0, 1], &s.symbols).unwrap();
+    assert!(doomed(&s.world, &env, &Assumptions::split(&parts)).is_empty());
+    // `G busy` and `GF !busy` cannot both be kept by any run: every position is doomed,
+    // which the search (not the shortcut) finds.
+    let s = spec("F goal", &["G busy", "GF !busy"]);
+    let parts = declared(&s);
+    let env = EnvSpace::new(vec![0, 1], &s.symbols).unwrap();
+    let found = doomed(&s.world, &env, &Assumptions::split(&parts));
+    assert!(!found.is_empty());
+    assert!(found.iter().all(|&d| d), "{found:?}");
+}
