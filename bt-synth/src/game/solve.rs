@@ -893,7 +893,12 @@ impl Solver<'_, '_> {
             self.cnt[n] = UNCOUNTED;
         }
         let cands: Vec<usize> = self.ones_minus(cand, fixed).collect();
-        for &p in &cands {
+        // A node's count depends on `x` only, which this pass leaves as it is (the
+        // candidates without a good action leave it afterwards): each candidate's good
+        // actions are known as soon as its nodes are counted.
+        let mut queue = Vec::new();
+        for p in cands {
+            let mut good = 0u8;
             g.actions(p, |_, n| {
                 if self.cnt[n] == UNCOUNTED {
                     let mut c = 0;
@@ -901,17 +906,15 @@ impl Solver<'_, '_> {
                     self.cnt[n] = c;
                     self.counted.push(n);
                 }
+                good += u8::from(self.cnt[n] == 0);
             });
-        }
-        let mut queue = Vec::new();
-        for p in cands {
-            let mut good = 0u8;
-            g.actions(p, |_, n| good += u8::from(self.cnt[n] == 0));
             self.good[p] = good;
             if good == 0 {
-                x.remove(p);
                 queue.push(p);
             }
+        }
+        for &p in &queue {
+            x.remove(p);
         }
         let mut lost = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop() {
