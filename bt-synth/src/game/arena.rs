@@ -144,12 +144,13 @@ pub struct Arena<'a> {
 }
 
 /// An environment node by its parts: the monitor value `m`, the state `t` the agent
-/// moved to, the trigger pattern `tr`, and `at = class(t) * T + tr`.
+/// moved to, the trigger pattern `tr`, `t`'s class `ct`, and `at = ct * T + tr`.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct NodeParts {
     m: u32,
     t: u32,
     tr: usize,
+    ct: usize,
     at: usize,
 }
 
@@ -162,6 +163,14 @@ pub(crate) struct Divisor {
     d: u64,
     /// `2^64 / d + 1`, exact for every dividend below `2^32` (0 when `d` is 1).
     magic: u64,
+}
+
+impl NodeParts {
+    /// The monitor value.
+    #[inline]
+    pub(crate) fn m(self) -> u32 {
+        self.m
+    }
 }
 
 impl Divisor {
@@ -737,7 +746,7 @@ impl<'a> Arena<'a> {
         {
             return None;
         }
-        Some(NodeParts { m, t, tr, at })
+        Some(NodeParts { m, t, tr, ct, at })
     }
 
     /// The agent's legal actions at `p` with the environment node each leads to.
@@ -784,11 +793,13 @@ impl<'a> Arena<'a> {
     #[inline]
     pub fn answers(&self, n: usize, mut f: impl FnMut(usize)) {
         let (m, t, tr) = self.node_parts(n);
+        let ct = self.class(t);
         let parts = NodeParts {
             m,
             t,
             tr,
-            at: self.class(t) * self.ntrig + tr,
+            ct,
+            at: ct * self.ntrig + tr,
         };
         let mut ok = self.answer_mask(parts);
         while ok != 0 {
@@ -813,13 +824,36 @@ impl<'a> Arena<'a> {
     /// The moves into node `n`: those [`Arena::actions`] offers when `legal`, those
     /// [`Arena::any_actions`] offers otherwise.
     #[inline]
-    fn preds_of(&self, n: usize, legal: bool, mut f: impl FnMut(usize, u8)) {
+    fn preds_of(&self, n: usize, legal: bool, f: impl FnMut(usize, u8)) {
         let (m, t, tr) = self.node_parts(n);
         let ct = self.class(t);
+        self.preds_at(
+            NodeParts {
+                m,
+                t,
+                tr,
+                ct,
+                at: ct * self.ntrig + tr,
+            },
+            legal,
+            f,
+        );
+    }
+
+    /// [`Arena::node_preds`] of the node given by its parts (as
+    /// [`Arena::position_preds_parts`] gives it): no index to decode.
+    #[inline]
+    pub(crate) fn node_preds_parts(&self, n: NodeParts, f: impl FnMut(usize, u8)) {
+        self.preds_at(n, true, f);
+    }
+
+    #[inline]
+    fn preds_at(&self, n: NodeParts, legal: bool, mut f: impl FnMut(usize, u8)) {
+        let NodeParts { m, t, tr, ct, at } = n;
         let enterable = if legal {
-            self.open[ct * self.ntrig + tr] && self.invite[t as usize * self.ntrig + tr]
+            self.open[at] && self.invite[t as usize * self.ntrig + tr]
         } else {
-            self.allowed[ct * self.ntrig + tr] != 0
+            self.allowed[at] != 0
         };
         if !enterable {
             return;
@@ -879,6 +913,13 @@ impl<'a> Arena<'a> {
     /// monitor value (so that a pass over some monitor values need not decode it).
     #[inline]
     pub fn position_preds(&self, q: usize, mut f: impl FnMut(usize, u32)) {
+        self.position_preds_parts(q, |n, parts| f(n, parts.m));
+    }
+
+    /// [`Arena::position_preds`] with each node's parts as well, for
+    /// [`Arena::node_preds_parts`].
+    #[inline]
+    pub(crate) fn position_preds_parts(&self, q: usize, mut f: impl FnMut(usize, NodeParts)) {
         let (m2, t, e) = self.decode(q);
         let ct = self.class(t);
         let all = (self.nm - 1) as u32;
@@ -894,9 +935,11 @@ impl<'a> Arena<'a> {
             let free = !keep & all;
             let fixed = m2 & keep;
             let mut sub = free;
+            let at = ct * self.ntrig + tr;
             loop {
                 let m = fixed | sub;
-                f((m as usize * self.ns + t as usize) * self.ntrig + tr, m);
+                let n = (m as usize * self.ns + t as usize) * self.ntrig + tr;
+                f(n, NodeParts { m, t, tr, ct, at });
                 if sub == 0 {
                     break;
                 }

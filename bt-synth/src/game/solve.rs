@@ -112,15 +112,32 @@ impl Strategy {
     }
 
     /// The highest rank of goal `k` among the positions `among` (0 if none).
-    fn highest_rank(&self, k: usize, among: impl Iterator<Item = usize>) -> u32 {
+    /// The highest rank of goal `k` among the positions of `set` in the blocks of the
+    /// monitor values `blocks` (`block` positions each; 0 if none).
+    fn highest_rank(&self, k: usize, blocks: &[u32], block: usize, set: &Bits) -> u32 {
         if !self.on {
             return 0;
         }
-        among
-            .map(|p| self.rank(k, p))
-            .filter(|&r| r != u32::MAX)
-            .max()
-            .unwrap_or(0)
+        let mut top = 0;
+        for &m in blocks {
+            // One table per block: whether it is shared is the monitor value's.
+            let table = if k != 0 && self.shared[m as usize] {
+                0
+            } else {
+                k
+            };
+            let rank = &self.rank[table];
+            let from = m as usize * block;
+            for p in set.ones_in(from..from + block) {
+                // Stored complemented: a missing entry (0) reads as `u32::MAX`, and a
+                // rank `r` is stored as `!r`, so the highest rank is the lowest entry.
+                let stored = rank[p];
+                if stored != 0 {
+                    top = top.max(!stored);
+                }
+            }
+        }
+        top
     }
 
     #[inline]
@@ -460,8 +477,7 @@ impl Solver<'_, '_> {
                 win.assign_in(r, |w, old| old | (z.words()[w] & inside.words()[w]));
             }
             for (k, top) in won_rank.iter_mut().enumerate() {
-                let won = ranges().flat_map(|r| win.ones_in(r));
-                *top = (*top).max(self.strat.highest_rank(k, won));
+                *top = (*top).max(self.strat.highest_rank(k, &blocks, g.ns * g.nv, &win));
             }
         }
         let all: Vec<u32> = (0..g.nm as u32).collect();
@@ -780,6 +796,7 @@ impl Solver<'_, '_> {
             .map(|q| (q, self.strat.rank(table, q)))
             .collect();
         let mut joined = false;
+        let mut won = Vec::new();
         while let Some((q, below)) = queue.pop_front() {
             if let Some(&(ahead, _)) = queue.get(LOOKAHEAD) {
                 g.prefetch_preds(ahead, &self.left);
@@ -790,18 +807,17 @@ impl Solver<'_, '_> {
             // The number of moves the agent can guarantee: one more than the answer
             // that completed the node (answers join in order of rank).
             self.clock = if below == u32::MAX { 0 } else { below } + 1;
-            let mut won = std::mem::take(&mut self.scratch);
             won.clear();
-            g.position_preds(q, |n, m| {
-                if self.active[m as usize] {
+            g.position_preds_parts(q, |n, parts| {
+                if self.active[parts.m() as usize] {
                     self.left[n] -= 1;
                     if self.left[n] == 0 {
-                        won.push(n);
+                        won.push(parts);
                     }
                 }
             });
             for &n in &won {
-                g.node_preds(n, |p, a| {
+                g.node_preds_parts(n, |p, a| {
                     let bit = 1 << (p & 63);
                     if self.open[p >> 6] & bit != 0 {
                         self.open[p >> 6] &= !bit;
@@ -811,7 +827,6 @@ impl Solver<'_, '_> {
                     }
                 });
             }
-            self.scratch = won;
         }
         // `y` gains what left `open`: one pass in order, not a write per step.
         if joined {

@@ -185,13 +185,15 @@ pub fn starving(world: &World, c: &Constraints, s: u32, fair: &[Fairness]) -> bo
 /// every possible valuation enables some move into the subset.
 pub fn safe_fixpoint(world: &World, c: &Constraints, region: &mut [bool]) {
     let stays = |region: &[bool], s: u32| {
+        // Stop at the first move that completes the cover: most states stay.
+        let possible = c.possible(s);
         let mut cov = 0;
-        for (a, t) in world.moves(s) {
+        world.moves(s).any(|(a, t)| {
             if region[t as usize] {
                 cov |= c.guard(s, a);
             }
-        }
-        c.possible(s) & !cov == 0
+            possible & !cov == 0
+        })
     };
     let mut queue: Vec<u32> = Vec::new();
     for s in 0..world.num_states() as u32 {
