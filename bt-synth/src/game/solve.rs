@@ -111,7 +111,6 @@ impl Strategy {
         !self.rank[self.table(k, p)][p]
     }
 
-    /// The highest rank of goal `k` among the positions `among` (0 if none).
     /// The highest rank of goal `k` among the positions of `set` in the blocks of the
     /// monitor values `blocks` (`block` positions each; 0 if none).
     fn highest_rank(&self, k: usize, blocks: &[u32], block: usize, set: &Bits) -> u32 {
@@ -684,10 +683,13 @@ impl Solver<'_, '_> {
         goals: &[usize],
     ) -> Option<Bits> {
         let g = self.g;
-        let mut cand = universe.clone();
-        cand.assign_in(0..cand.len(), |w, u| {
-            u & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
-        });
+        // Inside the active blocks only, as `safety` expects.
+        let mut cand = Bits::new(universe.len());
+        for range in block_ranges(&self.blocks, g.ns * g.nv) {
+            cand.assign_in(range, |w, _| {
+                universe.words()[w] & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
+            });
+        }
         let every_met = goals.iter().all(|&k| {
             g.goals.get(k).is_none_or(|goal| {
                 self.ranges().all(|range| {
