@@ -641,13 +641,17 @@ impl<'a> Arena<'a> {
             by_ntrig: Divisor::new(ntrig),
         };
         arena.doomed = super::keep::doomed(&arena);
-        arena.invite = (0..ns * arena.ntrig)
-            .map(|i| {
-                let (t, tr) = (i / arena.ntrig, i % arena.ntrig);
-                let ok = arena.allowed[arena.class(t as u32) * arena.ntrig + tr];
-                (0..nv).any(|e| ok >> e & 1 == 1 && !arena.doomed[t * nv + e])
-            })
-            .collect();
+        let mut invite = Vec::with_capacity(ns * arena.ntrig);
+        for t in 0..ns {
+            let per_class = arena.class(t as u32) * arena.ntrig;
+            let doomed = &arena.doomed[t * nv..(t + 1) * nv];
+            invite.extend(
+                arena.allowed[per_class..per_class + arena.ntrig]
+                    .iter()
+                    .map(|&ok| (0..nv).any(|e| ok >> e & 1 == 1 && !doomed[e])),
+            );
+        }
+        arena.invite = invite;
         let s0 = world.initial();
         let c0 = arena.class(s0);
         let a0 = arena.allowed[c0 * arena.ntrig];

@@ -86,30 +86,30 @@ impl Constraints {
         let na = world.num_actions();
         let mut guard = vec![0u8; world.num_states() * na];
         let mut masks: Vec<EnvMask> = vec![0];
+        // A move's guard depends only on the label classes it joins: with few classes,
+        // each pair's is computed once, at its first move (so masks are numbered in the
+        // same order as move by move).
+        let ncls = infos.len();
+        let mut by_pair: Vec<Option<u8>> = if ncls <= 256 {
+            vec![None; ncls * ncls]
+        } else {
+            Vec::new()
+        };
         for s in 0..world.num_states() as u32 {
-            let here = &infos[label_of.of(s)];
+            let cs = label_of.of(s);
             for (a, t) in world.moves(s) {
-                let there = &infos[label_of.of(t)];
-                // `G(q -> G p)`: once in a `p` state the trigger may have held, so never
-                // leave `p` again (states without `p` are only those where `q` cannot hold).
-                if there.forbidden_by.is_some() || here.invariant & !there.invariant != 0 {
-                    continue;
-                }
-                let mut ok = space.full() & !there.enter_block;
-                for (i, &p) in there.next_p.iter().enumerate() {
-                    if !p {
-                        ok &= !here.next_q[i];
+                let ct = label_of.of(t);
+                let id = match by_pair.get(cs * ncls + ct) {
+                    Some(&Some(id)) => id,
+                    known => {
+                        let id = move_guard(&space, &infos[cs], &infos[ct], &mut masks);
+                        if known.is_some() {
+                            by_pair[cs * ncls + ct] = Some(id);
+                        }
+                        id
                     }
-                }
-                // At most 256 distinct masks; a move whose mask does not fit is refused
-                // (index 0, the empty mask), which keeps every tree correct.
-                let id = masks.iter().position(|&m| m == ok).or_else(|| {
-                    (masks.len() < 256).then(|| {
-                        masks.push(ok);
-                        masks.len() - 1
-                    })
-                });
-                guard[s as usize * na + a as usize] = id.unwrap_or(0) as u8;
+                };
+                guard[s as usize * na + a as usize] = id;
             }
         }
         Constraints {
@@ -148,6 +148,37 @@ impl Constraints {
     pub fn guard(&self, s: u32, a: u8) -> EnvMask {
         self.masks[self.guard[s as usize * self.actions + a as usize] as usize]
     }
+}
+
+/// The guard of a move from a state labelled as `here` to one labelled as `there`: the
+/// id in `masks` of the valuations under which the agent may take it (0, the empty
+/// mask, where it may not).
+fn move_guard(
+    space: &EnvSpace,
+    here: &LabelInfo,
+    there: &LabelInfo,
+    masks: &mut Vec<EnvMask>,
+) -> u8 {
+    // `G(q -> G p)`: once in a `p` state the trigger may have held, so never leave `p`
+    // again (states without `p` are only those where `q` cannot hold).
+    if there.forbidden_by.is_some() || here.invariant & !there.invariant != 0 {
+        return 0;
+    }
+    let mut ok = space.full() & !there.enter_block;
+    for (i, &p) in there.next_p.iter().enumerate() {
+        if !p {
+            ok &= !here.next_q[i];
+        }
+    }
+    // At most 256 distinct masks; a move whose mask does not fit is refused (index 0,
+    // the empty mask), which keeps every tree correct.
+    let id = masks.iter().position(|&m| m == ok).or_else(|| {
+        (masks.len() < 256).then(|| {
+            masks.push(ok);
+            masks.len() - 1
+        })
+    });
+    id.unwrap_or(0) as u8
 }
 
 /// The trigger `q` of a conditional conjunct, which the agent may keep false by never

@@ -51,13 +51,10 @@ pub enum Layout {
     },
 }
 
-/// Moves into each state in CSR form: `(start, moves)`.
-type Incoming = (Vec<u32>, Vec<(u32, u8)>);
-
 /// A move into a state, as the game's backward searches read it: the origin, the
 /// action, and the origin's label class, so that a search step need not look the class
 /// up in a table of its own (a dependent load at a scattered state).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct InMove {
     /// The origin.
     pub from: u32,
@@ -148,7 +145,7 @@ impl World {
                 }
             }
         }
-        let (in_start, in_moves) = Self::incoming(num_states, na, &next, false);
+        let (in_start, in_moves) = Self::incoming(num_states, na, &next, false, |s, a| (s, a));
         World {
             num_states,
             in_start,
@@ -166,9 +163,15 @@ impl World {
         }
     }
 
-    /// Every move `(s, a)` into each state in CSR form, ordered by `s` then `a`; self
-    /// moves only `with_self`.
-    fn incoming(num_states: usize, na: usize, next: &[u32], with_self: bool) -> Incoming {
+    /// Every move `(s, a)` into each state in CSR form, as `entry(s, a)`, ordered by `s`
+    /// then `a`; self moves only `with_self`.
+    fn incoming<T: Copy + Default>(
+        num_states: usize,
+        na: usize,
+        next: &[u32],
+        with_self: bool,
+        entry: impl Fn(u32, u8) -> T,
+    ) -> (Vec<u32>, Vec<T>) {
         let counts = |i: usize, t: u32| t != NO_STATE && (with_self || t as usize != i / na);
         let mut start = vec![0u32; num_states + 1];
         for (i, &t) in next.iter().enumerate() {
@@ -180,10 +183,10 @@ impl World {
             start[i + 1] += start[i];
         }
         let mut fill = start.clone();
-        let mut moves = vec![(0u32, 0u8); start[num_states] as usize];
+        let mut moves = vec![T::default(); start[num_states] as usize];
         for (i, &t) in next.iter().enumerate() {
             if counts(i, t) {
-                moves[fill[t as usize] as usize] = ((i / na) as u32, (i % na) as u8);
+                moves[fill[t as usize] as usize] = entry((i / na) as u32, (i % na) as u8);
                 fill[t as usize] += 1;
             }
         }
@@ -200,21 +203,21 @@ impl World {
     /// are `moves[start[t]..start[t + 1]]`, ordered by origin then action.
     pub(crate) fn all_incoming(&self) -> (&[u32], &[InMove]) {
         let (start, moves) = self.all_in.get_or_init(|| {
-            let (start, moves) =
-                Self::incoming(self.num_states, self.actions.len(), &self.next, true);
             let classes = self.label_classes();
-            let moves = moves
-                .into_iter()
-                .map(|(from, act)| InMove {
+            Self::incoming(
+                self.num_states,
+                self.actions.len(),
+                &self.next,
+                true,
+                |from, act| InMove {
                     from,
                     class: u16::try_from(classes.of(from))
                         .ok()
                         .filter(|&c| c != InMove::LOOK_UP)
                         .unwrap_or(InMove::LOOK_UP),
                     act,
-                })
-                .collect();
-            (start, moves)
+                },
+            )
         });
         (start, moves)
     }
