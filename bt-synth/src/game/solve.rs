@@ -219,6 +219,12 @@ struct Solver<'a, 'b> {
     rewriting: Vec<u32>,
     /// A reused buffer of nodes.
     scratch: Vec<usize>,
+    /// Per declared `GF a_i`: the positions where `a_i` fails ([`pattern`]), built by
+    /// the first wait for it.
+    unfair: Vec<Option<Bits>>,
+    /// Per Büchi goal: the positions where it is met ([`pattern`]), built by the first
+    /// round that asks.
+    met: Vec<Option<Bits>>,
 }
 
 /// Solve the game.
@@ -296,22 +302,18 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
             (0..g.ns as u32).filter(|&s| rewrites[g.class(s)]).collect()
         },
         scratch: Vec::new(),
+        unfair: vec![None; g.fair.len()],
+        met: vec![None; g.goals.len()],
     };
-    // Safe positions (or doomed ones) inside `allowed`: one monitor value's pattern,
-    // laid over every block, less the states where a triggered `G(q -> G p)` fails.
+    // Safe positions (or doomed ones) inside `allowed`, less the states where a
+    // triggered `G(q -> G p)` fails.
     let nv = g.nv;
     let block = g.ns * nv;
-    // `nv` is a power of two.
-    let shift = nv.trailing_zeros();
-    let safe_here = Bits::from_fn(block, |i| {
-        !g.bad_ce[g.class((i >> shift) as u32) * nv + (i & (nv - 1))]
-    });
+    let mut universe = pattern(g, |c, e| !g.bad_ce[c * nv + e], |_| false);
     let doomed_here = Bits::from_bools(&g.doomed);
-    let mut universe = Bits::new(np);
     let mut doomed = Bits::new(np);
     for m in 0..g.nm {
         let at = m * block;
-        universe.or_shifted(&safe_here, at);
         doomed.or_shifted(&doomed_here, at);
         if g.inv_fail.iter().any(|&f| m as u32 & f != 0) {
             for s in (0..g.ns as u32).filter(|&s| m as u32 & g.inv_fail[g.class(s)] != 0) {
@@ -335,6 +337,33 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
         wins,
         strategy: solver.strat,
     }
+}
+
+/// The positions, over every monitor value, whose state's label class `c` and valuation
+/// `e` satisfy `holds(c, e)`, and every position of the monitor values where
+/// `whole(m)`: one monitor value's pattern laid over every block with word copies, so
+/// that a pass can combine it with its sets word by word instead of decoding each
+/// position.
+fn pattern(
+    g: &Arena<'_>,
+    holds: impl Fn(usize, usize) -> bool,
+    whole: impl Fn(u32) -> bool,
+) -> Bits {
+    let nv = g.nv;
+    let block = g.ns * nv;
+    // `nv` is a power of two.
+    let shift = nv.trailing_zeros();
+    let here = Bits::from_fn(block, |i| holds(g.class((i >> shift) as u32), i & (nv - 1)));
+    let mut all = Bits::new(g.num_positions());
+    for m in 0..g.nm {
+        let at = m * block;
+        if whole(m as u32) {
+            all.assign_in(at..at + block, |_, _| u64::MAX);
+        } else {
+            all.or_shifted(&here, at);
+        }
+    }
+    all
 }
 
 /// The position ranges of the monitor values `blocks` (`block` positions each), in order.
@@ -543,16 +572,20 @@ impl Solver<'_, '_> {
             let mut new = Vec::new();
             let mut grew = false;
             for i in 0..g.fair.len() {
-                let a_ce = &g.fair[i].1;
+                let unfair = self.unfair[i]
+                    .get_or_insert_with(|| {
+                        let a_ce = &g.fair[i].1;
+                        pattern(g, |c, e| a_ce[c] >> e & 1 == 0, |_| false)
+                    })
+                    .words();
                 let mut cand = Bits::new(y.len());
-                let mut any = false;
-                for p in self.ones_minus(universe, &y) {
-                    let (_, s, e) = g.decode(p);
-                    if a_ce[g.class(s)] >> e & 1 == 0 {
-                        cand.insert(p);
-                        any = true;
-                    }
+                for range in block_ranges(&self.blocks, g.ns * g.nv) {
+                    cand.assign_in(range, |w, _| {
+                        universe.words()[w] & !y.words()[w] & unfair[w]
+                    });
                 }
+                // (Empty outside the active blocks.)
+                let any = cand.words().iter().any(|&w| w != 0);
                 if !any {
                     continue;
                 }
@@ -622,26 +655,22 @@ impl Solver<'_, '_> {
             let k = goals[i % goals.len()];
             i += 1;
             let mut y = r.clone();
-            let mut every_met = true;
-            // Over a copy of the blocks: the loop records strategy entries.
-            let blocks = self.blocks.clone();
-            let here = block_ranges(&blocks, g.ns * g.nv).flat_map(|range| {
-                ones_of(range, |w| {
+            let mut here = Bits::new(z.len());
+            for range in block_ranges(&self.blocks, g.ns * g.nv) {
+                here.assign_in(range, |w, _| {
                     z.words()[w] & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
-                })
-            });
-            for p in here {
-                let (m, s, e) = g.decode(p);
-                let met = g
-                    .goals
-                    .get(k)
-                    .is_none_or(|goal| goal.cond.holds(g.class(s), e, m));
-                every_met &= met;
-                if met {
-                    if let Some(a) = self.cpre_action(p, &z) {
-                        y.insert(p);
-                        self.strat.set(k, p, a, 0);
-                    }
+                });
+            }
+            let every_met = self.met_everywhere(k, &here);
+            // The positions of `here` where the goal is met, in order.
+            let met: Vec<usize> = match self.met_at(k) {
+                None => here.ones().collect(),
+                Some(met) => ones_of(0..here.len(), |w| here.words()[w] & met.words()[w]).collect(),
+            };
+            for p in met {
+                if let Some(a) = self.cpre_action(p, &z) {
+                    y.insert(p);
+                    self.strat.set(k, p, a, 0);
                 }
             }
             // Where the goal holds at every position in play (the `true` goal of a task
@@ -668,6 +697,37 @@ impl Solver<'_, '_> {
         z
     }
 
+    /// Where goal `k` is met (`None`: everywhere, the `true` goal of a task without
+    /// Büchi goals).
+    fn met_at(&mut self, k: usize) -> Option<&Bits> {
+        let g = self.g;
+        let goal = g.goals.get(k)?;
+        Some(self.met[k].get_or_insert_with(|| {
+            let cond = &goal.cond;
+            pattern(
+                g,
+                |c, e| cond.ce[c] >> e & 1 == 1,
+                |m| m & cond.any != 0 || (cond.none != 0 && m & cond.none == 0),
+            )
+        }))
+    }
+
+    /// Whether goal `k` is met at every position of `set` in the active blocks.
+    fn met_everywhere(&mut self, k: usize, set: &Bits) -> bool {
+        let block = self.g.ns * self.g.nv;
+        let blocks = std::mem::take(&mut self.blocks);
+        let all = match self.met_at(k) {
+            None => true,
+            Some(met) => block_ranges(&blocks, block).all(|r| {
+                ones_of(r, |w| set.words()[w] & !met.words()[w])
+                    .next()
+                    .is_none()
+            }),
+        };
+        self.blocks = blocks;
+        all
+    }
+
     /// [`Solver::gr1_goals`] where every goal holds at every position in play (a task
     /// without Büchi goals, or the layer where every `F p` is met): then the fixpoint
     /// is the safety game `nu X. r | (h & CPre(X))`, solved in one linear pass rather
@@ -690,16 +750,7 @@ impl Solver<'_, '_> {
                 universe.words()[w] & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
             });
         }
-        let every_met = goals.iter().all(|&k| {
-            g.goals.get(k).is_none_or(|goal| {
-                self.ranges().all(|range| {
-                    cand.ones_in(range).all(|p| {
-                        let (m, s, e) = g.decode(p);
-                        goal.cond.holds(g.class(s), e, m)
-                    })
-                })
-            })
-        });
+        let every_met = goals.iter().all(|&k| self.met_everywhere(k, &cand));
         if !every_met {
             return None;
         }
