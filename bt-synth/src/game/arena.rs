@@ -154,6 +154,14 @@ pub(crate) struct NodeParts {
     at: usize,
 }
 
+impl NodeParts {
+    /// The monitor value.
+    #[inline]
+    pub(crate) fn m(self) -> u32 {
+        self.m
+    }
+}
+
 /// Division by a divisor fixed when the game is built, by a multiplication (Lemire,
 /// Kaser and Kurz, "Faster remainder by direct computation", 2019): position and node
 /// indices are decoded in every step of every fixpoint, and a hardware divide costs
@@ -163,14 +171,6 @@ pub(crate) struct Divisor {
     d: u64,
     /// `2^64 / d + 1`, exact for every dividend below `2^32` (0 when `d` is 1).
     magic: u64,
-}
-
-impl NodeParts {
-    /// The monitor value.
-    #[inline]
-    pub(crate) fn m(self) -> u32 {
-        self.m
-    }
 }
 
 impl Divisor {

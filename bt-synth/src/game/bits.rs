@@ -17,7 +17,7 @@ pub struct Bits {
 
 /// Each word overlapping `range`, with the mask of its bits inside the range.
 #[inline]
-pub(crate) fn words_of(range: Range<usize>) -> impl Iterator<Item = (usize, u64)> {
+fn words_of(range: Range<usize>) -> impl Iterator<Item = (usize, u64)> {
     let (start, end) = (range.start, range.end);
     let first = start >> 6;
     let last = if end == start { first } else { (end - 1) >> 6 };

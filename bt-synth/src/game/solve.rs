@@ -19,7 +19,7 @@
 use std::collections::VecDeque;
 
 use super::arena::{Arena, Divisor};
-use super::bits::{ones_of, words_of, Bits};
+use super::bits::{ones_of, Bits};
 
 /// No action recorded.
 pub const NO_ACTION: u8 = u8::MAX;
@@ -193,10 +193,9 @@ struct Solver<'a, 'b> {
     counted: Vec<usize>,
     /// Per node counters of [`Solver::attr`]: answers not yet won.
     left: Vec<u8>,
-    /// The positions of the active blocks [`Solver::attr`] may still add, as a bitset:
-    /// read at every step, and an eighth of the size of the `within` and `y` it stands
-    /// for (a pass's working set then stays in cache).
-    open: Vec<u64>,
+    /// The positions of the active blocks [`Solver::attr`] may still add: `within`
+    /// outside `y`, read at every step.
+    open: Bits,
     /// Whether [`Solver::open`] holds the current call's set (it is loaded lazily: most
     /// passes have nothing to add).
     open_ready: bool,
@@ -270,7 +269,7 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
         cnt: Vec::new(),
         counted: Vec::new(),
         left: vec![0; g.num_nodes()],
-        open: vec![0; np.div_ceil(64)],
+        open: Bits::new(np),
         open_ready: false,
         // At most 64 valuations: a node's answers fit a byte.
         answers: {
@@ -382,6 +381,15 @@ impl Solver<'_, '_> {
         block_ranges(&self.blocks, self.g.ns * self.g.nv)
     }
 
+    /// The set whose `w`-th word is `word(w)` inside the active blocks, and empty outside.
+    fn in_blocks(&self, word: impl Fn(usize) -> u64) -> Bits {
+        let mut out = Bits::new(self.g.num_positions());
+        for r in self.ranges() {
+            out.assign_in(r, |w, _| word(w));
+        }
+        out
+    }
+
     /// The positions of `a` outside `b` in the active blocks, in order.
     fn ones_minus<'s>(&'s self, a: &'s Bits, b: &'s Bits) -> impl Iterator<Item = usize> + 's {
         self.ranges()
@@ -461,7 +469,6 @@ impl Solver<'_, '_> {
         let done_mask: u32 = done.iter().fold(0, |m, &b| m | 1 << b);
         let mut codes: Vec<u32> = (0..1u32 << done.len()).collect();
         codes.sort_by_key(|c| std::cmp::Reverse(c.count_ones()));
-        let np = universe.len();
         let mut win = base.clone();
         // The highest rank per table among the layers solved so far (the positions won
         // in layers not yet solved are doomed ones, of rank 0).
@@ -485,15 +492,9 @@ impl Solver<'_, '_> {
                 .collect();
             self.focus(blocks.clone(), won_rank.clone());
             let ranges = || block_ranges(&blocks, g.ns * g.nv);
-            let mut inside = Bits::new(np);
-            for r in ranges() {
-                inside.assign_in(r, |w, _| universe.words()[w]);
-            }
+            let inside = self.in_blocks(|w| universe.words()[w]);
             let z = if layer == done_mask {
-                let mut here = Bits::new(np);
-                for r in ranges() {
-                    here.assign_in(r, |w, _| base.words()[w] & inside.words()[w]);
-                }
+                let here = self.in_blocks(|w| base.words()[w] & inside.words()[w]);
                 self.gr1_goals(&here, &inside, None, &others)
             } else {
                 for &m in &self.blocks {
@@ -572,19 +573,13 @@ impl Solver<'_, '_> {
             let mut new = Vec::new();
             let mut grew = false;
             for i in 0..g.fair.len() {
-                let unfair = self.unfair[i]
-                    .get_or_insert_with(|| {
-                        let a_ce = &g.fair[i].1;
-                        pattern(g, |c, e| a_ce[c] >> e & 1 == 0, |_| false)
-                    })
-                    .words();
-                let mut cand = Bits::new(y.len());
-                for range in block_ranges(&self.blocks, g.ns * g.nv) {
-                    cand.assign_in(range, |w, _| {
-                        universe.words()[w] & !y.words()[w] & unfair[w]
-                    });
-                }
-                // (Empty outside the active blocks.)
+                let unfair = self.unfair[i].take().unwrap_or_else(|| {
+                    let a_ce = &g.fair[i].1;
+                    pattern(g, |c, e| a_ce[c] >> e & 1 == 0, |_| false)
+                });
+                let mut cand =
+                    self.in_blocks(|w| universe.words()[w] & !y.words()[w] & unfair.words()[w]);
+                self.unfair[i] = Some(unfair);
                 let any = cand.words().iter().any(|&w| w != 0);
                 if !any {
                     continue;
@@ -607,14 +602,9 @@ impl Solver<'_, '_> {
                 };
                 // A wait ranks above everything it waits to reach.
                 let table = goal.unwrap_or(0);
-                let strat = &self.strat;
                 self.clock = self
-                    .ranges()
-                    .flat_map(|r| y.ones_in(r))
-                    .map(|p| strat.rank(table, p))
-                    .filter(|&r| r != u32::MAX)
-                    .max()
-                    .unwrap_or(0)
+                    .strat
+                    .highest_rank(table, &self.blocks, g.ns * g.nv, &y)
                     .max(self.base_rank[table])
                     + 1;
                 let joined: Vec<usize> = self.ones_minus(&x, &y).collect();
@@ -641,7 +631,6 @@ impl Solver<'_, '_> {
 
     /// [`Solver::gr1`] over the goals `goals` (indices; a missing goal is `true`).
     fn gr1_goals(&mut self, r: &Bits, universe: &Bits, h: Option<&Bits>, goals: &[usize]) -> Bits {
-        let g = self.g;
         if let Some(x) = self.gr1_safety(r, universe, h, goals) {
             return x;
         }
@@ -655,12 +644,8 @@ impl Solver<'_, '_> {
             let k = goals[i % goals.len()];
             i += 1;
             let mut y = r.clone();
-            let mut here = Bits::new(z.len());
-            for range in block_ranges(&self.blocks, g.ns * g.nv) {
-                here.assign_in(range, |w, _| {
-                    z.words()[w] & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
-                });
-            }
+            let here = self
+                .in_blocks(|w| z.words()[w] & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w]));
             let every_met = self.met_everywhere(k, &here);
             // The positions of `here` where the goal is met, in order.
             let met: Vec<usize> = match self.met_at(k) {
@@ -712,20 +697,14 @@ impl Solver<'_, '_> {
         }))
     }
 
-    /// Whether goal `k` is met at every position of `set` in the active blocks.
+    /// Whether goal `k` is met at every position of `set`.
     fn met_everywhere(&mut self, k: usize, set: &Bits) -> bool {
-        let block = self.g.ns * self.g.nv;
-        let blocks = std::mem::take(&mut self.blocks);
-        let all = match self.met_at(k) {
-            None => true,
-            Some(met) => block_ranges(&blocks, block).all(|r| {
-                ones_of(r, |w| set.words()[w] & !met.words()[w])
-                    .next()
-                    .is_none()
-            }),
-        };
-        self.blocks = blocks;
-        all
+        self.met_at(k).is_none_or(|met| {
+            set.words()
+                .iter()
+                .zip(met.words())
+                .all(|(&s, &m)| s & !m == 0)
+        })
     }
 
     /// [`Solver::gr1_goals`] where every goal holds at every position in play (a task
@@ -742,14 +721,10 @@ impl Solver<'_, '_> {
         h: Option<&Bits>,
         goals: &[usize],
     ) -> Option<Bits> {
-        let g = self.g;
         // Inside the active blocks only, as `safety` expects.
-        let mut cand = Bits::new(universe.len());
-        for range in block_ranges(&self.blocks, g.ns * g.nv) {
-            cand.assign_in(range, |w, _| {
-                universe.words()[w] & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
-            });
-        }
+        let cand = self.in_blocks(|w| {
+            universe.words()[w] & !r.words()[w] & h.map_or(u64::MAX, |h| h.words()[w])
+        });
         let every_met = goals.iter().all(|&k| self.met_everywhere(k, &cand));
         if !every_met {
             return None;
@@ -821,7 +796,7 @@ impl Solver<'_, '_> {
             Some(new) => {
                 if self.open_ready {
                     for &p in &new {
-                        self.open[p >> 6] &= !(1 << (p & 63));
+                        self.open.remove(p);
                     }
                 }
                 new
@@ -871,9 +846,8 @@ impl Solver<'_, '_> {
             });
             for &n in &won {
                 g.node_preds_parts(n, |p, a| {
-                    let bit = 1 << (p & 63);
-                    if self.open[p >> 6] & bit != 0 {
-                        self.open[p >> 6] &= !bit;
+                    if self.open.get(p) {
+                        self.open.remove(p);
                         joined = true;
                         self.record(goal, p, a);
                         queue.push_back((p, self.clock));
@@ -883,7 +857,7 @@ impl Solver<'_, '_> {
         }
         // `y` gains what left `open`: one pass in order, not a write per step.
         if joined {
-            let open = &self.open;
+            let open = self.open.words();
             for r in block_ranges(&self.blocks, self.g.ns * self.g.nv) {
                 y.assign_in(r, |w, y| y | (within.words()[w] & !open[w]));
             }
@@ -893,12 +867,9 @@ impl Solver<'_, '_> {
     /// Set [`Solver::open`] to `within` outside `y`, over the active blocks (the only
     /// positions a pass adds).
     fn load_open(&mut self, y: &Bits, within: &Bits) {
-        let block = self.g.ns * self.g.nv;
-        for r in block_ranges(&self.blocks, block) {
-            for (w, mask) in words_of(r) {
-                let open = within.words()[w] & !y.words()[w];
-                self.open[w] = (self.open[w] & !mask) | (open & mask);
-            }
+        for r in block_ranges(&self.blocks, self.g.ns * self.g.nv) {
+            self.open
+                .assign_in(r, |w, _| within.words()[w] & !y.words()[w]);
         }
     }
 
