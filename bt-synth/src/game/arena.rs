@@ -101,6 +101,9 @@ pub struct Arena<'a> {
     pub patterns: Vec<u32>,
     /// `[class * V + e]`: the trigger pattern index of a position.
     pub trig_of: Vec<u16>,
+    /// `[class * T + tr]`: the valuations at which a position of that class triggers
+    /// pattern `tr` (the inverse of `trig_of`, for the backward searches).
+    with_trig: Vec<u64>,
     /// `[class(t) * T + tr]`: the valuations the environment may pick at `t`.
     pub allowed: Vec<u64>,
     /// `[class(t) * T + tr]`: whether the agent may move there: the environment has a
@@ -117,6 +120,8 @@ pub struct Arena<'a> {
     pub nr_trig: Vec<u64>,
     /// Per class of the next state: the `G(q -> X p)` whose `p` fails there.
     pub nr_fail: Vec<u64>,
+    /// Whether some `G(q -> X p)` can fail (else no move is refused for it).
+    nr_any: bool,
     /// The agent's Büchi goals (empty: safety only).
     pub goals: Vec<Goal>,
     /// The co-Büchi set (`FG p`, `G(q -> FG p)`): eventually always inside.
@@ -608,6 +613,13 @@ impl<'a> Arena<'a> {
         }
 
         let (inc_start, inc) = world.all_incoming();
+        let mut with_trig = vec![0u64; nc * ntrig];
+        for c in 0..nc {
+            for e in 0..nv {
+                with_trig[c * ntrig + trig_of[c * nv + e] as usize] |= 1 << e;
+            }
+        }
+        let nr_any = nr_fail.iter().any(|&f| f != 0);
         let mut arena = Arena {
             inc_start,
             inc,
@@ -623,12 +635,14 @@ impl<'a> Arena<'a> {
             ntrig,
             patterns,
             trig_of,
+            with_trig,
             allowed,
             upd,
             bad_ce,
             inv_fail,
             nr_trig,
             nr_fail,
+            nr_any,
             goals,
             stay,
             fair,
@@ -674,10 +688,24 @@ impl<'a> Arena<'a> {
     #[inline]
     pub(crate) fn prefetch_preds<T>(&self, q: usize, counters: &[T]) {
         let (m, t, _) = self.decode(q);
+        self.class_of.prefetch(t);
         let t = t as usize;
         prefetch(counters.get((m as usize * self.ns + t) * self.ntrig));
         prefetch(self.invite.get(t * self.ntrig));
         prefetch(self.inc.get(self.inc_start[t] as usize));
+    }
+
+    /// The first position (valuation 0), at `q`'s monitor value, of each state moving
+    /// into `q`'s state: where a backward search reads and writes once a node there is
+    /// won, for it to ask the cache for. The moves [`Arena::prefetch_preds`] asked for.
+    #[inline]
+    pub(crate) fn origins(&self, q: usize, mut f: impl FnMut(usize)) {
+        let (m, t, _) = self.decode(q);
+        let t = t as usize;
+        let (lo, hi) = (self.inc_start[t] as usize, self.inc_start[t + 1] as usize);
+        for mv in &self.inc[lo..hi] {
+            f(self.pos(m, mv.from, 0));
+        }
     }
 
     /// Ask the cache for the index of the moves into `q`'s state.
@@ -875,11 +903,14 @@ impl<'a> Arena<'a> {
             } else {
                 class as usize
             };
-            for e in 0..self.nv {
-                if self.trig_of[cs * self.nv + e] as usize == tr
-                    && (!legal || self.nr_trig[cs * self.nv + e] & self.nr_fail[ct] == 0)
+            let base = self.pos(m, s, 0);
+            let mut es = self.with_trig[cs * self.ntrig + tr];
+            while es != 0 {
+                let e = es.trailing_zeros() as usize;
+                es &= es - 1;
+                if !(legal && self.nr_any) || self.nr_trig[cs * self.nv + e] & self.nr_fail[ct] == 0
                 {
-                    f(self.pos(m, s, e), a);
+                    f(base + e, a);
                 }
             }
         }

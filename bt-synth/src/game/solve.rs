@@ -20,13 +20,19 @@ use std::collections::VecDeque;
 
 use super::arena::{Arena, Divisor};
 use super::bits::{ones_of, Bits};
+use crate::world::{prefetch, prefetch_write};
 
 /// No action recorded.
 pub const NO_ACTION: u8 = u8::MAX;
 
 /// How many queue places ahead a backward search prefetches what it will read
-/// ([`Arena::prefetch_preds`]); the index of incoming moves twice as far.
+/// ([`Arena::prefetch_preds`]); the index of incoming moves twice as far, the origins'
+/// entries half as far.
 const LOOKAHEAD: usize = 8;
+
+/// The fewest positions for which the attractor prefetches: a smaller game stays in the
+/// cache, and the prefetches would only add instructions.
+const PREFETCH_FROM: usize = 1 << 20;
 
 /// A node [`Solver::safety`] did not count (a node has at most 64 answers).
 const UNCOUNTED: u8 = u8::MAX;
@@ -139,6 +145,15 @@ impl Strategy {
         top
     }
 
+    /// Ask the cache for table `k`'s entries at `p`, about to be written.
+    #[inline]
+    fn prefetch(&self, k: usize, p: usize) {
+        if self.on {
+            prefetch_write(self.act[k].get(p));
+            prefetch_write(self.rank[k].get(p));
+        }
+    }
+
     #[inline]
     fn set(&mut self, k: usize, p: usize, a: u8, rank: u32) {
         if !self.on {
@@ -218,6 +233,8 @@ struct Solver<'a, 'b> {
     rewriting: Vec<u32>,
     /// A reused buffer of nodes.
     scratch: Vec<usize>,
+    /// [`Solver::attr`]'s queue, reused.
+    queue: Vec<(usize, u32)>,
     /// Per declared `GF a_i`: the positions where `a_i` fails ([`pattern`]), built by
     /// the first wait for it.
     unfair: Vec<Option<Bits>>,
@@ -301,6 +318,7 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
             (0..g.ns as u32).filter(|&s| rewrites[g.class(s)]).collect()
         },
         scratch: Vec::new(),
+        queue: Vec::new(),
         unfair: vec![None; g.fair.len()],
         met: vec![None; g.goals.len()],
     };
@@ -818,43 +836,70 @@ impl Solver<'_, '_> {
             self.open_ready = true;
         }
         // Each entry carries its rank: reading it back from the table would be a cache
-        // miss per step on a large game.
-        let mut queue: VecDeque<(usize, u32)> = seeds
-            .into_iter()
-            .map(|q| (q, self.strat.rank(table, q)))
-            .collect();
+        // miss per step on a large game. The queue is a reused buffer read from `head`,
+        // its consumed front dropped now and then.
+        let mut queue = std::mem::take(&mut self.queue);
+        queue.clear();
+        queue.extend(seeds.into_iter().map(|q| (q, self.strat.rank(table, q))));
+        let mut head = 0;
         let mut joined = false;
-        let mut won = Vec::new();
-        while let Some((q, below)) = queue.pop_front() {
-            if let Some(&(ahead, _)) = queue.get(LOOKAHEAD) {
-                g.prefetch_preds(ahead, &self.left);
+        let mut clock = self.clock;
+        let far = g.num_positions() >= PREFETCH_FROM;
+        let Solver {
+            left,
+            open,
+            strat,
+            active,
+            ..
+        } = self;
+        while let Some(&(q, below)) = queue.get(head) {
+            head += 1;
+            if head >= 1 << 12 && 2 * head >= queue.len() {
+                queue.drain(..head);
+                head = 0;
             }
-            if let Some(&(ahead, _)) = queue.get(2 * LOOKAHEAD) {
-                g.prefetch_index(ahead);
+            if far {
+                if let Some(&(ahead, _)) = queue.get(head + LOOKAHEAD / 2) {
+                    g.origins(ahead, |p| {
+                        prefetch(open.words().get(p >> 6));
+                        strat.prefetch(table, p);
+                    });
+                }
+                if let Some(&(ahead, _)) = queue.get(head + LOOKAHEAD) {
+                    g.prefetch_preds(ahead, left);
+                }
+                if let Some(&(ahead, _)) = queue.get(head + 2 * LOOKAHEAD) {
+                    g.prefetch_index(ahead);
+                }
             }
             // The number of moves the agent can guarantee: one more than the answer
             // that completed the node (answers join in order of rank).
-            self.clock = if below == u32::MAX { 0 } else { below } + 1;
-            won.clear();
+            clock = if below == u32::MAX { 0 } else { below } + 1;
             g.position_preds_parts(q, |n, parts| {
-                if self.active[parts.m() as usize] {
-                    self.left[n] -= 1;
-                    if self.left[n] == 0 {
-                        won.push(parts);
-                    }
+                if !active[parts.m() as usize] {
+                    return;
                 }
-            });
-            for &n in &won {
-                g.node_preds_parts(n, |p, a| {
-                    if self.open.get(p) {
-                        self.open.remove(p);
+                left[n] -= 1;
+                if left[n] != 0 {
+                    return;
+                }
+                // Completing a node only adds to the queue: its predecessors join
+                // before the next node of `q` is counted, as if after.
+                g.node_preds_parts(parts, |p, a| {
+                    if open.get(p) {
+                        open.remove(p);
                         joined = true;
-                        self.record(goal, p, a);
-                        queue.push_back((p, self.clock));
+                        match goal {
+                            Some(k) => strat.set(k, p, a, clock),
+                            None => strat.set_all(p, a, clock),
+                        }
+                        queue.push((p, clock));
                     }
                 });
-            }
+            });
         }
+        self.clock = clock;
+        self.queue = queue;
         // `y` gains what left `open`: one pass in order, not a write per step.
         if joined {
             let open = self.open.words();

@@ -119,10 +119,14 @@ fn plan_with(
     loop {
         let mut next = region.clone();
         for &i in &steady_goals {
+            // Without collecting, a goal's search keeps to what the earlier goals left: a
+            // smaller search with the same greatest fixpoint. Collecting searches the whole
+            // region, so that the waits it records do not depend on the goals' order.
+            let arena = if collect.is_some() { &region } else { &next };
             let lv = attract(
                 world,
                 c,
-                &region,
+                arena,
                 &goal_sets[&i],
                 fair,
                 collect.as_deref_mut(),

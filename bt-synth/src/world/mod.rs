@@ -26,6 +26,14 @@ pub(crate) fn prefetch<T>(x: Option<&T>) {
     }
 }
 
+/// [`prefetch`] for data about to be written.
+#[inline]
+pub(crate) fn prefetch_write<T>(x: Option<&T>) {
+    if let Some(x) = x {
+        mem_prefetch::prefetch_write_data::<T, 3>(x);
+    }
+}
+
 /// Marks an action that is not available in a state.
 pub const NO_STATE: u32 = u32::MAX;
 
