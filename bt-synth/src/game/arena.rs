@@ -768,7 +768,7 @@ impl<'a> Arena<'a> {
 
     /// The node a move to `t` leads to from a position of monitor value `m` that fires
     /// the `G(q -> X p)` conjuncts `fired` and triggers pattern `tr`, if the move is legal.
-    #[inline]
+    #[inline(always)]
     fn enter(&self, m: u32, fired: u64, tr: usize, t: u32) -> Option<NodeParts> {
         let ct = self.class(t);
         let at = ct * self.ntrig + tr;

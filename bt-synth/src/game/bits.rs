@@ -70,6 +70,28 @@ impl Bits {
         out
     }
 
+    /// The set over `len` positions, in groups of `group` (a power of two up to 64 that
+    /// divides `len`), whose group `i` holds the bits of `f(i)`: a word at a time, for
+    /// sets given per state over each state's valuations.
+    pub fn from_groups(len: usize, group: usize, mut f: impl FnMut(usize) -> u64) -> Bits {
+        debug_assert!(group.is_power_of_two() && group <= 64 && len % group == 0);
+        let mut out = Bits::new(len);
+        let per = 64 / group;
+        let mask = if group == 64 {
+            u64::MAX
+        } else {
+            (1 << group) - 1
+        };
+        let groups = len / group;
+        for (w, word) in out.words.iter_mut().enumerate() {
+            let first = w * per;
+            for j in 0..per.min(groups - first) {
+                *word |= (f(first + j) & mask) << (j * group);
+            }
+        }
+        out
+    }
+
     /// The set of the positions marked in `marks`.
     pub fn from_bools(marks: &[bool]) -> Bits {
         Bits::from_fn(marks.len(), |p| marks[p])
@@ -154,6 +176,21 @@ impl Index<usize> for Bits {
 #[cfg(test)]
 mod tests {
     use super::Bits;
+
+    /// A set built a group at a time holds the bits each group was given, for every
+    /// group size and a length that ends inside a word.
+    #[test]
+    fn groups_agree_with_positions() {
+        for group in [1, 2, 4, 8, 16, 32, 64] {
+            let len = group * 37;
+            let value = |i: usize| (i as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+            let bits = Bits::from_groups(len, group, value);
+            for p in 0..len {
+                let want = value(p / group) >> (p % group) & 1 == 1;
+                assert_eq!(bits[p], want, "group {group}, position {p}");
+            }
+        }
+    }
 
     /// Range operations agree with a byte per position at unaligned edges.
     #[test]

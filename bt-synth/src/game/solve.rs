@@ -368,9 +368,12 @@ fn pattern(
 ) -> Bits {
     let nv = g.nv;
     let block = g.ns * nv;
-    // `nv` is a power of two.
-    let shift = nv.trailing_zeros();
-    let here = Bits::from_fn(block, |i| holds(g.class((i >> shift) as u32), i & (nv - 1)));
+    // A state's valuations are a group of bits (`nv` is a power of two): the condition
+    // is asked once per class, not once per position.
+    let per_class: Vec<u64> = (0..g.class_label.len())
+        .map(|c| (0..nv).filter(|&e| holds(c, e)).fold(0, |m, e| m | 1 << e))
+        .collect();
+    let here = Bits::from_groups(block, nv, |s| per_class[g.class(s as u32)]);
     let mut all = Bits::new(g.num_positions());
     for m in 0..g.nm {
         let at = m * block;
@@ -523,8 +526,17 @@ impl Solver<'_, '_> {
             for r in ranges() {
                 win.assign_in(r, |w, old| old | (z.words()[w] & inside.words()[w]));
             }
+            // A layer solved for every goal at once keeps one table: every goal's
+            // highest rank there is table 0's.
+            let shared = blocks.iter().all(|&m| self.strat.shared[m as usize]);
+            let mut first = None;
             for (k, top) in won_rank.iter_mut().enumerate() {
-                *top = (*top).max(self.strat.highest_rank(k, &blocks, g.ns * g.nv, &win));
+                let here = match first {
+                    Some(r) if shared => r,
+                    _ => self.strat.highest_rank(k, &blocks, g.ns * g.nv, &win),
+                };
+                first.get_or_insert(here);
+                *top = (*top).max(here);
             }
         }
         let all: Vec<u32> = (0..g.nm as u32).collect();

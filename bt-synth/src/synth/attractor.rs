@@ -51,6 +51,7 @@ pub fn attract(
     mut collect: Option<&mut Vec<Candidate>>,
 ) -> Vec<u32> {
     let n = world.num_states();
+    let moves = c.moves(world);
     // `OUT` marks states outside the arena, so one load answers both questions; `need`
     // holds the possible valuations not yet covered by a move to a lower rank.
     const OUT: u32 = INF - 1;
@@ -78,7 +79,8 @@ pub fn attract(
             for &(s, a) in world.moves_into(ahead) {
                 prefetch(level.get(s as usize));
                 prefetch(need.get(s as usize));
-                c.prefetch(s, a);
+                c.prefetch(s);
+                moves.prefetch(s, a);
             }
         }
         let next = level[t as usize] + 1;
@@ -88,7 +90,7 @@ pub fn attract(
                 continue;
             }
             let before = need[su];
-            let left = before & !c.guard(s, a);
+            let left = before & !moves.guard(s, a);
             if left == before {
                 continue;
             }
@@ -96,7 +98,7 @@ pub fn attract(
             let joins = left == 0 || {
                 let possible = c.possible(s);
                 let cov = possible & !left;
-                left & !c.guard(s, STAY) == 0
+                left & !moves.guard(s, STAY) == 0
                     && (justified(c, s, cov, possible, fair)
                         || collect.as_mut().is_some_and(|v| {
                             // A derived `GF b` must leave room for the declared `FG`s.
@@ -184,13 +186,14 @@ pub fn starving(world: &World, c: &Constraints, s: u32, fair: &[Fairness]) -> bo
 /// Shrink `region` to its largest subset from which the agent can stay inside forever:
 /// every possible valuation enables some move into the subset.
 pub fn safe_fixpoint(world: &World, c: &Constraints, region: &mut [bool]) {
+    let moves = c.moves(world);
     let stays = |region: &[bool], s: u32| {
         // Stop at the first move that completes the cover: most states stay.
         let possible = c.possible(s);
         let mut cov = 0;
         world.moves(s).any(|(a, t)| {
             if region[t as usize] {
-                cov |= c.guard(s, a);
+                cov |= moves.guard(s, a);
             }
             possible & !cov == 0
         })

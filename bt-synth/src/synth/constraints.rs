@@ -3,12 +3,12 @@
 //! `R_□`, `R_○` and, for races, the constraint function).
 
 use std::collections::HashMap;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use super::envspace::{EnvMask, EnvSpace};
 use crate::ltl::{AssumptionPart, BoolExpr, TaskPart};
 use crate::spec::Spec;
-use crate::world::LabelClasses;
+use crate::world::{LabelClasses, World};
 
 /// How a race conjunct `G(q -> p)` (with `q` environmental) is handled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -63,26 +63,24 @@ pub struct Constraints {
     pub infos: Vec<LabelInfo>,
     /// Index into `infos` of each state's label.
     label_of: Arc<LabelClasses>,
+    /// Built at the first question about a move: an attempt that the labels alone rule
+    /// out (a race handling that forbids a goal) never asks one.
+    moves: OnceLock<MoveGuards>,
+}
+
+/// Per move, the valuations under which the agent may take it.
+pub struct MoveGuards {
     /// `masks[guard[s * actions + a]]`: the valuations under which action `a` in `s` is
     /// safe (0 where unavailable or where it enters a forbidden state). Indices into a
     /// few distinct masks keep this table small, which the backward searches feel.
     guard: Vec<u8>,
     masks: Vec<EnvMask>,
-    /// Number of actions.
-    pub actions: usize,
+    actions: usize,
 }
 
-impl Constraints {
-    /// Analyse `spec` with race conjuncts handled as `races` says (indexed by conjunct).
-    pub fn new(spec: &Spec, space: EnvSpace, handling: &Handling) -> Constraints {
-        let world = &spec.world;
-        let label_of = world.label_classes().clone();
-        let mut infos: Vec<LabelInfo> = label_of
-            .labels()
-            .iter()
-            .map(|&label| label_info(spec, &space, label, handling))
-            .collect();
-        drop_dead_invariants(spec, &space, &mut infos);
+impl MoveGuards {
+    fn new(world: &World, c: &Constraints) -> MoveGuards {
+        let (space, infos, label_of) = (&c.space, &c.infos, &c.label_of);
         let na = world.num_actions();
         let mut guard = vec![0u8; world.num_states() * na];
         let mut masks: Vec<EnvMask> = vec![0];
@@ -102,7 +100,7 @@ impl Constraints {
                 let id = match by_pair.get(cs * ncls + ct) {
                     Some(&Some(id)) => id,
                     known => {
-                        let id = move_guard(&space, &infos[cs], &infos[ct], &mut masks);
+                        let id = move_guard(space, &infos[cs], &infos[ct], &mut masks);
                         if known.is_some() {
                             by_pair[cs * ncls + ct] = Some(id);
                         }
@@ -112,14 +110,47 @@ impl Constraints {
                 guard[s as usize * na + a as usize] = id;
             }
         }
-        Constraints {
-            space,
-            infos,
-            label_of,
+        MoveGuards {
             guard,
             masks,
             actions: na,
         }
+    }
+
+    /// Ask the cache for what [`MoveGuards::guard`] reads.
+    #[inline]
+    pub(crate) fn prefetch(&self, s: u32, a: u8) {
+        crate::world::prefetch(self.guard.get(s as usize * self.actions + a as usize));
+    }
+
+    /// The guard of action `a` in state `s`.
+    #[inline]
+    pub fn guard(&self, s: u32, a: u8) -> EnvMask {
+        self.masks[self.guard[s as usize * self.actions + a as usize] as usize]
+    }
+}
+
+impl Constraints {
+    /// Analyse `spec` with race conjuncts handled as `races` says (indexed by conjunct).
+    pub fn new(spec: &Spec, space: EnvSpace, handling: &Handling) -> Constraints {
+        let label_of = spec.world.label_classes().clone();
+        let mut infos: Vec<LabelInfo> = label_of
+            .labels()
+            .iter()
+            .map(|&label| label_info(spec, &space, label, handling))
+            .collect();
+        drop_dead_invariants(spec, &space, &mut infos);
+        Constraints {
+            space,
+            infos,
+            label_of,
+            moves: OnceLock::new(),
+        }
+    }
+
+    /// The moves' guards in `world` (the spec's, which these constraints analyse).
+    pub fn moves(&self, world: &World) -> &MoveGuards {
+        self.moves.get_or_init(|| MoveGuards::new(world, self))
     }
 
     /// The label information of state `s`.
@@ -137,16 +168,10 @@ impl Constraints {
         self.info(s).forbidden_by.is_none()
     }
 
-    /// Ask the cache for what [`Constraints::guard`] and [`Constraints::possible`] read.
+    /// Ask the cache for what [`Constraints::possible`] reads.
     #[inline]
-    pub(crate) fn prefetch(&self, s: u32, a: u8) {
-        crate::world::prefetch(self.guard.get(s as usize * self.actions + a as usize));
+    pub(crate) fn prefetch(&self, s: u32) {
         self.label_of.prefetch(s);
-    }
-
-    /// The guard of action `a` in state `s`.
-    pub fn guard(&self, s: u32, a: u8) -> EnvMask {
-        self.masks[self.guard[s as usize * self.actions + a as usize] as usize]
     }
 }
 
