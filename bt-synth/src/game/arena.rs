@@ -944,6 +944,31 @@ impl<'a> Arena<'a> {
         self.preds_of(n, false, f);
     }
 
+    /// Whether a position of monitor value `m2`, at a state of class `ct` with valuation
+    /// `e`, answers some node whose monitor value `active` marks: what
+    /// [`Arena::position_preds_parts`] would find, asked per class.
+    pub(crate) fn answers_into(&self, ct: usize, e: usize, m2: u32, active: &[bool]) -> bool {
+        let all = (self.nm - 1) as u32;
+        (0..self.ntrig).any(|tr| {
+            let at = ct * self.ntrig + tr;
+            let (keep, set) = self.upd[at * self.nv + e];
+            if self.allowed[at] >> e & 1 == 0 || m2 & !keep & all != set {
+                return false;
+            }
+            let (free, fixed) = (!keep & all, m2 & keep);
+            let mut sub = free;
+            loop {
+                if active[(fixed | sub) as usize] {
+                    return true;
+                }
+                if sub == 0 {
+                    return false;
+                }
+                sub = (sub - 1) & free;
+            }
+        })
+    }
+
     /// Every node at which the environment may answer with position `q`, with the node's
     /// monitor value (so that a pass over some monitor values need not decode it).
     #[inline]

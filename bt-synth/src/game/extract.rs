@@ -27,7 +27,8 @@ struct Builder<'a, 'b> {
     spec: &'a Spec,
     g: &'b Arena<'a>,
     sol: &'b Solution,
-    reach: Vec<bool>,
+    /// The positions the closed loop reaches, ascending.
+    reached: Vec<usize>,
     tree: Tree,
     guards: HashMap<BoolExpr, u16>,
     /// Each guard by the valuations it takes and those it need not care about: most
@@ -40,12 +41,12 @@ struct Builder<'a, 'b> {
 
 /// The tree implementing `sol` (which must win).
 pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[AssumptionPart]) -> Tree {
-    let reach = reachable(g, sol);
+    let reached = reachable(g, sol);
     let mut b = Builder {
         spec,
         g,
         sol,
-        reach,
+        reached,
         tree: Tree::default(),
         guards: HashMap::new(),
         guard_of: HashMap::new(),
@@ -168,12 +169,13 @@ pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[Assump
 }
 
 /// The positions the closed loop can reach from the start, whatever goal it pursues.
-fn reachable(g: &Arena<'_>, sol: &Solution) -> Vec<bool> {
+fn reachable(g: &Arena<'_>, sol: &Solution) -> Vec<usize> {
     let mut seen = vec![false; g.num_positions()];
     let mut stack: Vec<usize> = g.initial.clone();
     for &p in &stack {
         seen[p] = true;
     }
+    let mut all = stack.clone();
     while let Some(p) = stack.pop() {
         let (m, s, e) = g.decode(p);
         for k in 0..sol.strategy.goals() {
@@ -189,11 +191,13 @@ fn reachable(g: &Arena<'_>, sol: &Solution) -> Vec<bool> {
                 if !seen[q] && sol.win[q] {
                     seen[q] = true;
                     stack.push(q);
+                    all.push(q);
                 }
             });
         }
     }
-    seen
+    all.sort_unstable();
+    all
 }
 
 fn show(spec: &Spec, f: &BoolExpr) -> String {
@@ -421,17 +425,15 @@ impl Builder<'_, '_> {
     /// selected by the pattern's flags.
     fn select(&mut self, k: usize, name: &str, keep: impl Fn(u32) -> bool) -> NodeId {
         let g = self.g;
-        let mut patterns: Vec<u32> = Vec::new();
-        let mut seen = vec![false; g.nm];
-        for p in 0..g.num_positions() {
-            if self.reach[p] && self.sol.strategy.act(k, p) != NO_ACTION {
-                let (m, _, _) = g.decode(p);
-                if !seen[m as usize] && keep(m) {
-                    seen[m as usize] = true;
-                    patterns.push(m);
-                }
-            }
-        }
+        let mut patterns: Vec<u32> = (0..g.nm as u32)
+            .filter(|&m| {
+                keep(m)
+                    && self
+                        .reached_at(m)
+                        .iter()
+                        .any(|&p| self.sol.strategy.act(k, p) != NO_ACTION)
+            })
+            .collect();
         if patterns.is_empty() {
             patterns.push(0);
         }
@@ -461,6 +463,15 @@ impl Builder<'_, '_> {
         self.fallback(children, name)
     }
 
+    /// The reached positions with monitor value `m`, ascending.
+    fn reached_at(&self, m: u32) -> &[usize] {
+        let block = self.g.ns * self.g.nv;
+        let (lo, hi) = (m as usize * block, (m as usize + 1) * block);
+        let from = self.reached.partition_point(|&p| p < lo);
+        let to = self.reached.partition_point(|&p| p < hi);
+        &self.reached[from..to]
+    }
+
     fn pattern_name(&self, m: u32) -> String {
         let names: Vec<&str> = (0..self.g.bits.len())
             .filter(|b| m >> b & 1 == 1)
@@ -483,13 +494,16 @@ impl Builder<'_, '_> {
         let mut start = Vec::with_capacity(g.ns + 1);
         let mut care = vec![0u64; g.ns];
         let mut value = vec![INF; g.ns];
+        // The reached positions of `m`, in order: each state's are the next ones.
+        let mut reached = self.reached_at(m).iter().peekable();
         for s in 0..g.ns as u32 {
             let first = rows.len();
             start.push(first as u32);
-            for e in 0..g.nv {
-                let p = g.pos(m, s, e);
+            let next_state = g.pos(m, s + 1, 0);
+            while let Some(&p) = reached.next_if(|&&p| p < next_state) {
+                let e = p - g.pos(m, s, 0);
                 let a = strategy.act(k, p);
-                if !self.reach[p] || a == NO_ACTION {
+                if a == NO_ACTION {
                     continue;
                 }
                 care[s as usize] |= 1 << e;

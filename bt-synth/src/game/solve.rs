@@ -450,11 +450,22 @@ impl Solver<'_, '_> {
 
     /// The positions of `y` with monitor value `m` at the states `states`, in order.
     fn seeds_at(&self, y: &Bits, m: usize, states: &[u32], mut f: impl FnMut(usize)) {
-        let nv = self.g.nv;
-        let base = m * self.g.ns * nv;
+        let g = self.g;
+        let nv = g.nv;
+        let base = m * g.ns * nv;
+        // Outside the active blocks, a position seeds the search only where it answers a
+        // node inside them: per class and valuation, whether its update can lead there.
+        let feeds: Option<Vec<bool>> = (!self.active[m]).then(|| {
+            (0..g.class_label.len() * nv)
+                .map(|i| g.answers_into(i / nv, i % nv, m as u32, &self.active))
+                .collect()
+        });
         for &s in states {
             let p = base + s as usize * nv;
-            (p..p + nv).filter(|&p| y[p]).for_each(&mut f);
+            let at = feeds.as_ref().map(|feeds| &feeds[g.class(s) * nv..][..nv]);
+            (0..nv)
+                .filter(|&e| y[p + e] && at.is_none_or(|at| at[e]))
+                .for_each(|e| f(p + e));
         }
     }
 
@@ -614,6 +625,7 @@ impl Solver<'_, '_> {
                 if !any {
                     continue;
                 }
+                self.prune(&y, &mut cand);
                 // Wait only where the environment can still lead the play on to `y`:
                 // a wait it could never end would win only because `GF a_i` breaks.
                 let (x, wait) = loop {
@@ -771,6 +783,41 @@ impl Solver<'_, '_> {
             }
         }
         Some(x)
+    }
+
+    /// Drop from `cand` the positions without a legal action whose answers all lie in
+    /// `fixed | cand`: none of them is in `nu X. fixed | (cand & CPre(X))`. Most of a
+    /// first wait's candidates are such, and [`Solver::safety`] would count every
+    /// node of theirs and then remove them one by one; a position is settled here at
+    /// its first good action.
+    fn prune(&self, fixed: &Bits, cand: &mut Bits) {
+        let g = self.g;
+        let inside = |q: usize| fixed[q] || cand[q];
+        let gone: Vec<usize> = self
+            .ones_minus(cand, fixed)
+            .filter(|&p| {
+                let mut good = false;
+                g.legal_moves(p, |_, n| {
+                    if good {
+                        return;
+                    }
+                    good = true;
+                    let mut rest = g.answer_mask(n);
+                    while rest != 0 {
+                        let e = rest.trailing_zeros() as usize;
+                        rest &= rest - 1;
+                        if !inside(g.answer(n, e)) {
+                            good = false;
+                            break;
+                        }
+                    }
+                });
+                !good
+            })
+            .collect();
+        for p in gone {
+            cand.remove(p);
+        }
     }
 
     fn record(&mut self, goal: Option<usize>, p: usize, a: u8) {
