@@ -625,7 +625,16 @@ impl Solver<'_, '_> {
                 if !any {
                     continue;
                 }
-                self.prune(&y, &mut cand);
+                // A first wait has few positions to reach and many candidates: keep those
+                // that can lead there at all, found backward from `y`, before counting.
+                let count = |set: &Bits| {
+                    self.ranges()
+                        .map(|r| ones_of(r, |w| set.words()[w]).count())
+                        .sum::<usize>()
+                };
+                if count(&y) < count(&cand) {
+                    cand = self.toward(&y, &cand);
+                }
                 // Wait only where the environment can still lead the play on to `y`:
                 // a wait it could never end would win only because `GF a_i` breaks.
                 let (x, wait) = loop {
@@ -785,39 +794,40 @@ impl Solver<'_, '_> {
         Some(x)
     }
 
-    /// Drop from `cand` the positions without a legal action whose answers all lie in
-    /// `fixed | cand`: none of them is in `nu X. fixed | (cand & CPre(X))`. Most of a
-    /// first wait's candidates are such, and [`Solver::safety`] would count every
-    /// node of theirs and then remove them one by one; a position is settled here at
-    /// its first good action.
-    fn prune(&self, fixed: &Bits, cand: &mut Bits) {
+    /// The candidates from which the environment could lead the play into `y` through
+    /// nodes whose answers all lie in `y | cand`, found backward from `y`. Every wait the
+    /// loop of [`Solver::reach`] keeps is among them (its moves lead on to `y` inside
+    /// such nodes), and that loop converges to the same waits from any candidates that
+    /// hold them, so it may start from these.
+    fn toward(&self, y: &Bits, cand: &Bits) -> Bits {
         let g = self.g;
-        let inside = |q: usize| fixed[q] || cand[q];
-        let gone: Vec<usize> = self
-            .ones_minus(cand, fixed)
-            .filter(|&p| {
-                let mut good = false;
-                g.legal_moves(p, |_, n| {
-                    if good {
+        let inside = |q: usize| y[q] || cand[q];
+        let mut found = Bits::new(cand.len());
+        let mut queue = self.seeds(y);
+        let mut head = 0;
+        while let Some(&q) = queue.get(head) {
+            head += 1;
+            g.position_preds_parts(q, |_, n| {
+                if !self.active[n.m() as usize] {
+                    return;
+                }
+                let mut rest = g.answer_mask(n);
+                while rest != 0 {
+                    let e = rest.trailing_zeros() as usize;
+                    rest &= rest - 1;
+                    if !inside(g.answer(n, e)) {
                         return;
                     }
-                    good = true;
-                    let mut rest = g.answer_mask(n);
-                    while rest != 0 {
-                        let e = rest.trailing_zeros() as usize;
-                        rest &= rest - 1;
-                        if !inside(g.answer(n, e)) {
-                            good = false;
-                            break;
-                        }
+                }
+                g.node_preds_parts(n, |p, _| {
+                    if cand[p] && !found[p] {
+                        found.insert(p);
+                        queue.push(p);
                     }
                 });
-                !good
-            })
-            .collect();
-        for p in gone {
-            cand.remove(p);
+            });
         }
+        found
     }
 
     fn record(&mut self, goal: Option<usize>, p: usize, a: u8) {
