@@ -452,7 +452,14 @@ impl Solver<'_, '_> {
     fn seeds_at(&self, y: &Bits, m: usize, states: &[u32], mut f: impl FnMut(usize)) {
         let g = self.g;
         let nv = g.nv;
-        let base = m * g.ns * nv;
+        let block = g.ns * nv;
+        let base = m * block;
+        if ones_of(base..base + block, |w| y.words()[w])
+            .next()
+            .is_none()
+        {
+            return;
+        }
         // Outside the active blocks, a position seeds the search only where it answers a
         // node inside them: per class and valuation, whether its update can lead there.
         let feeds: Option<Vec<bool>> = (!self.active[m]).then(|| {
@@ -462,10 +469,14 @@ impl Solver<'_, '_> {
         });
         for &s in states {
             let p = base + s as usize * nv;
-            let at = feeds.as_ref().map(|feeds| &feeds[g.class(s) * nv..][..nv]);
-            (0..nv)
-                .filter(|&e| y[p + e] && at.is_none_or(|at| at[e]))
-                .for_each(|e| f(p + e));
+            for e in (0..nv).filter(|&e| y[p + e]) {
+                if feeds
+                    .as_ref()
+                    .is_none_or(|feeds| feeds[g.class(s) * nv + e])
+                {
+                    f(p + e);
+                }
+            }
         }
     }
 
