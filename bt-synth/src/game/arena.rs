@@ -695,9 +695,10 @@ impl<'a> Arena<'a> {
         prefetch(self.inc.get(self.inc_start[t] as usize));
     }
 
-    /// The first position (valuation 0), at `q`'s monitor value, of each state moving
-    /// into `q`'s state: where a backward search reads and writes once a node there is
-    /// won, for it to ask the cache for. The moves [`Arena::prefetch_preds`] asked for.
+    /// The first position (valuation 0), at `q`'s monitor value, of each state with a
+    /// move into `q`'s state: where a backward search reads and writes once a node there
+    /// is won, for it to prefetch (the moves themselves [`Arena::prefetch_preds`] asked
+    /// the cache for earlier).
     #[inline]
     pub(crate) fn origins(&self, q: usize, mut f: impl FnMut(usize)) {
         let (m, t, _) = self.decode(q);
