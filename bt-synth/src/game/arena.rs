@@ -834,12 +834,25 @@ impl<'a> Arena<'a> {
             ct,
             at: ct * self.ntrig + tr,
         };
-        let mut ok = self.answer_mask(parts);
+        self.all_answers(parts, |q| {
+            f(q);
+            true
+        });
+    }
+
+    /// Whether `f` holds at every position the environment may answer with at node `n`,
+    /// asked in order of valuation up to the first where it fails.
+    #[inline]
+    pub(crate) fn all_answers(&self, n: NodeParts, mut f: impl FnMut(usize) -> bool) -> bool {
+        let mut ok = self.answer_mask(n);
         while ok != 0 {
             let e = ok.trailing_zeros() as usize;
             ok &= ok - 1;
-            f(self.answer(parts, e));
+            if !f(self.answer(n, e)) {
+                return false;
+            }
         }
+        true
     }
 
     /// Number of answers at the nodes of state `t` and trigger pattern `tr`.

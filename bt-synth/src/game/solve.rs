@@ -810,6 +810,9 @@ impl Solver<'_, '_> {
     /// loop of [`Solver::reach`] keeps is among them (its moves lead on to `y` inside
     /// such nodes), and that loop converges to the same waits from any candidates that
     /// hold them, so it may start from these.
+    // Called once per wait; inlined into `reach`, it cost the attractor loop there 2%
+    // more instructions (the loop's code layout changed).
+    #[inline(never)]
     fn toward(&self, y: &Bits, cand: &Bits) -> Bits {
         let g = self.g;
         let inside = |q: usize| y[q] || cand[q];
@@ -822,13 +825,8 @@ impl Solver<'_, '_> {
                 if !self.active[n.m() as usize] {
                     return;
                 }
-                let mut rest = g.answer_mask(n);
-                while rest != 0 {
-                    let e = rest.trailing_zeros() as usize;
-                    rest &= rest - 1;
-                    if !inside(g.answer(n, e)) {
-                        return;
-                    }
+                if !g.all_answers(n, inside) {
+                    return;
                 }
                 g.node_preds_parts(n, |p, _| {
                     if cand[p] && !found[p] {
@@ -866,15 +864,9 @@ impl Solver<'_, '_> {
             if best.is_some_and(|(f, _)| freedom <= f || !self.strat.on) {
                 return;
             }
-            let mut rest = ok;
-            while rest != 0 {
-                let e = rest.trailing_zeros() as usize;
-                rest &= rest - 1;
-                if !x[g.answer(n, e)] {
-                    return;
-                }
+            if g.all_answers(n, |q| x[q]) {
+                best = Some((freedom, a));
             }
-            best = Some((freedom, a));
         });
         best.map(|(_, a)| a)
     }
