@@ -117,7 +117,7 @@ pub use export::btcpp::btcpp as export_btcpp;
 pub use export::btcpp::{tree_id as btcpp_tree_id, Btcpp, Options as BtcppOptions};
 pub use export::dot::dot as export_dot;
 #[cfg(feature = "json")]
-pub use export::json::{tree_from_json, tree_to_json, SCHEMA as JSON_SCHEMA};
+pub use export::json::{tree_from_json, tree_to_json, TreeJson, SCHEMA as JSON_SCHEMA};
 pub use export::promela::{promela as export_promela, promela_tree as export_promela_tree};
 pub use render::{tree as render_tree, world as render_world};
 pub use render::{Overlay, PathKind};
@@ -135,6 +135,8 @@ pub mod internals {
     pub use crate::codegen::{resolve, snake_name};
     #[cfg(feature = "json")]
     pub use crate::export::json::document as json_document;
+    #[cfg(feature = "json")]
+    pub use crate::export::json::document_with_tree as json_document_with_tree;
     pub use crate::fsio::{display_name, read_capped, write_file};
     pub use crate::progress::{enable as enable_progress, Progress};
     pub use crate::simulate::Rng;

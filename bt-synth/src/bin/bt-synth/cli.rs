@@ -169,14 +169,19 @@ fn synthesized(path: &Path, mode: Option<Mode>, json: bool) -> Result<(Spec, Syn
 pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
     let (spec, syn) = synthesized(path, mode, json)?;
     if json {
-        let out = json!({
+        let fields = json!({
             "ok": true,
-            "tree": bt_synth::tree_to_json(&syn.tree),
             "derived_assumptions": syn.derived,
             "alternatives": syn.alternatives,
             "stats": syn.stats,
         });
-        return Ok(json_text(out));
+        // The tree is written as it goes: a large world's tables built as one `Value`
+        // first took gigabytes.
+        let doc = internals::json_document_with_tree(fields, &syn.tree);
+        return Ok(format!(
+            "{}\n",
+            serde_json::to_string_pretty(&doc).unwrap_or_default()
+        ));
     }
     let mut s = String::new();
     s.push_str(&syn.tree.to_text(&spec.symbols));
