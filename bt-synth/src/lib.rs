@@ -137,6 +137,8 @@ pub mod internals {
     pub use crate::export::json::document as json_document;
     #[cfg(feature = "json")]
     pub use crate::export::json::document_with_tree as json_document_with_tree;
+    #[cfg(feature = "json")]
+    pub use crate::export::json::TreeDocument;
     pub use crate::fsio::{display_name, read_capped, write_file};
     pub use crate::progress::{enable as enable_progress, Progress};
     pub use crate::simulate::Rng;

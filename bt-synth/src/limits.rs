@@ -8,8 +8,20 @@
 /// The largest spec file read, in bytes (32 MiB: a 2048 x 2048 map is about 4.2 MB).
 pub const MAX_SPEC_BYTES: u64 = 32 << 20;
 
-/// The largest tree file (`bt-synth check --tree`) read, in bytes.
+/// The largest tree file (`bt-synth check --tree`) read, in bytes, besides
+/// [`MAX_TREE_BYTES_PER_STATE`] for each state of the spec's world ([`max_tree_bytes`]).
 pub const MAX_TREE_BYTES: u64 = 256 << 20;
+
+/// What a tree file may hold more for each state of the world, in bytes: a tree's move
+/// tables have a row per state (`synth --format json` on the 1000 x 1000 benchmark map,
+/// six tables of one or two slots, writes 272 MB).
+pub const MAX_TREE_BYTES_PER_STATE: u64 = 1 << 10;
+
+/// The largest tree file read for a world of `states` states.
+#[must_use]
+pub const fn max_tree_bytes(states: usize) -> u64 {
+    MAX_TREE_BYTES.saturating_add((states as u64).saturating_mul(MAX_TREE_BYTES_PER_STATE))
+}
 
 /// The longest formula string, in bytes (a task, or one assumption string).
 pub const MAX_FORMULA_BYTES: usize = 1 << 20;
@@ -58,3 +70,16 @@ pub const MAX_SIM_STEPS: u64 = 100_000_000;
 /// The longest name for which "did you mean" looks for a near declared name: the edit
 /// distance is quadratic in the names' lengths.
 pub const MAX_SUGGEST_LEN: usize = 128;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_tree_file_may_grow_with_the_world() {
+        assert_eq!(max_tree_bytes(0), MAX_TREE_BYTES);
+        // What `synth --format json` wrote for the 1000 x 1000 benchmark map.
+        assert!(max_tree_bytes(1_000_000) > 272_302_382);
+        assert_eq!(max_tree_bytes(usize::MAX), u64::MAX);
+    }
+}

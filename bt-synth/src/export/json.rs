@@ -5,11 +5,13 @@
 //! sentinels ([`Entry::NONE`], `u32::MAX`) never appear. Reading accepts schema 1 and
 //! the earlier unversioned form (a bare tree with sentinels).
 
+use serde::de::{Deserializer as _, IgnoredAny, MapAccess, Visitor};
 use serde::ser::{SerializeMap, SerializeSeq};
-use serde::{Serialize, Serializer};
+use serde::{Deserialize, Serialize, Serializer};
 use serde_json::{json, Map, Value};
 
-use crate::tree::{Entry, MoveTable, Tree};
+use crate::ltl::BoolExpr;
+use crate::tree::{Entry, Flag, MoveTable, Node, NodeId, Region, Tree};
 
 /// The version of the JSON documents' layout.
 pub const SCHEMA: u32 = 1;
@@ -162,29 +164,148 @@ impl Serialize for DocumentWithTree<'_> {
 
 /// A tree from schema-1 JSON (or the unversioned form), not yet validated against a
 /// world.
-pub fn tree_from_json(mut value: Value) -> Result<Tree, serde_json::Error> {
-    for table in tables(&mut value) {
-        if let Some(Value::Array(entries)) = table.get_mut("entries") {
-            for e in entries.iter_mut().filter(|e| e.is_null()) {
-                *e = json!({ "action": Entry::NONE, "guard": 0 });
-            }
-        }
-        if let Some(Value::Array(values)) = table.get_mut("value") {
-            for v in values.iter_mut().filter(|v| v.is_null()) {
-                *v = json!(u32::MAX);
-            }
-        }
-    }
-    serde_json::from_value(value)
+pub fn tree_from_json(value: Value) -> Result<Tree, serde_json::Error> {
+    TreeIn::deserialize(value).map(Tree::from)
 }
 
-/// The move tables of a tree's JSON.
-fn tables(tree: &mut Value) -> impl Iterator<Item = &mut Map<String, Value>> {
-    tree.get_mut("moves")
-        .and_then(Value::as_array_mut)
-        .into_iter()
-        .flatten()
-        .filter_map(Value::as_object_mut)
+/// A tree as read from JSON: a move table's slot or value may be `null` (schema 1) or the
+/// IR's sentinel (the unversioned form). Read straight from text, a large tree never
+/// exists as a [`Value`].
+#[derive(Deserialize)]
+struct TreeIn {
+    nodes: Vec<Node>,
+    root: NodeId,
+    flags: Vec<Flag>,
+    moves: Vec<TableIn>,
+    regions: Vec<Region>,
+    guards: Vec<BoolExpr>,
+}
+
+#[derive(Deserialize)]
+struct TableIn {
+    name: String,
+    ranks: u8,
+    entries: Vec<Option<Entry>>,
+    value: Vec<Option<u32>>,
+}
+
+impl From<TreeIn> for Tree {
+    fn from(t: TreeIn) -> Tree {
+        let moves = t
+            .moves
+            .into_iter()
+            .map(|m| MoveTable {
+                name: m.name,
+                ranks: m.ranks,
+                entries: m
+                    .entries
+                    .into_iter()
+                    .map(|e| e.unwrap_or(Entry::EMPTY))
+                    .collect(),
+                value: m.value.into_iter().map(|v| v.unwrap_or(u32::MAX)).collect(),
+            })
+            .collect();
+        Tree {
+            nodes: t.nodes,
+            root: t.root,
+            flags: t.flags,
+            moves,
+            regions: t.regions,
+            guards: t.guards,
+        }
+    }
+}
+
+/// What `bt-synth check --tree` reads: the output of `synth --format json` (its `tree`,
+/// and its `derived_assumptions` as they stand), or a bare tree. Read from text without
+/// building a [`Value`] of the tree.
+#[derive(Default)]
+pub struct TreeDocument {
+    /// The document's `schema`, if it names one. When it is not [`SCHEMA`], nothing after
+    /// it is read (`tree` is `None`): the caller reports the schema.
+    pub schema: Option<Value>,
+    /// The tree, not yet validated against a world.
+    pub tree: Option<Tree>,
+    /// The document's `derived_assumptions`, unread.
+    pub derived: Option<Value>,
+}
+
+impl TreeDocument {
+    /// The document in `text`.
+    pub fn parse(text: &str) -> Result<TreeDocument, serde_json::Error> {
+        let mut de = serde_json::Deserializer::from_str(text);
+        let doc = de.deserialize_map(DocumentVisitor)?;
+        de.end()?;
+        Ok(doc)
+    }
+}
+
+/// A bare tree's fields, as they come.
+#[derive(Default)]
+struct Bare {
+    nodes: Option<Vec<Node>>,
+    root: Option<NodeId>,
+    flags: Option<Vec<Flag>>,
+    moves: Option<Vec<TableIn>>,
+    regions: Option<Vec<Region>>,
+    guards: Option<Vec<BoolExpr>>,
+}
+
+impl Bare {
+    fn tree<E: serde::de::Error>(self) -> Result<Tree, E> {
+        let need = |field: &'static str| E::missing_field(field);
+        Ok(Tree::from(TreeIn {
+            nodes: self.nodes.ok_or_else(|| need("nodes"))?,
+            root: self.root.ok_or_else(|| need("root"))?,
+            flags: self.flags.ok_or_else(|| need("flags"))?,
+            moves: self.moves.ok_or_else(|| need("moves"))?,
+            regions: self.regions.ok_or_else(|| need("regions"))?,
+            guards: self.guards.ok_or_else(|| need("guards"))?,
+        }))
+    }
+}
+
+struct DocumentVisitor;
+
+impl<'de> Visitor<'de> for DocumentVisitor {
+    type Value = TreeDocument;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a tree, or an object with a `tree`")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<TreeDocument, A::Error> {
+        let mut doc = TreeDocument::default();
+        let mut bare = Bare::default();
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "schema" => {
+                    let v: Value = map.next_value()?;
+                    let known = v.as_u64() == Some(u64::from(SCHEMA));
+                    doc.schema = Some(v);
+                    if !known {
+                        while map.next_entry::<IgnoredAny, IgnoredAny>()?.is_some() {}
+                        return Ok(doc);
+                    }
+                }
+                "tree" => doc.tree = Some(map.next_value::<TreeIn>()?.into()),
+                "derived_assumptions" => doc.derived = Some(map.next_value()?),
+                "nodes" => bare.nodes = Some(map.next_value()?),
+                "root" => bare.root = Some(map.next_value()?),
+                "flags" => bare.flags = Some(map.next_value()?),
+                "moves" => bare.moves = Some(map.next_value()?),
+                "regions" => bare.regions = Some(map.next_value()?),
+                "guards" => bare.guards = Some(map.next_value()?),
+                _ => {
+                    map.next_value::<IgnoredAny>()?;
+                }
+            }
+        }
+        if doc.tree.is_none() {
+            doc.tree = Some(bare.tree()?);
+        }
+        Ok(doc)
+    }
 }
 
 #[cfg(test)]
@@ -221,6 +342,33 @@ mod tests {
             tree
         );
         assert_eq!(document(json!({ "ok": true }))["schema"], 1);
+    }
+
+    /// `check --tree` reads the document `synth --format json` prints, a bare tree in
+    /// schema 1 and in the unversioned form, stops at an unknown schema, and names a
+    /// missing field.
+    #[test]
+    fn documents_read_without_a_value() {
+        let tree = example_tree("paper-example-1");
+        let fields = json!({ "ok": true, "derived_assumptions": [{ "formula": "GF e" }] });
+        let doc = TreeDocument::parse(&pretty(&document_with_tree(fields, &tree))).unwrap();
+        assert_eq!(doc.tree.as_ref(), Some(&tree));
+        assert_eq!(doc.schema, Some(json!(1)));
+        assert_eq!(doc.derived, Some(json!([{ "formula": "GF e" }])));
+        let bare = TreeDocument::parse(&pretty(&TreeJson(&tree))).unwrap();
+        assert_eq!(bare.tree.as_ref(), Some(&tree));
+        assert_eq!(bare.schema, None);
+        let unversioned = TreeDocument::parse(&serde_json::to_string(&tree).unwrap()).unwrap();
+        assert_eq!(unversioned.tree, Some(tree));
+        let later = TreeDocument::parse(r#"{"schema": 2, "tree": {"nodes": 7}}"#).unwrap();
+        assert!(later.tree.is_none());
+        assert_eq!(later.schema, Some(json!(2)));
+        let e = TreeDocument::parse(r#"{"nodes": [], "root": 0}"#)
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("missing field `flags`"), "{e}");
+        assert!(TreeDocument::parse("[1]").is_err());
+        assert!(TreeDocument::parse(r#"{"tree": null}"#).is_err());
     }
 
     fn pretty<T: Serialize>(v: &T) -> String {

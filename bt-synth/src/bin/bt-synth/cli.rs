@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use serde_json::json;
 
 use bt_synth::internals::{self, Progress};
-use bt_synth::limits::{MAX_SIM_STEPS, MAX_TREE_BYTES};
+use bt_synth::limits::{max_tree_bytes, MAX_SIM_STEPS};
 use bt_synth::{
     assumption_text, assumptions_of, parse_assumptions, simulate as run, synthesize, verify,
     AssumptionPart, Derived, Error, ErrorKind, Layout, Mode, Run, Spec, Strategy, Synthesis,
@@ -636,7 +636,8 @@ fn parse_formula(text: &str, spec: &Spec) -> Result<Vec<AssumptionPart>, Error> 
 /// Validated against the spec's world.
 pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>), Error> {
     let name = internals::display_name(file);
-    let bytes = internals::read_capped(file, &name, "tree", MAX_TREE_BYTES)?;
+    let cap = max_tree_bytes(spec.world.num_states());
+    let bytes = internals::read_capped(file, &name, "tree", cap)?;
     let text = String::from_utf8(bytes).map_err(|e| {
         Error::new(
             ErrorKind::Tree,
@@ -659,8 +660,9 @@ pub fn parse_tree(
         )
         .with_help("give the output of `bt-synth synth --format json`, or its `tree` field")
     };
-    let value: serde_json::Value = serde_json::from_str(text).map_err(bad)?;
-    match value.get("schema") {
+    // Read without a `Value` of the tree: a large world's tables are millions of entries.
+    let doc = internals::TreeDocument::parse(text).map_err(bad)?;
+    match &doc.schema {
         None => {}
         Some(v) if v.as_u64() == Some(u64::from(bt_synth::JSON_SCHEMA)) => {}
         Some(v) => {
@@ -673,36 +675,33 @@ pub fn parse_tree(
             ))
         }
     }
-    let (tree_value, derived) = match value {
-        serde_json::Value::Object(mut obj) if obj.contains_key("tree") => {
-            let mut derived = Vec::new();
-            match obj.remove("derived_assumptions") {
-                None | Some(serde_json::Value::Null) => {}
-                Some(serde_json::Value::Array(list)) => {
-                    for d in list {
-                        let Some(f) = d.get("formula").and_then(|f| f.as_str()) else {
-                            return Err(Error::new(
-                                ErrorKind::Tree,
-                                format!(
-                                    "`{name}`: each derived assumption needs a \"formula\" string"
-                                ),
-                            ));
-                        };
-                        derived.extend(parse_formula(f, spec)?);
-                    }
-                }
-                Some(_) => {
+    let mut derived = Vec::new();
+    match doc.derived {
+        None | Some(serde_json::Value::Null) => {}
+        Some(serde_json::Value::Array(list)) => {
+            for d in list {
+                let Some(f) = d.get("formula").and_then(|f| f.as_str()) else {
                     return Err(Error::new(
                         ErrorKind::Tree,
-                        format!("`{name}`: \"derived_assumptions\" must be a list"),
-                    ))
-                }
+                        format!("`{name}`: each derived assumption needs a \"formula\" string"),
+                    ));
+                };
+                derived.extend(parse_formula(f, spec)?);
             }
-            (obj.remove("tree").unwrap_or_default(), derived)
         }
-        other => (other, Vec::new()),
+        Some(_) => {
+            return Err(Error::new(
+                ErrorKind::Tree,
+                format!("`{name}`: \"derived_assumptions\" must be a list"),
+            ))
+        }
+    }
+    let Some(tree) = doc.tree else {
+        return Err(Error::new(
+            ErrorKind::Tree,
+            format!("`{name}` holds no tree"),
+        ));
     };
-    let tree: Tree = bt_synth::tree_from_json(tree_value).map_err(bad)?;
     tree.validate(&spec.world, &spec.symbols)
         .map_err(|e| Error::new(ErrorKind::Tree, format!("`{name}`: {}", e.message)))?;
     Ok((tree, derived))
