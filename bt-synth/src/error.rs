@@ -214,6 +214,8 @@ impl fmt::Display for Error {
             .unwrap_or(1);
         for (i, m) in marks.iter().enumerate() {
             let prev = i.checked_sub(1).map(|p| &marks[p]);
+            // A location without a snippet (a file too large to read) is its header alone.
+            let bare = m.source.is_empty() && m.marker.is_empty();
             if prev.is_none_or(|p| p.file != m.file) {
                 // The header names the primary span, or the file's first label.
                 let at = marks
@@ -226,7 +228,12 @@ impl fmt::Display for Error {
                     "\n{:width$}{arrow} {}:{}:{}",
                     "", at.file, at.line, at.column
                 )?;
+                if bare {
+                    continue;
+                }
                 write!(f, "\n{:width$} |", "")?;
+            } else if bare {
+                continue;
             } else if prev.is_some_and(|p| (p.line, p.source) == (m.line, m.source)) {
                 write!(f, "\n{:width$} | {}", "", m.marker)?;
                 continue;
@@ -342,5 +349,17 @@ mod tests {
             ..Default::default()
         }));
         assert_eq!(e.to_string(), "no tree: the start is bad\n  = note: more");
+    }
+
+    /// A file too large to read has a location but no source line to show.
+    #[test]
+    fn a_location_without_a_snippet_is_its_header_alone() {
+        let e = Error::new(ErrorKind::Limit, "too big").at(Location {
+            file: "t.json".into(),
+            line: 1,
+            column: 1,
+            snippet: String::new(),
+        });
+        assert_eq!(e.to_string(), "too big\n --> t.json:1:1");
     }
 }
