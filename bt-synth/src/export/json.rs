@@ -170,8 +170,9 @@ pub fn tree_from_json(value: Value) -> Result<Tree, serde_json::Error> {
 
 /// A tree as read from JSON: a move table's slot or value may be `null` (schema 1) or the
 /// IR's sentinel (the unversioned form). Read straight from text, a large tree never
-/// exists as a [`Value`].
+/// exists as a [`Value`]. Errors name it as the type it is read into.
 #[derive(Deserialize)]
+#[serde(expecting = "struct Tree")]
 struct TreeIn {
     nodes: Vec<Node>,
     root: NodeId,
@@ -182,6 +183,7 @@ struct TreeIn {
 }
 
 #[derive(Deserialize)]
+#[serde(expecting = "struct MoveTable")]
 struct TableIn {
     name: String,
     ranks: u8,
@@ -368,6 +370,12 @@ mod tests {
             .unwrap();
         assert!(e.to_string().contains("missing field `flags`"), "{e}");
         assert!(TreeDocument::parse("[1]").is_err());
+        // Errors name the tree's types as the user knows them, and where in the text.
+        let e = TreeDocument::parse(r#"{"tree": "x"}"#).err().unwrap();
+        assert!(
+            e.to_string().contains("expected struct Tree at line 1"),
+            "{e}"
+        );
         assert!(TreeDocument::parse(r#"{"tree": null}"#).is_err());
     }
 
