@@ -57,10 +57,12 @@ pub type Outcome = Result<String, Failure>;
 /// A JSON document as printed: schema 1 (see [`bt_synth::JSON_SCHEMA`]), pretty, one line feed.
 fn json_text(fields: serde_json::Value) -> String {
     let doc = internals::json_document(fields);
-    format!(
-        "{}\n",
-        serde_json::to_string_pretty(&doc).unwrap_or_default()
-    )
+    json_line(serde_json::to_string_pretty(&doc))
+}
+
+/// A pretty-printed JSON document as printed: one line feed after it.
+fn json_line(pretty: serde_json::Result<String>) -> String {
+    format!("{}\n", pretty.unwrap_or_default())
 }
 
 fn load(path: &Path, json: bool) -> Result<Spec, Failure> {
@@ -178,10 +180,7 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
         // The tree is written as it goes: a large world's tables built as one `Value`
         // first took gigabytes.
         let doc = internals::json_document_with_tree(fields, &syn.tree);
-        return Ok(format!(
-            "{}\n",
-            serde_json::to_string_pretty(&doc).unwrap_or_default()
-        ));
+        return Ok(json_line(serde_json::to_string_pretty(&doc)));
     }
     let mut s = String::new();
     s.push_str(&syn.tree.to_text(&spec.symbols));
