@@ -4,6 +4,10 @@
 //! and a state where a table does not apply has value `null`; the IR's in-memory
 //! sentinels ([`Entry::NONE`], `u32::MAX`) never appear. Reading accepts schema 1 and
 //! the earlier unversioned form (a bare tree with sentinels).
+//!
+//! A tree is written ([`TreeJson`]) and read ([`TreeDocument`]) straight between text and
+//! the IR: its move tables have a row per world state, and a [`Value`] of them costs
+//! gigabytes on a large map.
 
 use serde::de::{Deserializer as _, IgnoredAny, MapAccess, Visitor};
 use serde::ser::{SerializeMap, SerializeSeq};
