@@ -114,7 +114,9 @@ pub use codegen::{
 #[cfg(feature = "json")]
 pub use export::btcpp::btcpp as export_btcpp;
 #[cfg(feature = "json")]
-pub use export::btcpp::{tree_id as btcpp_tree_id, Btcpp, Options as BtcppOptions};
+pub use export::btcpp::{
+    tree_id as btcpp_tree_id, Btcpp, Options as BtcppOptions, Sidecar as BtcppSidecar,
+};
 pub use export::dot::dot as export_dot;
 #[cfg(feature = "json")]
 pub use export::json::{tree_from_json, tree_to_json, TreeJson, SCHEMA as JSON_SCHEMA};

@@ -168,7 +168,7 @@ fn btcpp_engine_ticks_like_the_interpreter() {
         let xml = dir.join(format!("{name}.xml"));
         let sidecar = dir.join(format!("{name}.json"));
         std::fs::write(&xml, &out.xml).unwrap();
-        std::fs::write(&sidecar, out.sidecar.to_string()).unwrap();
+        std::fs::write(&sidecar, serde_json::to_string(&out.sidecar).unwrap()).unwrap();
         let envs = env_inputs(0xB7C0 + k as u64, TICKS, spec.symbols.env.len());
         expected.push((name, machine_trace(spec, tree, &envs)));
         manifest.push(serde_json::json!({

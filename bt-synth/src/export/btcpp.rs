@@ -36,11 +36,13 @@ use std::collections::BTreeMap;
 use std::fmt::Write;
 
 use bt_runtime::{resume_index, Control, Status};
+use serde::ser::{SerializeMap, SerializeSeq};
+use serde::{Serialize, Serializer};
 use serde_json::{json, Value};
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::ltl::{BoolExpr, Prop, Symbols};
-use crate::tree::{Action, Condition, Machine, Node, NodeId, Tree};
+use crate::tree::{Action, Condition, Machine, MoveTable, Node, NodeId, Region, Tree};
 use crate::Spec;
 
 /// The version of the sidecar's layout.
@@ -58,11 +60,48 @@ pub struct Options {
 
 /// The XML and its sidecar.
 #[derive(Clone, Debug)]
-pub struct Btcpp {
+pub struct Btcpp<'a> {
     /// `<root BTCPP_format="4">` with the tree and the `<TreeNodesModel>`.
     pub xml: String,
     /// The world, tables and leaf parameters the leaves read.
-    pub sidecar: Value,
+    pub sidecar: Sidecar<'a>,
+}
+
+/// The sidecar JSON, for `serde`: written out as it goes
+/// (`serde_json::to_writer(w, &btcpp.sidecar)`), or as a [`Value`] with
+/// [`Sidecar::to_value`]. It has a row per world state in the world's tables and in
+/// every move table; built as a [`Value`] first, a 1000 x 1000 map's 440 MB took
+/// 2.4 GB.
+///
+/// Keys come in the order a [`Value`] object keeps them (sorted), so that both forms
+/// print the same text.
+#[derive(Clone)]
+pub struct Sidecar<'a> {
+    spec: &'a Spec,
+    tree: &'a Tree,
+    main_tree: String,
+    leaves: BTreeMap<&'static str, BTreeMap<String, Value>>,
+    memory: Vec<NodeId>,
+}
+
+impl std::fmt::Debug for Sidecar<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // The world's tables are what the sidecar writes: not printed here.
+        f.debug_struct("Sidecar")
+            .field("main_tree", &self.main_tree)
+            .field("states", &self.spec.world.num_states())
+            .field("leaves", &self.leaves)
+            .field("memory", &self.memory)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Sidecar<'_> {
+    /// The sidecar as a [`Value`].
+    #[must_use]
+    pub fn to_value(&self) -> Value {
+        serde_json::to_value(self).unwrap_or(Value::Null)
+    }
 }
 
 /// The tree's ID: the spec file's stem, in the characters an XML ID and Groot2 accept.
@@ -140,7 +179,7 @@ const LEAVES: [(&str, &str, &str); 4] = [
 ];
 
 /// The BehaviorTree.CPP v4 XML of `tree` in `spec`'s world, and its sidecar.
-pub fn btcpp(spec: &Spec, tree: &Tree, options: &Options) -> Result<Btcpp> {
+pub fn btcpp<'a>(spec: &'a Spec, tree: &'a Tree, options: &Options) -> Result<Btcpp<'a>> {
     Machine::new(tree).check().map_err(|e| {
         Error::new(
             ErrorKind::Tree,
@@ -211,10 +250,15 @@ pub fn btcpp(spec: &Spec, tree: &Tree, options: &Options) -> Result<Btcpp> {
     let _ = writeln!(x, "  </TreeNodesModel>");
     let _ = writeln!(x, "</root>");
 
-    let sidecar = sidecar(spec, tree, options, &w.leaves, &memory);
     Ok(Btcpp {
         xml: w.xml,
-        sidecar,
+        sidecar: Sidecar {
+            spec,
+            tree,
+            main_tree: options.main_tree.clone(),
+            leaves: w.leaves,
+            memory,
+        },
     })
 }
 
@@ -436,89 +480,122 @@ pub fn expr_json(e: &BoolExpr, symbols: &Symbols) -> Value {
     }
 }
 
-fn sidecar(
-    spec: &Spec,
-    tree: &Tree,
-    options: &Options,
-    leaves: &BTreeMap<&'static str, BTreeMap<String, Value>>,
-    memory: &[NodeId],
-) -> Value {
-    let world = &spec.world;
-    let symbols = &spec.symbols;
-    let states = 0..world.num_states() as u32;
-    let labels: Vec<Vec<&str>> = states
-        .clone()
-        .map(|s| {
-            let bits = world.label(s);
-            (0..symbols.agent.len())
-                .filter(|i| bits >> i & 1 == 1)
-                .map(|i| symbols.agent[i].as_str())
-                .collect()
-        })
-        .collect();
-    let next: Vec<Vec<Option<u32>>> = states
-        .clone()
-        .map(|s| {
-            (0..world.num_actions() as u8)
-                .map(|a| world.tau(s, a))
-                .collect()
-        })
-        .collect();
-    let moves: Vec<Value> = tree
-        .moves
-        .iter()
-        .map(|m| {
-            let table: Vec<Vec<Value>> = states
-                .clone()
-                .map(|s| {
-                    (0..m.ranks)
-                        .map(|r| match m.entry(s, r) {
-                            Some(e) => json!({
-                                "action": world.actions().get(usize::from(e.action)),
-                                "guard": e.guard,
-                            }),
-                            None => Value::Null,
-                        })
-                        .collect()
-                })
+impl Serialize for Sidecar<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let (spec, tree) = (self.spec, self.tree);
+        let symbols = &spec.symbols;
+        let guards: Vec<Value> = tree.guards.iter().map(|g| expr_json(g, symbols)).collect();
+        let flags: Vec<Value> = tree
+            .flags
+            .iter()
+            .enumerate()
+            .map(|(i, f)| json!({ "name": f.name, "doc": f.doc, "key": format!("flag_{i}") }))
+            .collect();
+        let memory: Vec<String> = self.memory.iter().map(|n| format!("mem_{n}")).collect();
+        let mut m = s.serialize_map(Some(10))?;
+        m.serialize_entry("environment", &symbols.env)?;
+        m.serialize_entry("flags", &flags)?;
+        m.serialize_entry("guards", &guards)?;
+        m.serialize_entry("leaves", &self.leaves)?;
+        m.serialize_entry("main_tree", &self.main_tree)?;
+        m.serialize_entry("memory_keys", &memory)?;
+        m.serialize_entry(
+            "moves",
+            &Each(tree.moves.len(), |i| Moves(spec, &tree.moves[i])),
+        )?;
+        m.serialize_entry(
+            "regions",
+            &Each(tree.regions.len(), |i| Members(spec, &tree.regions[i])),
+        )?;
+        m.serialize_entry("schema", &SIDECAR_SCHEMA)?;
+        m.serialize_entry("world", &WorldJson(spec))?;
+        m.end()
+    }
+}
+
+/// A sequence written element by element: `.0` elements, the `i`-th `.1(i)`.
+struct Each<F>(usize, F);
+
+impl<T: Serialize, F: Fn(usize) -> T> Serialize for Each<F> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let mut seq = s.serialize_seq(Some(self.0))?;
+        for i in 0..self.0 {
+            seq.serialize_element(&(self.1)(i))?;
+        }
+        seq.end()
+    }
+}
+
+/// The world as the leaves read it: per state its name, labels and successors.
+struct WorldJson<'a>(&'a Spec);
+
+impl Serialize for WorldJson<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let (world, symbols) = (&self.0.world, &self.0.symbols);
+        let n = world.num_states();
+        let labels = |i: usize| {
+            let bits = world.label(i as u32);
+            let names: Vec<&str> = (0..symbols.agent.len())
+                .filter(|b| bits >> b & 1 == 1)
+                .map(|b| symbols.agent[b].as_str())
                 .collect();
-            json!({ "name": m.name, "ranks": m.ranks, "table": table })
-        })
-        .collect();
-    let regions: Vec<Value> = tree
-        .regions
-        .iter()
-        .map(|r| {
-            let members: Vec<u32> = states.clone().filter(|&s| r.contains(s)).collect();
-            json!({ "name": r.name, "doc": r.doc, "states": members })
-        })
-        .collect();
-    let guards: Vec<Value> = tree.guards.iter().map(|g| expr_json(g, symbols)).collect();
-    let flags: Vec<Value> = tree
-        .flags
-        .iter()
-        .enumerate()
-        .map(|(i, f)| json!({ "name": f.name, "doc": f.doc, "key": format!("flag_{i}") }))
-        .collect();
-    let memory: Vec<String> = memory.iter().map(|n| format!("mem_{n}")).collect();
-    json!({
-        "schema": SIDECAR_SCHEMA,
-        "main_tree": options.main_tree,
-        "world": {
-            "states": states.map(|s| world.state_name(s)).collect::<Vec<_>>(),
-            "actions": world.actions(),
-            "initial": world.initial(),
-            "labels": labels,
-            "next": next,
-        },
-        "environment": symbols.env,
-        "leaves": leaves,
-        "moves": moves,
-        "guards": guards,
-        "regions": regions,
-        "flags": flags,
-        "memory_keys": memory,
-    })
+            names
+        };
+        let next = |i: usize| Each(world.num_actions(), move |a| world.tau(i as u32, a as u8));
+        let mut m = s.serialize_map(Some(5))?;
+        m.serialize_entry("actions", world.actions())?;
+        m.serialize_entry("initial", &world.initial())?;
+        m.serialize_entry("labels", &Each(n, labels))?;
+        m.serialize_entry("next", &Each(n, next))?;
+        m.serialize_entry("states", &Each(n, |i| world.state_name(i as u32)))?;
+        m.end()
+    }
+}
+
+/// A move table: per state, its slots (`null` where empty).
+struct Moves<'a>(&'a Spec, &'a MoveTable);
+
+impl Serialize for Moves<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let (world, table) = (&self.0.world, self.1);
+        let row = |i: usize| {
+            Each(usize::from(table.ranks), move |r| {
+                table.entry(i as u32, r as u8).map(|e| Slot {
+                    action: world.actions().get(usize::from(e.action)),
+                    guard: e.guard,
+                })
+            })
+        };
+        let mut m = s.serialize_map(Some(3))?;
+        m.serialize_entry("name", &table.name)?;
+        m.serialize_entry("ranks", &table.ranks)?;
+        m.serialize_entry("table", &Each(world.num_states(), row))?;
+        m.end()
+    }
+}
+
+/// A move table's filled slot.
+#[derive(Serialize)]
+struct Slot<'a> {
+    action: Option<&'a String>,
+    guard: u16,
+}
+
+/// A region: its name, what it is, and its states.
+struct Members<'a>(&'a Spec, &'a Region);
+
+impl Serialize for Members<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let region = self.1;
+        let states: Vec<u32> = (0..self.0.world.num_states() as u32)
+            .filter(|&s| region.contains(s))
+            .collect();
+        let mut m = s.serialize_map(Some(3))?;
+        m.serialize_entry("doc", &region.doc)?;
+        m.serialize_entry("name", &region.name)?;
+        m.serialize_entry("states", &states)?;
+        m.end()
+    }
 }
 
 /// `s` escaped for an XML attribute value or text.

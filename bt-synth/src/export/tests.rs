@@ -14,9 +14,15 @@ use crate::synth::synthesize;
 use crate::tree::{Condition, Node};
 use crate::{Source, Spec};
 
-fn example(file: &str) -> (Spec, String) {
+/// The spec `file` of `examples/specs`.
+fn example_spec(file: &str) -> Spec {
     let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs")).join(file);
-    let spec = Spec::load(&path).unwrap();
+    Spec::load(&path).unwrap()
+}
+
+/// The spec `file` of `examples/specs` and its Promela model.
+fn example(file: &str) -> (Spec, String) {
+    let spec = example_spec(file);
     let syn = synthesize(&spec).unwrap();
     let text = promela(&spec, &syn).unwrap();
     (spec, text)
@@ -200,16 +206,17 @@ fn the_export_command_prints_or_writes_the_model() {
     let _ = std::fs::remove_file(&file);
 }
 
-fn btcpp_example(file: &str, ports: bool) -> (Spec, btcpp::Btcpp) {
-    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs")).join(file);
-    let spec = Spec::load(&path).unwrap();
+/// An example's BT.CPP export: its world's number of states, the XML, and the sidecar
+/// as a `Value`.
+fn btcpp_example(file: &str, ports: bool) -> (usize, String, serde_json::Value) {
+    let spec = example_spec(file);
     let syn = synthesize(&spec).unwrap();
     let options = btcpp::Options {
         main_tree: btcpp::tree_id(&spec),
         ports,
     };
     let out = btcpp(&spec, &syn.tree, &options).unwrap();
-    (spec, out)
+    (spec.world.num_states(), out.xml, out.sidecar.to_value())
 }
 
 /// The XML without the ports variant's port attributes and `<input_port>` lines.
@@ -239,30 +246,25 @@ fn btcpp_ports_variant_is_the_same_tree_with_ports() {
         "paper-example-2.toml",
         "paper-example-3.toml",
     ] {
-        let (_, plain) = btcpp_example(file, false);
-        let (_, ported) = btcpp_example(file, true);
-        assert!(!plain.xml.contains("<input_port"), "{file}");
-        assert!(ported.xml.contains(r#"<input_port name="move""#), "{file}");
-        assert!(ported.xml.contains(r#" move=""#), "{file}");
-        assert_eq!(strip_ports(&ported.xml), plain.xml, "{file}");
+        let (_, plain, _) = btcpp_example(file, false);
+        let (_, ported, _) = btcpp_example(file, true);
+        assert!(!plain.contains("<input_port"), "{file}");
+        assert!(ported.contains(r#"<input_port name="move""#), "{file}");
+        assert!(ported.contains(r#" move=""#), "{file}");
+        assert_eq!(strip_ports(&ported), plain, "{file}");
     }
 }
 
 #[test]
 fn btcpp_models_every_custom_leaf_and_names_find_their_parameters() {
-    let (spec, out) = btcpp_example("paper-example-1.toml", false);
-    assert!(out
-        .xml
-        .contains(r#"<root BTCPP_format="4" main_tree_to_execute="paper-example-1">"#));
-    let leaves = out.sidecar["leaves"].as_object().unwrap();
+    let (states, xml, sidecar) = btcpp_example("paper-example-1.toml", false);
+    assert!(xml.contains(r#"<root BTCPP_format="4" main_tree_to_execute="paper-example-1">"#));
+    let leaves = sidecar["leaves"].as_object().unwrap();
     for (id, names) in leaves {
-        assert!(
-            out.xml.contains(&format!(r#"ID="{id}">"#)),
-            "{id} in the model"
-        );
+        assert!(xml.contains(&format!(r#"ID="{id}">"#)), "{id} in the model");
         for name in names.as_object().unwrap().keys() {
             assert!(
-                out.xml.contains(&format!(r#"<{id} name="{name}""#)),
+                xml.contains(&format!(r#"<{id} name="{name}""#)),
                 "{id} {name}"
             );
         }
@@ -275,7 +277,7 @@ fn btcpp_models_every_custom_leaf_and_names_find_their_parameters() {
         "AlwaysSuccess",
         "AlwaysFailure",
     ];
-    for line in out.xml.lines().map(str::trim) {
+    for line in xml.lines().map(str::trim) {
         let Some(rest) = line.strip_prefix('<') else {
             continue;
         };
@@ -288,17 +290,54 @@ fn btcpp_models_every_custom_leaf_and_names_find_their_parameters() {
             "unknown leaf {id}"
         );
     }
-    assert_eq!(out.sidecar["schema"], 1);
+    assert_eq!(sidecar["schema"], 1);
+    assert_eq!(sidecar["world"]["states"].as_array().unwrap().len(), states);
+    assert_eq!(sidecar["memory_keys"].as_array().unwrap().len(), 1);
+}
+
+#[test]
+fn btcpp_sidecar_streams_the_text_its_value_prints() {
+    // Example 1's tree has flags, a memory node and move tables; with a region added, it
+    // has every part of the sidecar. A `Value` sorts its keys, so a key written out of
+    // order differs.
+    let spec = example_spec("paper-example-1.toml");
+    let mut tree = synthesize(&spec).unwrap().tree;
+    let mut bits = vec![0u64; spec.world.num_states().div_ceil(64)];
+    bits[0] = 0b1001;
+    tree.regions.push(crate::tree::Region {
+        name: "corner".into(),
+        doc: "states 0 and 3".into(),
+        bits,
+    });
+    let options = btcpp::Options {
+        main_tree: btcpp::tree_id(&spec),
+        ports: false,
+    };
+    let out = btcpp(&spec, &tree, &options).unwrap();
+    let value = out.sidecar.to_value();
+    for part in ["flags", "moves", "regions", "memory_keys", "leaves"] {
+        assert!(
+            !value[part].as_array().map_or_else(
+                || value[part].as_object().unwrap().is_empty(),
+                Vec::is_empty
+            ),
+            "{part}"
+        );
+    }
     assert_eq!(
-        out.sidecar["world"]["states"].as_array().unwrap().len(),
+        serde_json::to_string_pretty(&out.sidecar).unwrap(),
+        serde_json::to_string_pretty(&value).unwrap()
+    );
+    assert_eq!(value["regions"][0]["states"], serde_json::json!([0, 3]));
+    assert_eq!(
+        value["world"]["next"].as_array().unwrap().len(),
         spec.world.num_states()
     );
-    assert_eq!(out.sidecar["memory_keys"].as_array().unwrap().len(), 1);
 }
 
 #[test]
 fn btcpp_rejects_a_malformed_tree() {
-    let (spec, _) = btcpp_example("paper-example-1.toml", false);
+    let spec = example_spec("paper-example-1.toml");
     let mut tree = synthesize(&spec).unwrap().tree;
     tree.root = tree.nodes.len() as u16;
     let options = btcpp::Options {
