@@ -535,11 +535,10 @@ impl Serialize for WorldJson<'_> {
         let n = world.num_states();
         let labels = |i: usize| {
             let bits = world.label(i as u32);
-            let names: Vec<&str> = (0..symbols.agent.len())
+            (0..symbols.agent.len())
                 .filter(|b| bits >> b & 1 == 1)
                 .map(|b| symbols.agent[b].as_str())
-                .collect();
-            names
+                .collect::<Vec<&str>>()
         };
         let next = |i: usize| Each(world.num_actions(), move |a| world.tau(i as u32, a as u8));
         let mut m = s.serialize_map(Some(5))?;
