@@ -36,10 +36,11 @@ use std::collections::BTreeMap;
 use std::fmt::Write;
 
 use bt_runtime::{resume_index, Control, Status};
-use serde::ser::{SerializeMap, SerializeSeq};
+use serde::ser::SerializeMap;
 use serde::{Serialize, Serializer};
 use serde_json::{json, Value};
 
+use super::json::Each;
 use crate::error::{Error, ErrorKind, Result};
 use crate::ltl::{BoolExpr, Prop, Symbols};
 use crate::tree::{Action, Condition, Machine, MoveTable, Node, NodeId, Region, Tree};
@@ -510,19 +511,6 @@ impl Serialize for Sidecar<'_> {
         m.serialize_entry("schema", &SIDECAR_SCHEMA)?;
         m.serialize_entry("world", &WorldJson(spec))?;
         m.end()
-    }
-}
-
-/// A sequence written element by element: `.0` elements, the `i`-th `.1(i)`.
-struct Each<F>(usize, F);
-
-impl<T: Serialize, F: Fn(usize) -> T> Serialize for Each<F> {
-    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        let mut seq = s.serialize_seq(Some(self.0))?;
-        for i in 0..self.0 {
-            seq.serialize_element(&(self.1)(i))?;
-        }
-        seq.end()
     }
 }
 

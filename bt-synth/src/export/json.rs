@@ -60,7 +60,7 @@ impl Serialize for TreeJson<'_> {
         let mut m = s.serialize_map(Some(6))?;
         m.serialize_entry("flags", &small::<_, S::Error>(&t.flags)?)?;
         m.serialize_entry("guards", &small::<_, S::Error>(&t.guards)?)?;
-        m.serialize_entry("moves", &Tables(&t.moves))?;
+        m.serialize_entry("moves", &Each(t.moves.len(), |i| Table(&t.moves[i])))?;
         m.serialize_entry("nodes", &small::<_, S::Error>(&t.nodes)?)?;
         m.serialize_entry("regions", &small::<_, S::Error>(&t.regions)?)?;
         m.serialize_entry("root", &t.root)?;
@@ -73,56 +73,38 @@ fn small<T: Serialize, E: serde::ser::Error>(x: &T) -> Result<Value, E> {
     serde_json::to_value(x).map_err(E::custom)
 }
 
-/// The move tables, each with its sorted keys and its sentinels as `null`.
-struct Tables<'a>(&'a [MoveTable]);
+/// A sequence written element by element: `.0` elements, the `i`-th `.1(i)`. The
+/// tables with a row per world state are written through it, never collected first.
+pub(crate) struct Each<F>(pub usize, pub F);
 
-impl Serialize for Tables<'_> {
+impl<T: Serialize, F: Fn(usize) -> T> Serialize for Each<F> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut seq = s.serialize_seq(Some(self.0.len()))?;
-        for table in self.0 {
-            seq.serialize_element(&Table(table))?;
+        let mut seq = s.serialize_seq(Some(self.0))?;
+        for i in 0..self.0 {
+            seq.serialize_element(&(self.1)(i))?;
         }
         seq.end()
     }
 }
 
+/// A move table with its sorted keys and its sentinels as `null`: an empty slot
+/// ([`Entry::NONE`]) and a state where the table does not apply (`u32::MAX`).
 struct Table<'a>(&'a MoveTable);
 
 impl Serialize for Table<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let t = self.0;
+        let slot = |i: usize| {
+            let e = &t.entries[i];
+            (e.action != Entry::NONE).then_some(e)
+        };
+        let value = |i: usize| (t.value[i] != u32::MAX).then_some(t.value[i]);
         let mut m = s.serialize_map(Some(4))?;
-        m.serialize_entry("entries", &Slots(&t.entries))?;
+        m.serialize_entry("entries", &Each(t.entries.len(), slot))?;
         m.serialize_entry("name", &t.name)?;
         m.serialize_entry("ranks", &t.ranks)?;
-        m.serialize_entry("value", &Values(&t.value))?;
+        m.serialize_entry("value", &Each(t.value.len(), value))?;
         m.end()
-    }
-}
-
-/// A table's slots: an empty one ([`Entry::NONE`]) is `null`.
-struct Slots<'a>(&'a [Entry]);
-
-impl Serialize for Slots<'_> {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut seq = s.serialize_seq(Some(self.0.len()))?;
-        for e in self.0 {
-            seq.serialize_element(&(e.action != Entry::NONE).then_some(e))?;
-        }
-        seq.end()
-    }
-}
-
-/// A value function: `u32::MAX` (the table does not apply) is `null`.
-struct Values<'a>(&'a [u32]);
-
-impl Serialize for Values<'_> {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut seq = s.serialize_seq(Some(self.0.len()))?;
-        for &v in self.0 {
-            seq.serialize_element(&(v != u32::MAX).then_some(v))?;
-        }
-        seq.end()
     }
 }
 
