@@ -69,11 +69,6 @@ pub struct Goal {
 impl Goal {
     /// Where obligations toward assumptions start in [`Goal::conjunct`].
     pub const OBLIGE: usize = 1 << 30;
-
-    /// The assumption this goal obliges, if it is such a goal.
-    pub fn obliges(&self) -> Option<usize> {
-        self.conjunct.checked_sub(Self::OBLIGE)
-    }
 }
 
 /// The game of one spec under a list of assumptions.

@@ -12,10 +12,14 @@
 //! valuation. Each `Move` is then a fallback over the bit patterns the closed loop can
 //! reach, most bits first, each guarded by its flags: the first child whose flags are
 //! all set is the current pattern's. `FG p` needs no subtree: the moves keep to `p`.
+//!
+//! The skeleton is built here once for both games; what a `Move` holds comes from the
+//! game that was solved ([`Solved`]): the explicit one below, the symbolic one in
+//! [`super::symbolic::extract`].
 
 use std::collections::HashMap;
 
-use super::arena::{Arena, BitKind};
+use super::arena::{Arena, BitKind, Goal};
 use super::solve::{Solution, NO_ACTION};
 use crate::ltl::{AssumptionPart, BoolExpr, TaskPart};
 use crate::spec::Spec;
@@ -23,93 +27,167 @@ use crate::tree::{Action, Condition, Entry, Flag, MoveTable, Node, NodeId, Regio
 
 const INF: u32 = u32::MAX;
 
-struct Builder<'a, 'b> {
-    spec: &'a Spec,
-    g: &'b Arena<'a>,
-    sol: &'b Solution,
-    /// The positions the closed loop reaches, ascending.
-    reached: Vec<usize>,
+/// Which monitor values a `Move` serves: those with every bit of `set` set and every
+/// bit of `clear` clear.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct Keep {
+    /// Bits that must be set.
+    pub set: u64,
+    /// Bits that must be clear.
+    pub clear: u64,
+}
+
+impl Keep {
+    /// Whether monitor value `m` is served.
+    pub(crate) fn admits(self, m: u64) -> bool {
+        m & self.set == self.set && m & self.clear == 0
+    }
+}
+
+/// The guards of a tree, each formula once.
+#[derive(Default)]
+pub(crate) struct Guards {
+    list: Vec<BoolExpr>,
+    index: HashMap<BoolExpr, u16>,
+}
+
+impl Guards {
+    /// The index of `f`, added if new.
+    pub(crate) fn intern(&mut self, f: BoolExpr) -> u16 {
+        let next = self.list.len() as u16;
+        *self.index.entry(f.clone()).or_insert_with(|| {
+            self.list.push(f);
+            next
+        })
+    }
+}
+
+/// What the skeleton needs of a solved game.
+pub(crate) trait Solved {
+    /// The monitor bits.
+    fn bits(&self) -> &[BitKind];
+    /// Per Büchi goal: its task conjunct, or [`Goal::OBLIGE`] plus an assumption index.
+    fn goal_conjuncts(&self) -> Vec<usize>;
+    /// For an obligation goal: the `Offered` bit it is met on, if it is met on one.
+    fn offered_bit(&self, k: usize) -> Option<usize>;
+    /// For an obligation goal met on states: those states.
+    fn obligation_states(&mut self, k: usize) -> Vec<bool>;
+    /// The trigger patterns of the transition assumptions.
+    fn patterns(&self) -> Vec<u32>;
+    /// The states where the environment may answer with `b` after a step of pattern `tr`.
+    fn offers_after(&mut self, tr: usize, b: &BoolExpr) -> Vec<bool>;
+    /// The monitor values at which goal `k`'s strategy acts in the closed loop, among
+    /// those `keep` admits, as bitsets over the bits the strategy reads (others 0).
+    fn acting(&mut self, k: usize, keep: Keep) -> Vec<u64>;
+    /// Goal `k`'s `Move` table under monitor pattern `m` (from [`Solved::acting`]).
+    fn move_table(
+        &mut self,
+        k: usize,
+        m: u64,
+        keep: Keep,
+        name: &str,
+        guards: &mut Guards,
+    ) -> MoveTable;
+}
+
+struct Builder<'s, S> {
+    spec: &'s Spec,
+    game: &'s mut S,
     tree: Tree,
-    guards: HashMap<BoolExpr, u16>,
-    /// Each guard by the valuations it takes and those it need not care about: most
-    /// states share a few, and building the formula for each would cost more than the
-    /// rest of the table.
-    guard_of: HashMap<(u64, u64), u16>,
+    guards: Guards,
     /// The flag of each monitor bit.
     flag_of: Vec<u16>,
 }
 
+/// The explicit game solved, for the skeleton.
+struct Explicit<'b, 'a> {
+    g: &'b Arena<'a>,
+    sol: &'b Solution,
+    /// The positions the closed loop reaches, ascending.
+    reached: Vec<usize>,
+    /// Each guard by the valuations it takes and those it need not care about: most
+    /// states share a few, and building the formula for each would cost more than the
+    /// rest of the table.
+    guard_of: HashMap<(u64, u64), u16>,
+}
+
 /// The tree implementing `sol` (which must win).
 pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[AssumptionPart]) -> Tree {
-    let reached = reachable(g, sol);
-    let mut b = Builder {
-        spec,
+    let mut game = Explicit {
         g,
         sol,
-        reached,
-        tree: Tree::default(),
-        guards: HashMap::new(),
+        reached: reachable(g, sol),
         guard_of: HashMap::new(),
+    };
+    build(spec, &mut game, assumptions)
+}
+
+/// The tree of the paper's form for a solved game.
+pub(crate) fn build<S: Solved>(spec: &Spec, game: &mut S, assumptions: &[AssumptionPart]) -> Tree {
+    let mut b = Builder {
+        spec,
+        game,
+        tree: Tree::default(),
+        guards: Guards::default(),
         flag_of: Vec::new(),
     };
     let mut root = Vec::new();
     if let Some(m) = b.monitors(assumptions) {
         root.push(m);
     }
-    let done_bits: u32 = g
-        .bits
+    let bits = b.game.bits().to_vec();
+    let done_bits: u64 = bits
         .iter()
         .enumerate()
         .filter(|(_, k)| matches!(k, BitKind::Done(_)))
         .fold(0, |acc, (i, _)| acc | 1 << i);
+    let goals = b.game.goal_conjuncts();
 
     // BT2: the reach goals in task order; goal `k` runs once the earlier ones are met.
     let mut bt2 = Vec::new();
-    let mut earlier = 0u32;
+    let mut earlier = 0u64;
     let mut first_other = None;
-    for (k, goal) in g.goals.iter().enumerate() {
-        let i = goal.conjunct;
+    for (k, &i) in goals.iter().enumerate() {
         let Some(TaskPart::Reach { p }) = spec.task.get(i).map(|t| &t.kind) else {
             first_other.get_or_insert(k);
             continue;
         };
-        let bit = g
-            .bits
+        let bit = bits
             .iter()
             .position(|b| *b == BitKind::Done(i))
             .unwrap_or(0);
         let flag = b.flag_of[bit];
         let name = show(spec, p);
         let was = b.cond(Condition::Flag(flag));
-        let need = earlier;
-        let sel = b.select(k, &format!("Move to {name}"), |m| {
-            m & need == need && m >> bit & 1 == 0
-        });
+        let keep = Keep {
+            set: earlier,
+            clear: 1 << bit,
+        };
+        let sel = b.select(k, &format!("Move to {name}"), keep);
         bt2.push(b.fallback(vec![was, sel], &format!("BT2: {}", spec.task[i].text)));
         earlier |= 1 << bit;
     }
     if !bt2.is_empty() {
         root.push(b.seq(bt2, false, "BT2: reach"));
     }
-    let all_done = |m: u32| m & done_bits == done_bits;
+    let all_done = Keep {
+        set: done_bits,
+        clear: 0,
+    };
 
     // BT4: the recurrence and response goals, served in turn.
     let mut bt4 = Vec::new();
-    for (k, goal) in g.goals.iter().enumerate() {
-        let i = goal.conjunct;
-        if let Some(j) = goal.obliges() {
+    for (k, &i) in goals.iter().enumerate() {
+        if let Some(j) = i.checked_sub(Goal::OBLIGE) {
             // An obligation toward a declared `GF b`: be where the environment may give `b`.
             let shown = match assumptions.get(j) {
                 Some(AssumptionPart::Recurrent { b }) => show(spec, b),
                 _ => String::new(),
             };
-            let inside = if goal.cond.any != 0 {
-                let bit = goal.cond.any.trailing_zeros() as usize;
+            let inside = if let Some(bit) = b.game.offered_bit(k) {
                 b.cond(Condition::Flag(b.flag_of[bit]))
             } else {
-                let states: Vec<bool> = (0..g.ns)
-                    .map(|s| goal.cond.ce[g.class(s as u32)] != 0)
-                    .collect();
+                let states = b.game.obligation_states(k);
                 let region = b.region(
                     format!("may give {shown}"),
                     format!("the states where the environment may answer with `{shown}`"),
@@ -165,6 +243,7 @@ pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[Assump
     root.push(hold);
     let id = b.seq(root, false, "root");
     b.tree.root = id;
+    b.tree.guards = b.guards.list;
     b.tree
 }
 
@@ -204,7 +283,7 @@ fn show(spec: &Spec, f: &BoolExpr) -> String {
     f.display(&spec.symbols)
 }
 
-impl Builder<'_, '_> {
+impl<S: Solved> Builder<'_, S> {
     fn add(&mut self, node: Node) -> NodeId {
         self.tree.nodes.push(node);
         (self.tree.nodes.len() - 1) as NodeId
@@ -245,8 +324,8 @@ impl Builder<'_, '_> {
     }
 
     fn bit_of(&self, conjunct: usize) -> usize {
-        self.g
-            .bits
+        self.game
+            .bits()
             .iter()
             .position(|b| {
                 matches!(b, BitKind::Pending(i) | BitKind::Triggered(i) | BitKind::Done(i) if *i == conjunct)
@@ -269,8 +348,8 @@ impl Builder<'_, '_> {
             })
             .collect();
         let needs_before = self
-            .g
-            .bits
+            .game
+            .bits()
             .iter()
             .any(|k| matches!(k, BitKind::Broke(_) | BitKind::Offered(_)));
         let before: Vec<u16> = if needs_before {
@@ -289,7 +368,7 @@ impl Builder<'_, '_> {
         } else {
             Vec::new()
         };
-        for kind in self.g.bits.clone() {
+        for kind in self.game.bits().to_vec() {
             match kind {
                 BitKind::Done(i) => {
                     let TaskPart::Reach { p } = &spec.task[i].kind else {
@@ -378,18 +457,12 @@ impl Builder<'_, '_> {
                     self.flag_of.push(f);
                     // One child per trigger pattern, most triggers first: the first whose
                     // `before` flags are all set is the last step's pattern.
-                    let g = self.g;
-                    let mut order: Vec<usize> = (0..g.ntrig).collect();
-                    order.sort_by_key(|&tr| std::cmp::Reverse(g.patterns[tr].count_ones()));
+                    let patterns = self.game.patterns();
+                    let mut order: Vec<usize> = (0..patterns.len()).collect();
+                    order.sort_by_key(|&tr| std::cmp::Reverse(patterns[tr].count_ones()));
                     let mut options = Vec::new();
                     for tr in order {
-                        let states: Vec<bool> = (0..g.ns)
-                            .map(|t| {
-                                let c = g.class(t as u32);
-                                let label = g.class_label[c];
-                                g.allowed[c * g.ntrig + tr] & g.space.mask(b, label) != 0
-                            })
-                            .collect();
+                        let states = self.game.offers_after(tr, b);
                         let region = self.region(
                             format!("may give {shown} (pattern {tr})"),
                             format!("where the environment may answer with `{shown}` after a step triggering pattern {tr}"),
@@ -401,7 +474,7 @@ impl Builder<'_, '_> {
                         let clear = self.add(Node::Action(Action::ClearFlag(f)));
                         let decide = self.fallback(vec![yes_branch, clear], "offered?");
                         let mut seq: Vec<NodeId> = (0..transitions.len())
-                            .filter(|k| g.patterns[tr] >> k & 1 == 1)
+                            .filter(|k| patterns[tr] >> k & 1 == 1)
                             .map(|k| self.cond(Condition::Flag(before[k])))
                             .collect();
                         seq.push(decide);
@@ -423,17 +496,8 @@ impl Builder<'_, '_> {
 
     /// Goal `k`'s strategy as a `Move` per reachable bit pattern accepted by `keep`,
     /// selected by the pattern's flags.
-    fn select(&mut self, k: usize, name: &str, keep: impl Fn(u32) -> bool) -> NodeId {
-        let g = self.g;
-        let mut patterns: Vec<u32> = (0..g.nm as u32)
-            .filter(|&m| {
-                keep(m)
-                    && self
-                        .reached_at(m)
-                        .iter()
-                        .any(|&p| self.sol.strategy.act(k, p) != NO_ACTION)
-            })
-            .collect();
+    fn select(&mut self, k: usize, name: &str, keep: Keep) -> NodeId {
+        let mut patterns = self.game.acting(k, keep);
         if patterns.is_empty() {
             patterns.push(0);
         }
@@ -441,17 +505,18 @@ impl Builder<'_, '_> {
         patterns.sort_by_key(|m| (std::cmp::Reverse(m.count_ones()), *m));
         // One reachable pattern needs no selection: the table is only used there.
         if patterns.len() == 1 {
-            return self.move_node(k, patterns[0], name);
+            return self.move_node(k, patterns[0], keep, name);
         }
+        let nbits = self.game.bits().len();
         let mut children = Vec::new();
         for &m in &patterns {
-            let mov = self.move_node(k, m, &format!("{name} ({})", self.pattern_name(m)));
+            let mov = self.move_node(k, m, keep, &format!("{name} ({})", self.pattern_name(m)));
             if m == 0 {
                 children.push(mov);
                 continue;
             }
             let mut seq = Vec::new();
-            for b in 0..g.bits.len() {
+            for b in 0..nbits {
                 if m >> b & 1 == 1 {
                     let f = self.flag_of[b];
                     seq.push(self.cond(Condition::Flag(f)));
@@ -463,17 +528,8 @@ impl Builder<'_, '_> {
         self.fallback(children, name)
     }
 
-    /// The reached positions with monitor value `m`, ascending.
-    fn reached_at(&self, m: u32) -> &[usize] {
-        let block = self.g.ns * self.g.nv;
-        let (lo, hi) = (m as usize * block, (m as usize + 1) * block);
-        let from = self.reached.partition_point(|&p| p < lo);
-        let to = self.reached.partition_point(|&p| p < hi);
-        &self.reached[from..to]
-    }
-
-    fn pattern_name(&self, m: u32) -> String {
-        let names: Vec<&str> = (0..self.g.bits.len())
+    fn pattern_name(&self, m: u64) -> String {
+        let names: Vec<&str> = (0..self.game.bits().len())
             .filter(|b| m >> b & 1 == 1)
             .map(|b| self.tree.flags[self.flag_of[b] as usize].name.as_str())
             .collect();
@@ -484,9 +540,82 @@ impl Builder<'_, '_> {
         }
     }
 
-    /// The `Move` of goal `k` under bit pattern `m`: per state, the actions the strategy
-    /// takes, each guarded by the valuations it takes it at, by ascending rank.
-    fn move_node(&mut self, k: usize, m: u32, name: &str) -> NodeId {
+    /// The `Move` of goal `k` under bit pattern `m`, with one guarded action per slot.
+    fn move_node(&mut self, k: usize, m: u64, keep: Keep, name: &str) -> NodeId {
+        let table = self.game.move_table(k, m, keep, name, &mut self.guards);
+        let ranks = table.ranks;
+        let mov = self.tree.moves.len() as u16;
+        self.tree.moves.push(table);
+        let slots: Vec<NodeId> = (0..ranks)
+            .map(|rank| {
+                let c = self.cond(Condition::Guard { mov, rank });
+                let s = self.add(Node::Action(Action::Step { mov, rank }));
+                self.seq(vec![c, s], false, "guarded action")
+            })
+            .collect();
+        self.fallback(slots, name)
+    }
+}
+
+impl Solved for Explicit<'_, '_> {
+    fn bits(&self) -> &[BitKind] {
+        &self.g.bits
+    }
+
+    fn goal_conjuncts(&self) -> Vec<usize> {
+        self.g.goals.iter().map(|goal| goal.conjunct).collect()
+    }
+
+    fn offered_bit(&self, k: usize) -> Option<usize> {
+        let cond = &self.g.goals[k].cond;
+        (cond.any != 0).then(|| cond.any.trailing_zeros() as usize)
+    }
+
+    fn obligation_states(&mut self, k: usize) -> Vec<bool> {
+        let g = self.g;
+        let cond = &g.goals[k].cond;
+        (0..g.ns).map(|s| cond.ce[g.class(s as u32)] != 0).collect()
+    }
+
+    fn patterns(&self) -> Vec<u32> {
+        self.g.patterns.clone()
+    }
+
+    fn offers_after(&mut self, tr: usize, b: &BoolExpr) -> Vec<bool> {
+        let g = self.g;
+        (0..g.ns)
+            .map(|t| {
+                let c = g.class(t as u32);
+                let label = g.class_label[c];
+                g.allowed[c * g.ntrig + tr] & g.space.mask(b, label) != 0
+            })
+            .collect()
+    }
+
+    fn acting(&mut self, k: usize, keep: Keep) -> Vec<u64> {
+        (0..self.g.nm as u32)
+            .filter(|&m| {
+                keep.admits(u64::from(m))
+                    && self
+                        .reached_at(m)
+                        .iter()
+                        .any(|&p| self.sol.strategy.act(k, p) != NO_ACTION)
+            })
+            .map(u64::from)
+            .collect()
+    }
+
+    /// Per state, the actions the strategy takes, each guarded by the valuations it
+    /// takes it at, by ascending rank.
+    fn move_table(
+        &mut self,
+        k: usize,
+        m: u64,
+        _keep: Keep,
+        name: &str,
+        guards: &mut Guards,
+    ) -> MoveTable {
+        let m = m as u32;
         let g = self.g;
         let strategy = &self.sol.strategy;
         // Each state's row, all in one buffer: `rows[start[s]..start[s + 1]]`.
@@ -527,36 +656,29 @@ impl Builder<'_, '_> {
         for s in 0..g.ns {
             for (r, &(action, mask, _)) in row(s).iter().enumerate() {
                 let dont_care = full & !care[s];
-                let guard = match self.guard_of.get(&(mask, dont_care)) {
-                    Some(&guard) => guard,
-                    None => {
-                        let f = g.space.formula(mask, dont_care);
-                        let next = self.tree.guards.len() as u16;
-                        let guard = *self.guards.entry(f.clone()).or_insert_with(|| {
-                            self.tree.guards.push(f);
-                            next
-                        });
-                        self.guard_of.insert((mask, dont_care), guard);
-                        guard
-                    }
-                };
+                let guard = *self
+                    .guard_of
+                    .entry((mask, dont_care))
+                    .or_insert_with(|| guards.intern(g.space.formula(mask, dont_care)));
                 entries[s * ranks as usize + r] = Entry { action, guard };
             }
         }
-        let mov = self.tree.moves.len() as u16;
-        self.tree.moves.push(MoveTable {
+        MoveTable {
             name: name.to_string(),
             ranks,
             entries,
             value,
-        });
-        let slots: Vec<NodeId> = (0..ranks)
-            .map(|rank| {
-                let c = self.cond(Condition::Guard { mov, rank });
-                let s = self.add(Node::Action(Action::Step { mov, rank }));
-                self.seq(vec![c, s], false, "guarded action")
-            })
-            .collect();
-        self.fallback(slots, name)
+        }
+    }
+}
+
+impl Explicit<'_, '_> {
+    /// The reached positions with monitor value `m`, ascending.
+    fn reached_at(&self, m: u32) -> &[usize] {
+        let block = self.g.ns * self.g.nv;
+        let (lo, hi) = (m as usize * block, (m as usize + 1) * block);
+        let from = self.reached.partition_point(|&p| p < lo);
+        let to = self.reached.partition_point(|&p| p < hi);
+        &self.reached[from..to]
     }
 }
