@@ -9,7 +9,7 @@
 use std::collections::HashMap;
 
 use crate::error::{Error, ErrorKind, Result};
-use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
+use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, TaskPart};
 use crate::spec::Spec;
 use crate::synth::envspace::{EnvSpace, MAX_ENV};
 use crate::world::{prefetch, InMove, LabelClasses, World};
@@ -224,36 +224,16 @@ impl<'a> Arena<'a> {
         let nc = class_label.len();
 
         // A conjunct written twice is one obligation: one bit, one goal.
-        let mut seen_parts: std::collections::HashSet<(&str, Vec<&BoolExpr>)> =
-            std::collections::HashSet::new();
-        let repeated: Vec<bool> = task
+        let repeated = super::monitors::repeated(task);
+        let mut bits = super::monitors::monitor_bits(task, assumptions);
+        let bit_of: HashMap<usize, usize> = bits
             .iter()
-            .map(|c| !seen_parts.insert((c.kind.part_name(), c.kind.formulas())))
-            .collect();
-
-        // Monitor bits, in task order.
-        let mut bits = Vec::new();
-        let mut bit_of: HashMap<usize, usize> = HashMap::new();
-        for (i, c) in task.iter().enumerate() {
-            if repeated[i] {
-                continue;
-            }
-            let kind = match &c.kind {
-                TaskPart::Reach { .. } => Some(BitKind::Done(i)),
-                TaskPart::Response { .. } => Some(BitKind::Pending(i)),
-                TaskPart::Recurrence { q, .. } | TaskPart::Persistence { q, .. }
-                    if *q != BoolExpr::Const(true) =>
-                {
-                    Some(BitKind::Triggered(i))
-                }
-                TaskPart::Invariance { .. } => Some(BitKind::Triggered(i)),
+            .enumerate()
+            .filter_map(|(b, k)| match k {
+                BitKind::Done(i) | BitKind::Pending(i) | BitKind::Triggered(i) => Some((*i, b)),
                 _ => None,
-            };
-            if let Some(k) = kind {
-                bit_of.insert(i, bits.len());
-                bits.push(k);
-            }
-        }
+            })
+            .collect();
         let transitions: Vec<(usize, &BoolExpr, &BoolExpr, bool)> = assumptions
             .iter()
             .enumerate()
@@ -263,13 +243,10 @@ impl<'a> Arena<'a> {
                 _ => None,
             })
             .collect();
-        let mut broke_bit: Vec<Option<usize>> = vec![None; transitions.len()];
-        for (k, t) in transitions.iter().enumerate() {
-            if !t.3 {
-                broke_bit[k] = Some(bits.len());
-                bits.push(BitKind::Broke(t.0));
-            }
-        }
+        let broke_bit: Vec<Option<usize>> = transitions
+            .iter()
+            .map(|t| bits.iter().position(|k| *k == BitKind::Broke(t.0)))
+            .collect();
         // Trigger patterns of the transition assumptions, per (class, valuation).
         let mut pattern_ids: HashMap<u32, u16> = HashMap::from([(0, 0)]);
         let mut patterns: Vec<u32> = vec![0];
@@ -1029,23 +1006,7 @@ fn task_env_space(
     task: &[Conjunct<TaskPart>],
     assumptions: &[AssumptionPart],
 ) -> Result<EnvSpace> {
-    let mut props = Vec::new();
-    let mut note = |e: &BoolExpr| {
-        e.any_prop(&mut |p| {
-            if let Prop::Env(i) = p {
-                props.push(i);
-            }
-            false
-        });
-    };
-    for f in task.iter().flat_map(|c| c.kind.formulas()) {
-        note(f);
-    }
-    for f in assumptions.iter().flat_map(|a| a.formulas()) {
-        note(f);
-    }
-    props.sort_unstable();
-    props.dedup();
+    let props = super::monitors::mentioned_env(task, assumptions);
     if props.len() > MAX_ENV {
         return Err(spec.source.error(
             ErrorKind::NotImplemented,

@@ -136,20 +136,13 @@ pub(crate) fn build<S: Solved>(spec: &Spec, game: &mut S, assumptions: &[Assumpt
         root.push(m);
     }
     let bits = b.game.bits().to_vec();
-    let done_bits: u64 = bits
-        .iter()
-        .enumerate()
-        .filter(|(_, k)| matches!(k, BitKind::Done(_)))
-        .fold(0, |acc, (i, _)| acc | 1 << i);
     let goals = b.game.goal_conjuncts();
+    let uses = goal_uses(spec, &bits, &goals);
 
     // BT2: the reach goals in task order; goal `k` runs once the earlier ones are met.
     let mut bt2 = Vec::new();
-    let mut earlier = 0u64;
-    let mut first_other = None;
     for (k, &i) in goals.iter().enumerate() {
         let Some(TaskPart::Reach { p }) = spec.task.get(i).map(|t| &t.kind) else {
-            first_other.get_or_insert(k);
             continue;
         };
         let bit = bits
@@ -159,21 +152,13 @@ pub(crate) fn build<S: Solved>(spec: &Spec, game: &mut S, assumptions: &[Assumpt
         let flag = b.flag_of[bit];
         let name = show(spec, p);
         let was = b.cond(Condition::Flag(flag));
-        let keep = Keep {
-            set: earlier,
-            clear: 1 << bit,
-        };
-        let sel = b.select(k, &format!("Move to {name}"), keep);
+        let sel = b.select(k, &format!("Move to {name}"), uses.reach[k]);
         bt2.push(b.fallback(vec![was, sel], &format!("BT2: {}", spec.task[i].text)));
-        earlier |= 1 << bit;
     }
     if !bt2.is_empty() {
         root.push(b.seq(bt2, false, "BT2: reach"));
     }
-    let all_done = Keep {
-        set: done_bits,
-        clear: 0,
-    };
+    let all_done = uses.all_done;
 
     // BT4: the recurrence and response goals, served in turn.
     let mut bt4 = Vec::new();
@@ -235,8 +220,7 @@ pub(crate) fn build<S: Solved>(spec: &Spec, game: &mut S, assumptions: &[Assumpt
     }
     // BT6: every goal met at once (or there is none): keep to the winning region,
     // heading for the first goal of the cycle.
-    let hold_goal = first_other.unwrap_or(0);
-    let hold = b.select(hold_goal, "Hold safe", all_done);
+    let hold = b.select(uses.hold, "Hold safe", all_done);
     if let Node::Fallback { label, .. } = &mut b.tree.nodes[hold as usize] {
         *label = format!("BT6: {label}");
     }
@@ -245,6 +229,73 @@ pub(crate) fn build<S: Solved>(spec: &Spec, game: &mut S, assumptions: &[Assumpt
     b.tree.root = id;
     b.tree.guards = b.guards.list;
     b.tree
+}
+
+/// Which goal's strategy the tree follows at which monitor values.
+pub(crate) struct GoalUses {
+    /// Per goal: for a reach goal, the values at which `BT2` pursues it (the earlier
+    /// reach goals met, its own not); unused for the others.
+    pub reach: Vec<Keep>,
+    /// Every reach goal met: where `BT4` and `BT6` run.
+    pub all_done: Keep,
+    /// The goal whose strategy `BT6` follows.
+    pub hold: usize,
+}
+
+impl GoalUses {
+    /// The monitor values at which the tree may follow goal `k`'s strategy.
+    pub(crate) fn of(&self, spec: &Spec, goals: &[usize], k: usize) -> Vec<Keep> {
+        let is_reach = matches!(
+            spec.task.get(goals[k]).map(|t| &t.kind),
+            Some(TaskPart::Reach { .. })
+        );
+        let mut out = Vec::new();
+        if is_reach {
+            out.push(self.reach[k]);
+        }
+        if !is_reach || k == self.hold {
+            out.push(self.all_done);
+        }
+        out
+    }
+}
+
+/// [`GoalUses`] of the skeleton [`build`] makes for these goals.
+pub(crate) fn goal_uses(spec: &Spec, bits: &[BitKind], goals: &[usize]) -> GoalUses {
+    let mut reach = vec![Keep { set: 0, clear: 0 }; goals.len()];
+    let mut earlier = 0u64;
+    let mut first_other = None;
+    for (k, &i) in goals.iter().enumerate() {
+        if !matches!(
+            spec.task.get(i).map(|t| &t.kind),
+            Some(TaskPart::Reach { .. })
+        ) {
+            first_other.get_or_insert(k);
+            continue;
+        }
+        let bit = bits
+            .iter()
+            .position(|b| *b == BitKind::Done(i))
+            .unwrap_or(0);
+        reach[k] = Keep {
+            set: earlier,
+            clear: 1 << bit,
+        };
+        earlier |= 1 << bit;
+    }
+    let done_bits: u64 = bits
+        .iter()
+        .enumerate()
+        .filter(|(_, k)| matches!(k, BitKind::Done(_)))
+        .fold(0, |acc, (i, _)| acc | 1 << i);
+    GoalUses {
+        reach,
+        all_done: Keep {
+            set: done_bits,
+            clear: 0,
+        },
+        hold: first_other.unwrap_or(0),
+    }
 }
 
 /// The positions the closed loop can reach from the start, whatever goal it pursues.

@@ -19,9 +19,12 @@
 //! take (a tree that wins that way only meets the task vacuously).
 
 pub mod arena;
+pub mod bdd;
 pub mod bits;
 pub mod extract;
 pub mod keep;
+pub mod monitors;
 pub mod solve;
+pub mod symbolic;
 
 pub use solve::Solution;

@@ -3,15 +3,67 @@
 
 use std::time::Instant;
 
-use crate::error::Result;
+use crate::error::{Error, ErrorKind, Result};
 use crate::game::bits::Bits;
 use crate::game::keep::env_wins;
 use crate::game::solve::{solve_within, wins};
+use crate::game::symbolic;
+use crate::game::symbolic::arena::SymArena;
 use crate::game::{arena::Arena, extract::extract, solve::solve, Solution};
 use crate::ltl::{AssumptionPart, Conjunct, TaskPart};
 use crate::spec::Spec;
 use crate::tree::Tree;
 use crate::verify::Verdict;
+
+/// The environment variable that picks the game for every solve (`explicit` or
+/// `symbolic`), to compare the two on the same spec; unset, [`Engine::for_task`] picks.
+pub const GAME_ENV_VAR: &str = "BT_SYNTH_GAME";
+
+/// Valuation and monitor variables from which the symbolic game solves a spec: the
+/// explicit game has `2^vars` positions per world state.
+pub const SYMBOLIC_FROM_VARS: usize = 9;
+
+/// Which game solves a spec.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Engine {
+    /// Positions enumerated ([`crate::game::arena`]).
+    Explicit,
+    /// Valuations and monitor bits as decision diagrams ([`crate::game::symbolic`]).
+    Symbolic,
+}
+
+impl Engine {
+    /// The game for `task` under `assumptions`: the explicit one while its positions per
+    /// state stay few and within its limits, else the symbolic one.
+    pub fn for_task(
+        spec: &Spec,
+        task: &[Conjunct<TaskPart>],
+        assumptions: &[AssumptionPart],
+    ) -> Engine {
+        match std::env::var(GAME_ENV_VAR).as_deref() {
+            Ok("explicit") => return Engine::Explicit,
+            Ok("symbolic") => return Engine::Symbolic,
+            _ => {}
+        }
+        let ne = crate::game::monitors::mentioned_env(task, assumptions).len();
+        let nb = crate::game::monitors::monitor_bits(task, assumptions).len();
+        let vars = ne + nb;
+        let positions = spec
+            .world
+            .num_states()
+            .checked_shl(vars as u32)
+            .unwrap_or(usize::MAX);
+        if ne > crate::synth::envspace::MAX_ENV
+            || nb > crate::game::arena::MAX_BITS
+            || positions > crate::game::arena::MAX_POSITIONS
+            || vars >= SYMBOLIC_FROM_VARS
+        {
+            Engine::Symbolic
+        } else {
+            Engine::Explicit
+        }
+    }
+}
 
 /// The game's size, for [`super::Stats`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -49,6 +101,9 @@ pub fn solve_spec_from(
     assumptions: &[AssumptionPart],
     known: Option<Solution>,
 ) -> Result<Solved> {
+    if Engine::for_task(spec, &spec.task, assumptions) == Engine::Symbolic {
+        return solve_symbolic(spec, assumptions);
+    }
     let arena = Arena::new(spec, assumptions)?;
     let mut verify_micros = 0;
     let mut sol = match known {
@@ -95,14 +150,71 @@ pub fn solve_spec_from(
     }
 }
 
+/// [`solve_spec`] on the symbolic game.
+fn solve_symbolic(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved> {
+    let mut arena = SymArena::for_task(spec, &spec.task, assumptions)?;
+    let sol = symbolic::solve::solve(&mut arena);
+    let none = |verify_micros| Solved {
+        tree: None,
+        size: GameSize::default(),
+        verify_micros,
+    };
+    if !sol.wins {
+        return Ok(none(0));
+    }
+    let tree = symbolic::extract::extract(spec, &mut arena, &sol, assumptions)?;
+    tree.check_size(spec)?;
+    let started = Instant::now();
+    let verdict = crate::verify::verify(spec, &tree, assumptions)?;
+    let verify_micros = started.elapsed().as_micros();
+    match verdict {
+        Verdict::Verified { .. } => Ok(Solved {
+            tree: Some(tree),
+            size: symbolic_size(&arena),
+            verify_micros,
+        }),
+        Verdict::Vacuous { .. } => Err(Error::new(
+            ErrorKind::NotImplemented,
+            "the symbolic game's strategy meets the task only because the environment cannot keep its assumptions, and keeping to where it can is not implemented for the symbolic game yet",
+        )),
+        other => {
+            let e = crate::verify::unverified_error(&other, "the tree extracted from the symbolic game");
+            let mut err = super::internal(spec, &e.message);
+            err.notes.extend(e.notes);
+            Err(err)
+        }
+    }
+}
+
+/// The symbolic game's size: its positions counted (not enumerated), and no edges.
+fn symbolic_size(arena: &SymArena<'_>) -> GameSize {
+    let vars = (arena.env.len() + arena.bits.len()) as u32;
+    GameSize {
+        positions: arena.ns.checked_shl(vars).unwrap_or(usize::MAX),
+        edges: 0,
+    }
+}
+
+/// Whether the agent wins `task` under `assumptions`, on the game [`Engine::for_task`]
+/// picks.
+fn wins_task(
+    spec: &Spec,
+    task: &[Conjunct<TaskPart>],
+    assumptions: &[AssumptionPart],
+) -> Result<bool> {
+    match Engine::for_task(spec, task, assumptions) {
+        Engine::Explicit => Ok(wins(&Arena::for_task(spec, task, assumptions)?)),
+        Engine::Symbolic => {
+            let mut arena = SymArena::for_task(spec, task, assumptions)?;
+            Ok(symbolic::solve::wins(&mut arena))
+        }
+    }
+}
+
 /// Whether the agent wins `spec` with only the task conjuncts `keep` (by index) under
 /// `assumptions`.
 pub fn wins_with(spec: &Spec, keep: &[usize], assumptions: &[AssumptionPart]) -> Result<bool> {
-    Ok(wins(&Arena::for_task(
-        spec,
-        &part(spec, keep),
-        assumptions,
-    )?))
+    wins_task(spec, &part(spec, keep), assumptions)
 }
 
 /// The task conjuncts `keep` (by index) of `spec`, for [`Arena::for_task`].
@@ -112,7 +224,7 @@ pub fn part(spec: &Spec, keep: &[usize]) -> Vec<Conjunct<TaskPart>> {
 
 /// Whether the agent wins `spec` under `assumptions`.
 pub fn wins_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
-    Ok(wins(&Arena::new(spec, assumptions)?))
+    wins_task(spec, &spec.task, assumptions)
 }
 
 /// The solved game of `spec` under `assumptions`, when the agent wins it.

@@ -1,0 +1,738 @@
+//! The game of a spec with the world explicit and the formula symbolic.
+//!
+//! A position is `(s, e, m)` as in [`crate::game::arena`], but a set of positions is,
+//! per world state `s`, one decision diagram over the valuation variables `e` (the
+//! environment propositions the formulas mention) and the monitor bits `m`. Every table
+//! the explicit game keeps per `(class, valuation)` is here a diagram per label class,
+//! so the game's size grows with the formula's structure, not with `2^|e| * 2^|m|`.
+//!
+//! The environment's answer at a node `(t, tr, m)` (the agent moved to `t` from a
+//! position whose transition assumptions fired pattern `tr`) is a valuation `e'` of
+//! [`SymArena::allowed`], and the monitors then update bit by bit: each bit is set where
+//! a diagram over `e'` says so, cleared where another does, and kept elsewhere. That
+//! shape lets both the predecessor ([`SymArena::node_all`]) and the successor
+//! ([`SymArena::image`]) of a set be computed on the same variables, without primed
+//! copies.
+
+use std::collections::HashMap;
+
+use crate::error::{Error, ErrorKind, Result};
+use crate::game::bdd::{Bdd, Bdds, Var, VarSet};
+use crate::game::monitors::{mentioned_env, monitor_bits, repeated};
+use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
+use crate::spec::Spec;
+use crate::world::{LabelClasses, World};
+
+pub use crate::game::arena::{BitKind, Goal};
+
+/// Most environment propositions the formulas of one spec may mention.
+pub const MAX_ENV: usize = 64;
+
+/// Most monitor bits of one game.
+pub const MAX_BITS: usize = 64;
+
+/// The most transition assumptions (`G(b -> X c)`, `FG(b -> X c)`) of one game: trigger
+/// patterns are `u32` bitsets.
+pub const MAX_TRANSITIONS: usize = 32;
+
+/// How one monitor bit updates at a node: set where `set` holds, cleared where `clear`
+/// holds (disjoint from `set`), kept elsewhere. Both are diagrams over the answer `e'`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Update {
+    /// Where the bit becomes 1.
+    pub set: Bdd,
+    /// Where the bit becomes 0.
+    pub clear: Bdd,
+}
+
+/// What a node of class `ct` and pattern `tr` does: the answers and the updates.
+#[derive(Clone, Debug)]
+pub struct NodeKind {
+    /// The valuations the environment may answer with.
+    pub allowed: Bdd,
+    /// Per monitor bit.
+    pub update: Vec<Update>,
+    /// The substitution `m_j := set_j | (!clear_j & m_j)` for [`Bdds::compose`].
+    subst: Vec<Option<Bdd>>,
+    /// Number of answers, for the strategy's preference (more left to the environment
+    /// first).
+    pub freedom: f64,
+    /// Whether the agent may move into it at all: some answer keeps the declared `FG`
+    /// assumptions (and there is an answer).
+    pub open: bool,
+}
+
+/// A symbolic condition on positions, per label class: a diagram over `(e, m)`.
+pub type ClassCond = Vec<Bdd>;
+
+/// The symbolic game of one spec under a list of assumptions.
+pub struct SymArena<'a> {
+    /// The world.
+    pub world: &'a World,
+    /// The decision diagrams.
+    pub bdd: Bdds,
+    /// The environment propositions the formulas mention (variable `i` is `env[i]`).
+    pub env: Vec<u16>,
+    /// The monitor bits (variable `env.len() + j` is bit `j`).
+    pub bits: Vec<BitKind>,
+    /// The valuation variables.
+    pub env_vars: VarSet,
+    /// The monitor variables.
+    pub bit_vars: VarSet,
+    /// Number of states.
+    pub ns: usize,
+    classes: &'a LabelClasses,
+    /// Label of each class.
+    pub class_label: &'a [u64],
+    /// The trigger patterns (bit `k`: the `k`-th transition assumption fired).
+    pub patterns: Vec<u32>,
+    /// Per class: the patterns that occur there with the valuations that fire each.
+    pub trig: Vec<Vec<(usize, Bdd)>>,
+    /// `[class * T + tr]`.
+    nodes: Vec<NodeKind>,
+    /// Per class: positions where a safety conjunct fails (over `e` and `m`).
+    pub bad: ClassCond,
+    /// The `G(q -> X p)` conjuncts: per class of the mover, each conjunct's `q`.
+    nr_q: Vec<Vec<Bdd>>,
+    /// Per class of the target: the `G(q -> X p)` conjuncts whose `p` fails there.
+    nr_fail: Vec<u64>,
+    /// `(class of s, nr_fail of the target)`: where moving there is forbidden.
+    blocked: HashMap<(usize, u64), Bdd>,
+    /// The agent's Büchi goals, each where it is met (per class).
+    pub goals: Vec<(usize, ClassCond)>,
+    /// The co-Büchi set (`FG p`, `G(q -> FG p)`), when there is one.
+    pub stay: Option<ClassCond>,
+    /// The environment's `GF b`: assumption index, per class where `b` holds.
+    pub fair: Vec<(usize, ClassCond)>,
+    /// The environment's `FG` assumptions: per class where they hold and no broken
+    /// step is recorded.
+    pub persist: Option<ClassCond>,
+    /// Per state: valuations from which the environment has doomed itself.
+    pub doomed: Vec<Bdd>,
+    /// `[t * T + tr]`: the environment may answer at `t` with a valuation not doomed.
+    invite: Vec<bool>,
+    /// The initial positions (at the initial state).
+    pub initial: Bdd,
+    /// The variable of each mentioned environment proposition.
+    var_of: HashMap<u16, Var>,
+}
+
+impl<'a> SymArena<'a> {
+    /// The game of `spec` with `task` (some of its conjuncts) under `assumptions`.
+    pub fn for_task(
+        spec: &'a Spec,
+        task: &[Conjunct<TaskPart>],
+        assumptions: &[AssumptionPart],
+    ) -> Result<SymArena<'a>> {
+        let world = &spec.world;
+        let env = mentioned_env(task, assumptions);
+        if env.len() > MAX_ENV {
+            return Err(spec.source.error(
+                ErrorKind::Limit,
+                spec.task_span.clone(),
+                format!(
+                    "the formulas mention {} environment propositions; synthesis supports at most {MAX_ENV}",
+                    env.len()
+                ),
+            ));
+        }
+        let bits = monitor_bits(task, assumptions);
+        let transitions: Vec<(usize, &BoolExpr, &BoolExpr, bool)> = assumptions
+            .iter()
+            .enumerate()
+            .filter_map(|(j, a)| match a {
+                AssumptionPart::Transition { b, c } => Some((j, b, c, true)),
+                AssumptionPart::EventualTransition { b, c } => Some((j, b, c, false)),
+                _ => None,
+            })
+            .collect();
+        if transitions.len() > MAX_TRANSITIONS {
+            return Err(spec.source.error(
+                ErrorKind::Limit,
+                spec.task_span.clone(),
+                format!(
+                    "{} transition assumptions G(b -> X c) / FG(b -> X c); synthesis supports at most {MAX_TRANSITIONS}",
+                    transitions.len()
+                ),
+            ));
+        }
+        // `Offered` bits are decided below, once the answers are known: count them
+        // against the limit there.
+        let ne = env.len();
+        let classes = world.label_classes();
+        let class_label = classes.labels();
+        let nc = class_label.len();
+        let mut bdd = Bdds::new((ne + MAX_BITS.min(128 - ne)) as u32);
+        let env_vars = (0..ne as Var).fold(VarSet::default(), VarSet::with);
+        let var_of: HashMap<u16, Var> = env
+            .iter()
+            .enumerate()
+            .map(|(i, &p)| (p, i as Var))
+            .collect();
+        let f = |bdd: &mut Bdds, e: &BoolExpr, label: u64| to_bdd(bdd, e, label, &var_of);
+
+        // Trigger patterns per class, by splitting the valuations on each `b`.
+        let mut pattern_id: HashMap<u32, usize> = HashMap::from([(0, 0)]);
+        let mut patterns = vec![0u32];
+        let mut trig = Vec::with_capacity(nc);
+        for &label in class_label {
+            let mut parts = vec![(0u32, Bdd::TRUE)];
+            for (k, t) in transitions.iter().enumerate() {
+                let b = f(&mut bdd, t.1, label);
+                let mut next = Vec::with_capacity(parts.len() * 2);
+                for (pat, set) in parts {
+                    let on = bdd.and(set, b);
+                    let off = bdd.and_not(set, b);
+                    if !on.is_false() {
+                        next.push((pat | 1 << k, on));
+                    }
+                    if !off.is_false() {
+                        next.push((pat, off));
+                    }
+                }
+                parts = next;
+            }
+            let mut here: Vec<(usize, Bdd)> = parts
+                .into_iter()
+                .map(|(pat, set)| {
+                    let id = *pattern_id.entry(pat).or_insert_with(|| {
+                        patterns.push(pat);
+                        patterns.len() - 1
+                    });
+                    (id, set)
+                })
+                .collect();
+            here.sort_by_key(|&(id, _)| id);
+            trig.push(here);
+        }
+        let ntrig = patterns.len();
+
+        // The bits decided by the answers: `Offered(j)` for a declared `GF b` the agent
+        // must let the environment keep where that depends on the last step's pattern.
+        let always: Vec<&BoolExpr> = assumptions
+            .iter()
+            .filter_map(|a| match a {
+                AssumptionPart::Always { b } => Some(b),
+                _ => None,
+            })
+            .collect();
+        let mut allowed = vec![Bdd::FALSE; nc * ntrig];
+        for (c, &label) in class_label.iter().enumerate() {
+            let mut base = Bdd::TRUE;
+            for b in &always {
+                let x = f(&mut bdd, b, label);
+                base = bdd.and(base, x);
+            }
+            for (tr, &pat) in patterns.iter().enumerate() {
+                let mut ok = base;
+                for (k, t) in transitions.iter().enumerate() {
+                    if t.3 && pat >> k & 1 == 1 {
+                        let x = f(&mut bdd, t.2, label);
+                        ok = bdd.and(ok, x);
+                    }
+                }
+                allowed[c * ntrig + tr] = ok;
+            }
+        }
+        let mut bits = bits;
+        let mut obligations: Vec<(usize, Option<ClassCond>)> = Vec::new();
+        for (j, a) in assumptions.iter().enumerate() {
+            let AssumptionPart::Recurrent { b } = a else {
+                continue;
+            };
+            let ce: Vec<Bdd> = class_label.iter().map(|&l| f(&mut bdd, b, l)).collect();
+            let mut offers = vec![false; nc * ntrig];
+            for c in 0..nc {
+                for tr in 0..ntrig {
+                    let x = bdd.and(allowed[c * ntrig + tr], ce[c]);
+                    offers[c * ntrig + tr] = !x.is_false();
+                }
+            }
+            let live = |c: usize, tr: usize| !allowed[c * ntrig + tr].is_false();
+            if (0..nc).all(|c| (0..ntrig).all(|tr| !live(c, tr) || offers[c * ntrig + tr])) {
+                continue;
+            }
+            let by_state = (0..nc).all(|c| {
+                let mut here = (0..ntrig)
+                    .filter(|&tr| live(c, tr))
+                    .map(|tr| offers[c * ntrig + tr]);
+                let first = here.next();
+                here.all(|o| Some(o) == first)
+            });
+            if by_state {
+                let per_class = (0..nc)
+                    .map(|c| {
+                        let o = (0..ntrig)
+                            .filter(|&tr| live(c, tr))
+                            .all(|tr| offers[c * ntrig + tr]);
+                        if o {
+                            Bdd::TRUE
+                        } else {
+                            Bdd::FALSE
+                        }
+                    })
+                    .collect();
+                obligations.push((j, Some(per_class)));
+            } else {
+                bits.push(BitKind::Offered(j));
+                obligations.push((j, None));
+            }
+        }
+        if bits.len() > MAX_BITS || ne + bits.len() > 128 {
+            return Err(spec.source.error(
+                ErrorKind::Limit,
+                spec.task_span.clone(),
+                format!(
+                    "the task and assumptions need {} monitor bits and mention {ne} environment propositions; synthesis supports at most {MAX_BITS} bits and 128 of the two together",
+                    bits.len()
+                ),
+            ));
+        }
+        let nb = bits.len();
+        let bit_var = |j: usize| (ne + j) as Var;
+        let bit_vars = (0..nb).fold(VarSet::default(), |s, j| s.with(bit_var(j)));
+
+        // Monitor updates per (class, pattern).
+        let mut nodes = Vec::with_capacity(nc * ntrig);
+        for (c, &label) in class_label.iter().enumerate() {
+            for (tr, &pat) in patterns.iter().enumerate() {
+                let ok = allowed[c * ntrig + tr];
+                let mut update = Vec::with_capacity(nb);
+                for kind in &bits {
+                    let (set, clear) = match kind {
+                        BitKind::Done(i) => {
+                            let TaskPart::Reach { p } = &task[*i].kind else {
+                                unreachable!("a Done bit is a reach goal's")
+                            };
+                            (f(&mut bdd, p, label), Bdd::FALSE)
+                        }
+                        BitKind::Pending(i) => {
+                            let TaskPart::Response { q, p } = &task[*i].kind else {
+                                unreachable!("a Pending bit is a response's")
+                            };
+                            let p = f(&mut bdd, p, label);
+                            let q = f(&mut bdd, q, label);
+                            (bdd.and_not(q, p), p)
+                        }
+                        BitKind::Triggered(i) => {
+                            let q = f(&mut bdd, task[*i].kind.formulas()[0], label);
+                            (q, Bdd::FALSE)
+                        }
+                        BitKind::Offered(j) => {
+                            let b = f(&mut bdd, assumptions[*j].formulas()[0], label);
+                            let x = bdd.and(ok, b);
+                            if x.is_false() {
+                                (Bdd::FALSE, Bdd::TRUE)
+                            } else {
+                                (Bdd::TRUE, Bdd::FALSE)
+                            }
+                        }
+                        BitKind::Broke(j) => {
+                            let k = transitions.iter().position(|t| t.0 == *j).unwrap_or(0);
+                            if pat >> k & 1 == 1 {
+                                let cc = f(&mut bdd, transitions[k].2, label);
+                                let broke = bdd.not(cc);
+                                (broke, cc)
+                            } else {
+                                (Bdd::FALSE, Bdd::TRUE)
+                            }
+                        }
+                    };
+                    update.push(Update { set, clear });
+                }
+                let mut subst = vec![None; ne + nb];
+                for (j, u) in update.iter().enumerate() {
+                    if u.set.is_false() && u.clear.is_false() {
+                        continue;
+                    }
+                    let v = bdd.var(bit_var(j));
+                    let kept = bdd.and_not(v, u.clear);
+                    subst[ne + j] = Some(bdd.or(u.set, kept));
+                }
+                let freedom = bdd.sat_count(ok, env_vars);
+                nodes.push(NodeKind {
+                    allowed: ok,
+                    update,
+                    subst,
+                    freedom,
+                    open: !ok.is_false(),
+                });
+            }
+        }
+
+        // Safety.
+        let repeated = repeated(task);
+        let mut bad = vec![Bdd::FALSE; nc];
+        let mut nr: Vec<(&BoolExpr, &BoolExpr)> = Vec::new();
+        let bit_of = |i: usize| {
+            bits.iter().position(|k| {
+                matches!(k, BitKind::Done(x) | BitKind::Pending(x) | BitKind::Triggered(x) if *x == i)
+            })
+        };
+        for (i, t) in task.iter().enumerate() {
+            if repeated[i] {
+                continue;
+            }
+            match &t.kind {
+                TaskPart::Safety { p } => {
+                    for (c, &label) in class_label.iter().enumerate() {
+                        let x = f(&mut bdd, p, label);
+                        let nx = bdd.not(x);
+                        bad[c] = bdd.or(bad[c], nx);
+                    }
+                }
+                TaskPart::ConditionalSafety { q, p } => {
+                    for (c, &label) in class_label.iter().enumerate() {
+                        let qq = f(&mut bdd, q, label);
+                        let pp = f(&mut bdd, p, label);
+                        let x = bdd.and_not(qq, pp);
+                        bad[c] = bdd.or(bad[c], x);
+                    }
+                }
+                TaskPart::Invariance { p, .. } => {
+                    let v = bdd.var(bit_var(bit_of(i).unwrap_or(0)));
+                    for (c, &label) in class_label.iter().enumerate() {
+                        // `p` is over agent propositions: it fails at the whole class.
+                        if !p.eval(label, 0) {
+                            bad[c] = bdd.or(bad[c], v);
+                        }
+                    }
+                }
+                TaskPart::NextResponse { q, p } => nr.push((q, p)),
+                _ => {}
+            }
+        }
+        if nr.len() > 64 {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                "more than 64 conjuncts of the form G(q -> X p)",
+            ));
+        }
+        let mut nr_q = vec![Vec::with_capacity(nr.len()); nc];
+        let mut nr_fail = vec![0u64; nc];
+        for (j, (q, p)) in nr.iter().enumerate() {
+            for (c, &label) in class_label.iter().enumerate() {
+                let x = f(&mut bdd, q, label);
+                nr_q[c].push(x);
+                if !p.eval(label, 0) {
+                    nr_fail[c] |= 1 << j;
+                }
+            }
+        }
+
+        // Winning conditions.
+        let mut goals = Vec::new();
+        let mut stay: Option<ClassCond> = None;
+        for (i, t) in task.iter().enumerate() {
+            if repeated[i] {
+                continue;
+            }
+            let bit = bit_of(i).map(|b| bdd.var(bit_var(b)));
+            match &t.kind {
+                TaskPart::Reach { .. } => {
+                    goals.push((i, vec![bit.unwrap_or(Bdd::FALSE); nc]));
+                }
+                TaskPart::Response { .. } => {
+                    let clear = bdd.not(bit.unwrap_or(Bdd::FALSE));
+                    goals.push((i, vec![clear; nc]));
+                }
+                TaskPart::Recurrence { p, .. } => {
+                    let clear = match bit {
+                        Some(b) => bdd.not(b),
+                        None => Bdd::FALSE,
+                    };
+                    let cond = class_label
+                        .iter()
+                        .map(|&l| {
+                            let x = f(&mut bdd, p, l);
+                            bdd.or(x, clear)
+                        })
+                        .collect();
+                    goals.push((i, cond));
+                }
+                TaskPart::Persistence { p, .. } => {
+                    let clear = match bit {
+                        Some(b) => bdd.not(b),
+                        None => Bdd::FALSE,
+                    };
+                    let cond: Vec<Bdd> = class_label
+                        .iter()
+                        .map(|&l| {
+                            let x = f(&mut bdd, p, l);
+                            bdd.or(x, clear)
+                        })
+                        .collect();
+                    stay = Some(match stay {
+                        None => cond,
+                        Some(prev) => prev
+                            .iter()
+                            .zip(&cond)
+                            .map(|(&a, &b)| bdd.and(a, b))
+                            .collect(),
+                    });
+                }
+                _ => {}
+            }
+        }
+        let mut fair = Vec::new();
+        let mut persist: Option<ClassCond> = None;
+        for (j, a) in assumptions.iter().enumerate() {
+            match a {
+                AssumptionPart::Recurrent { b } => {
+                    let ce = class_label.iter().map(|&l| f(&mut bdd, b, l)).collect();
+                    fair.push((j, ce));
+                }
+                AssumptionPart::Persistent { b } => {
+                    let ce: Vec<Bdd> = class_label.iter().map(|&l| f(&mut bdd, b, l)).collect();
+                    persist = Some(match persist {
+                        None => ce,
+                        Some(prev) => prev.iter().zip(&ce).map(|(&a, &b)| bdd.and(a, b)).collect(),
+                    });
+                }
+                _ => {}
+            }
+        }
+        let broke: Vec<usize> = (0..nb)
+            .filter(|&j| matches!(bits[j], BitKind::Broke(_)))
+            .collect();
+        if !broke.is_empty() {
+            let mut none_broke = Bdd::TRUE;
+            for &j in &broke {
+                let v = bdd.nvar(bit_var(j));
+                none_broke = bdd.and(none_broke, v);
+            }
+            let ce = persist.unwrap_or_else(|| vec![Bdd::TRUE; nc]);
+            persist = Some(ce.iter().map(|&x| bdd.and(x, none_broke)).collect());
+        }
+        for (j, per_class) in obligations {
+            let cond = match per_class {
+                Some(pc) => pc,
+                None => {
+                    let b = bits
+                        .iter()
+                        .position(|k| *k == BitKind::Offered(j))
+                        .unwrap_or(0);
+                    vec![bdd.var(bit_var(b)); nc]
+                }
+            };
+            goals.push((Goal::OBLIGE + j, cond));
+        }
+
+        // A node is open where some answer keeps the `FG` assumptions' spirit: inside
+        // their `b`, and breaking no `FG(b -> X c)` (its bit would be set).
+        if let Some(pc) = &persist {
+            for c in 0..nc {
+                for tr in 0..ntrig {
+                    let n = &nodes[c * ntrig + tr];
+                    // The persist condition after the update, with every bit's new value.
+                    let after = bdd.compose(pc[c], &n.subst);
+                    // Broken bits are set or cleared by `e'` alone: `after` does not depend
+                    // on the bits they replace. Any old value of the others will do.
+                    let calm = bdd.and(n.allowed, after);
+                    let calm = bdd.exists(calm, bit_vars);
+                    nodes[c * ntrig + tr].open = !calm.is_false();
+                }
+            }
+        }
+
+        let ns = world.num_states();
+        let mut arena = SymArena {
+            world,
+            bdd,
+            env,
+            bits,
+            env_vars,
+            bit_vars,
+            ns,
+            classes,
+            class_label,
+            patterns,
+            trig,
+            nodes,
+            bad,
+            nr_q,
+            nr_fail,
+            blocked: HashMap::new(),
+            goals,
+            stay,
+            fair,
+            persist,
+            doomed: Vec::new(),
+            invite: Vec::new(),
+            initial: Bdd::FALSE,
+            var_of,
+        };
+        arena.doomed = super::doomed::doomed(&mut arena);
+        let mut invite = Vec::with_capacity(ns * ntrig);
+        for t in 0..ns as u32 {
+            let ct = arena.class(t);
+            for tr in 0..ntrig {
+                let x = arena.bdd.and_not(
+                    arena.nodes[ct * ntrig + tr].allowed,
+                    arena.doomed[t as usize],
+                );
+                invite.push(!x.is_false());
+            }
+        }
+        arena.invite = invite;
+        let s0 = world.initial();
+        let c0 = arena.class(s0);
+        // Every bit starts clear: at the start it is what the first update sets.
+        let n0 = arena.nodes[c0 * ntrig].clone();
+        let mut init = n0.allowed;
+        for (j, u) in n0.update.iter().enumerate() {
+            let v = arena.bdd.var(bit_var(j));
+            let eq = arena.bdd.xor(v, u.set);
+            let eq = arena.bdd.not(eq);
+            init = arena.bdd.and(init, eq);
+        }
+        arena.initial = init;
+        Ok(arena)
+    }
+
+    /// The label class of state `s`.
+    #[inline]
+    pub fn class(&self, s: u32) -> usize {
+        self.classes.of(s)
+    }
+
+    /// Number of trigger patterns.
+    pub fn ntrig(&self) -> usize {
+        self.patterns.len()
+    }
+
+    /// The node kind of class `ct` and pattern `tr`.
+    pub fn node(&self, ct: usize, tr: usize) -> &NodeKind {
+        &self.nodes[ct * self.patterns.len() + tr]
+    }
+
+    /// Whether the agent may move into `t` after pattern `tr`: the environment has an
+    /// answer that keeps its assumptions' spirit and one with which it is not doomed.
+    pub fn enterable(&self, t: u32, tr: usize) -> bool {
+        let ntrig = self.patterns.len();
+        self.nodes[self.class(t) * ntrig + tr].open && self.invite[t as usize * ntrig + tr]
+    }
+
+    /// Where the agent at a state of class `cs` may not move to a state of class `ct`:
+    /// the valuations that fire a `G(q -> X p)` whose `p` fails at `ct`.
+    pub fn blocked(&mut self, cs: usize, ct: usize) -> Bdd {
+        let fail = self.nr_fail[ct];
+        if fail == 0 {
+            return Bdd::FALSE;
+        }
+        if let Some(&b) = self.blocked.get(&(cs, fail)) {
+            return b;
+        }
+        let mut out = Bdd::FALSE;
+        for j in (0..64).filter(|j| fail >> j & 1 == 1) {
+            out = self.bdd.or(out, self.nr_q[cs][j]);
+        }
+        self.blocked.insert((cs, fail), out);
+        out
+    }
+
+    /// The monitor values at which every answer of node `(ct, tr)` lies in `x` (a
+    /// diagram over `(e, m)` at the node's state): `forall e'. allowed -> x[m := upd]`.
+    pub fn node_all(&mut self, x: Bdd, ct: usize, tr: usize) -> Bdd {
+        let n = &self.nodes[ct * self.patterns.len() + tr];
+        let (allowed, subst) = (n.allowed, n.subst.clone());
+        let after = self.bdd.compose(x, &subst);
+        self.bdd.imp_forall(allowed, after, self.env_vars)
+    }
+
+    /// The monitor values at which some answer of node `(ct, tr)` lies in `x`.
+    pub fn node_some(&mut self, x: Bdd, ct: usize, tr: usize) -> Bdd {
+        let n = &self.nodes[ct * self.patterns.len() + tr];
+        let (allowed, subst) = (n.allowed, n.subst.clone());
+        let after = self.bdd.compose(x, &subst);
+        self.bdd.and_exists(allowed, after, self.env_vars)
+    }
+
+    /// The positions the environment may answer with at node `(ct, tr)` from the
+    /// monitor values `m` (a diagram over the bits): `allowed & m'` updated bit by bit.
+    pub fn image(&mut self, m: Bdd, ct: usize, tr: usize) -> Bdd {
+        let n = self.nodes[ct * self.patterns.len() + tr].clone();
+        let mut r = self.bdd.and(m, n.allowed);
+        for (j, u) in n.update.iter().enumerate() {
+            if u.set.is_false() && u.clear.is_false() {
+                continue;
+            }
+            let v = (self.env.len() + j) as Var;
+            let any = self.bdd.exists(r, VarSet::default().with(v));
+            let on = self.bdd.var(v);
+            let off = self.bdd.not(on);
+            let set = self.bdd.and(on, any);
+            let clear = self.bdd.and(off, any);
+            let kept = self.bdd.ite(u.clear, clear, r);
+            r = self.bdd.ite(u.set, set, kept);
+        }
+        r
+    }
+
+    /// The variable of monitor bit `j`.
+    pub fn bit_var(&self, j: usize) -> Var {
+        (self.env.len() + j) as Var
+    }
+
+    /// `f` at a state labelled `label`, over the valuation variables (every environment
+    /// proposition `f` names must be among the mentioned ones).
+    pub fn formula(&mut self, f: &BoolExpr, label: u64) -> Bdd {
+        to_bdd(&mut self.bdd, f, label, &self.var_of)
+    }
+
+    /// The cube of monitor bits: those of `set` set and those of `clear` clear.
+    pub fn bit_cube(&mut self, set: u64, clear: u64) -> Bdd {
+        let lits: Vec<(Var, bool)> = (0..self.bits.len())
+            .filter(|j| (set | clear) >> j & 1 == 1)
+            .map(|j| (self.bit_var(j), set >> j & 1 == 1))
+            .collect();
+        self.bdd.cube(&lits)
+    }
+}
+
+/// `e` as a diagram over the valuation variables, with the agent's labels `label`.
+fn to_bdd(bdd: &mut Bdds, e: &BoolExpr, label: u64, var_of: &HashMap<u16, Var>) -> Bdd {
+    match e {
+        BoolExpr::Const(true) => Bdd::TRUE,
+        BoolExpr::Const(false) => Bdd::FALSE,
+        BoolExpr::Prop(Prop::Agent(i)) => {
+            if label >> i & 1 == 1 {
+                Bdd::TRUE
+            } else {
+                Bdd::FALSE
+            }
+        }
+        BoolExpr::Prop(Prop::Env(i)) => bdd.var(var_of[i]),
+        BoolExpr::Not(a) => {
+            let a = to_bdd(bdd, a, label, var_of);
+            bdd.not(a)
+        }
+        BoolExpr::And(a, b) => {
+            let a = to_bdd(bdd, a, label, var_of);
+            if a.is_false() {
+                return a;
+            }
+            let b = to_bdd(bdd, b, label, var_of);
+            bdd.and(a, b)
+        }
+        BoolExpr::Or(a, b) => {
+            let a = to_bdd(bdd, a, label, var_of);
+            if a.is_true() {
+                return a;
+            }
+            let b = to_bdd(bdd, b, label, var_of);
+            bdd.or(a, b)
+        }
+        BoolExpr::Implies(a, b) => {
+            let a = to_bdd(bdd, a, label, var_of);
+            let b = to_bdd(bdd, b, label, var_of);
+            bdd.imp(a, b)
+        }
+        BoolExpr::Iff(a, b) => {
+            let a = to_bdd(bdd, a, label, var_of);
+            let b = to_bdd(bdd, b, label, var_of);
+            let x = bdd.xor(a, b);
+            bdd.not(x)
+        }
+    }
+}

@@ -1,0 +1,90 @@
+//! Where the environment has doomed itself: from `(s, e)`, no run keeps the `G b`,
+//! `G(b -> X c)` and `GF b` assumptions, whatever the agent does (the symbolic form of
+//! [`crate::game::keep::doomed`]; monitor bits play no part).
+
+use super::arena::SymArena;
+use crate::game::bdd::Bdd;
+
+/// Per state, the valuations from which the environment has doomed itself.
+pub fn doomed(g: &mut SymArena<'_>) -> Vec<Bdd> {
+    let ns = g.ns;
+    let ntrig = g.ntrig();
+    let nc = g.class_label.len();
+    let any_dead = (0..nc).any(|c| (0..ntrig).any(|tr| g.node(c, tr).allowed.is_false()));
+    let mut every_node_serves = true;
+    for i in 0..g.fair.len() {
+        for c in 0..nc {
+            for tr in 0..ntrig {
+                let b = g.fair[i].1[c];
+                let x = g.bdd.and(g.node(c, tr).allowed, b);
+                every_node_serves &= !x.is_false();
+            }
+        }
+    }
+    if !any_dead && every_node_serves {
+        return vec![Bdd::FALSE; ns];
+    }
+    let mut z = vec![Bdd::TRUE; ns];
+    loop {
+        let mut next: Vec<Bdd> = (0..ns as u32)
+            .map(|s| {
+                let here = z[s as usize];
+                let on = some_step(g, s, &z);
+                g.bdd.and(here, on)
+            })
+            .collect();
+        for i in 0..g.fair.len() {
+            // mu R. next & (b | some step into R)
+            let mut r: Vec<Bdd> = (0..ns as u32)
+                .map(|s| {
+                    let b = g.fair[i].1[g.class(s)];
+                    g.bdd.and(next[s as usize], b)
+                })
+                .collect();
+            loop {
+                let mut grew = false;
+                for s in 0..ns as u32 {
+                    let step = some_step(g, s, &r);
+                    let add = g.bdd.and(next[s as usize], step);
+                    let new = g.bdd.or(r[s as usize], add);
+                    if new != r[s as usize] {
+                        r[s as usize] = new;
+                        grew = true;
+                    }
+                }
+                if !grew {
+                    break;
+                }
+            }
+            for s in 0..ns {
+                next[s] = g.bdd.and(next[s], r[s]);
+            }
+        }
+        if next == z {
+            return z.into_iter().map(|x| g.bdd.not(x)).collect();
+        }
+        z = next;
+    }
+}
+
+/// The valuations at `s` from which some move of the world and some answer the
+/// assumptions allow lead into `w` (per state, over the valuation variables).
+fn some_step(g: &mut SymArena<'_>, s: u32, w: &[Bdd]) -> Bdd {
+    let cs = g.class(s);
+    let trig = g.trig[cs].clone();
+    let posts: Vec<u32> = g.world.post(s).collect();
+    let mut out = Bdd::FALSE;
+    for (tr, fires) in trig {
+        for &t in &posts {
+            let ct = g.class(t);
+            let allowed = g.node(ct, tr).allowed;
+            let some = g.bdd.and_exists(allowed, w[t as usize], g.env_vars);
+            // `w` is over the valuation alone: `some` is a constant.
+            if !some.is_false() {
+                out = g.bdd.or(out, fires);
+                break;
+            }
+        }
+    }
+    out
+}
