@@ -61,6 +61,7 @@
 #![warn(missing_docs)]
 
 // The pipeline, by phase; private: what users need is re-exported below.
+mod bdd;
 mod codegen;
 mod error;
 mod export;

@@ -19,7 +19,6 @@
 //! take (a tree that wins that way only meets the task vacuously).
 
 pub mod arena;
-pub mod bdd;
 pub mod bits;
 pub mod extract;
 pub mod keep;

@@ -17,7 +17,7 @@
 use std::collections::HashMap;
 
 use crate::error::{Error, ErrorKind, Result};
-use crate::game::bdd::{Bdd, Bdds, Var, VarSet};
+use crate::bdd::{Bdd, Bdds, Var, VarSet};
 use crate::game::monitors::{mentioned_env, monitor_bits, repeated};
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
 use crate::spec::Spec;

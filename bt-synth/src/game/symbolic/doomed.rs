@@ -3,7 +3,7 @@
 //! [`crate::game::keep::doomed`]; monitor bits play no part).
 
 use super::arena::SymArena;
-use crate::game::bdd::Bdd;
+use crate::bdd::Bdd;
 
 /// Per state, the valuations from which the environment has doomed itself.
 pub fn doomed(g: &mut SymArena<'_>) -> Vec<Bdd> {

@@ -9,7 +9,7 @@ use super::arena::SymArena;
 use super::solve::Solution;
 use crate::error::{ErrorKind, Result};
 use crate::game::arena::{BitKind, Goal};
-use crate::game::bdd::{Bdd, Var, VarSet};
+use crate::bdd::{Bdd, Var, VarSet};
 use crate::game::extract::{build, goal_uses, Guards, Keep, Solved};
 use crate::ltl::{AssumptionPart, BoolExpr, Prop};
 use crate::spec::Spec;

@@ -13,7 +13,7 @@
 use std::collections::{HashMap, VecDeque};
 
 use super::arena::SymArena;
-use crate::game::bdd::Bdd;
+use crate::bdd::Bdd;
 use crate::world::STAY;
 
 /// A set of positions: per world state, a diagram over `(e, m)`.
