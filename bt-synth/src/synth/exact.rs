@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::Result;
 use crate::game::bits::Bits;
 use crate::game::keep::env_wins;
 use crate::game::solve::{solve_within, wins};
@@ -153,35 +153,51 @@ pub fn solve_spec_from(
 /// [`solve_spec`] on the symbolic game.
 fn solve_symbolic(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved> {
     let mut arena = SymArena::for_task(spec, &spec.task, assumptions)?;
-    let sol = symbolic::solve::solve(&mut arena);
-    let none = |verify_micros| Solved {
-        tree: None,
-        size: GameSize::default(),
-        verify_micros,
-    };
-    if !sol.wins {
-        return Ok(none(0));
-    }
-    let tree = symbolic::extract::extract(spec, &mut arena, &sol, assumptions)?;
-    tree.check_size(spec)?;
-    let started = Instant::now();
-    let verdict = crate::verify::verify(spec, &tree, assumptions)?;
-    let verify_micros = started.elapsed().as_micros();
-    match verdict {
-        Verdict::Verified { .. } => Ok(Solved {
-            tree: Some(tree),
-            size: symbolic_size(&arena),
-            verify_micros,
-        }),
-        Verdict::Vacuous { .. } => Err(Error::new(
-            ErrorKind::NotImplemented,
-            "the symbolic game's strategy meets the task only because the environment cannot keep its assumptions, and keeping to where it can is not implemented for the symbolic game yet",
-        )),
-        other => {
-            let e = crate::verify::unverified_error(&other, "the tree extracted from the symbolic game");
-            let mut err = super::internal(spec, &e.message);
-            err.notes.extend(e.notes);
-            Err(err)
+    let mut sol = symbolic::solve::solve(&mut arena);
+    let mut verify_micros = 0;
+    let mut strong = false;
+    loop {
+        if !sol.wins {
+            return Ok(Solved {
+                tree: None,
+                size: GameSize::default(),
+                verify_micros,
+            });
+        }
+        let tree = symbolic::extract::extract(spec, &mut arena, &sol, assumptions)?;
+        tree.check_size(spec)?;
+        let started = Instant::now();
+        let verdict = crate::verify::verify(spec, &tree, assumptions)?;
+        verify_micros += started.elapsed().as_micros();
+        match verdict {
+            Verdict::Verified { .. } => {
+                return Ok(Solved {
+                    tree: Some(tree),
+                    size: symbolic_size(&arena),
+                    verify_micros,
+                })
+            }
+            Verdict::Vacuous { .. } if !strong => {
+                strong = true;
+                let allowed = symbolic::keep::env_wins(&mut arena);
+                sol = symbolic::solve::solve_within(&mut arena, Some(&allowed));
+            }
+            Verdict::Vacuous { .. } => {
+                return Ok(Solved {
+                    tree: None,
+                    size: GameSize::default(),
+                    verify_micros,
+                })
+            }
+            other => {
+                let e = crate::verify::unverified_error(
+                    &other,
+                    "the tree extracted from the symbolic game",
+                );
+                let mut err = super::internal(spec, &e.message);
+                err.notes.extend(e.notes);
+                return Err(err);
+            }
         }
     }
 }

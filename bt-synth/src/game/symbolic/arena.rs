@@ -16,8 +16,8 @@
 
 use std::collections::HashMap;
 
-use crate::error::{Error, ErrorKind, Result};
 use crate::bdd::{Bdd, Bdds, Var, VarSet};
+use crate::error::{Error, ErrorKind, Result};
 use crate::game::monitors::{mentioned_env, monitor_bits, repeated};
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
 use crate::spec::Spec;

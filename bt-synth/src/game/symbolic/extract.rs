@@ -7,9 +7,9 @@ use std::collections::HashMap;
 
 use super::arena::SymArena;
 use super::solve::Solution;
+use crate::bdd::{Bdd, Var, VarSet};
 use crate::error::{ErrorKind, Result};
 use crate::game::arena::{BitKind, Goal};
-use crate::bdd::{Bdd, Var, VarSet};
 use crate::game::extract::{build, goal_uses, Guards, Keep, Solved};
 use crate::ltl::{AssumptionPart, BoolExpr, Prop};
 use crate::spec::Spec;

@@ -85,6 +85,13 @@ pub fn wins(g: &mut SymArena<'_>) -> bool {
     run(g, None, false).wins
 }
 
+/// Solve the game with the agent kept inside `allowed` (everywhere when `None`):
+/// [`super::keep::env_wins`] is the region to pass when a strategy found without it wins
+/// only vacuously.
+pub fn solve_within(g: &mut SymArena<'_>, allowed: Option<&Set>) -> Solution {
+    run(g, allowed, true)
+}
+
 fn run(g: &mut SymArena<'_>, allowed: Option<&Set>, record: bool) -> Solution {
     let ns = g.ns;
     let goals = g.goals.len().max(1);
