@@ -39,6 +39,9 @@ const TRIES: usize = 4000;
 /// How many random trees (IR built directly, not by synthesis).
 const TREES: usize = 24;
 
+/// How many of them over the wide world (64 environment propositions, 64 flags).
+const WIDE_TREES: usize = 4;
+
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=gen.rs");
@@ -84,33 +87,21 @@ fn main() {
     }
     assert_eq!(kept, RANDOM, "too few random specs synthesize");
 
-    let world = out.join("random").join("ir_world.toml");
-    write_if_changed(&world, random_trees::WORLD);
-    let spec = Spec::parse(Source::new("ir_world.toml", random_trees::WORLD)).expect("IR world");
-    let mut rng = bt_synth::internals::Rng::new(0x7EE5);
-    for k in 0..TREES {
-        let tree = random_trees::random_tree(&mut rng, &spec);
-        let module = format!("ir_{k}");
-        let json = out.join("random").join(format!("{module}.json"));
-        write_if_changed(&json, &serde_json::to_string(&tree).expect("tree JSON"));
-        let syn = Synthesis {
-            stats: Stats {
-                states: spec.world.num_states(),
-                nodes: tree.nodes.len(),
-                control_nodes: tree.control_nodes(),
-                micros: 0,
-                ..Stats::default()
-            },
-            tree,
-            derived: Vec::new(),
-            alternatives: Vec::new(),
-        };
-        let mut opts = Options::new(&module);
-        opts.spec_name = "ir_world.toml".to_string();
-        let tokens = bt_synth::generate(&spec, &syn, &opts).unwrap_or_else(|e| panic!("{e}"));
-        let source = bt_synth::format_module(tokens).unwrap_or_else(|e| panic!("{e}"));
-        write_if_changed(&out.join(format!("{module}.rs")), &source);
-        cases.push((module, world.clone(), Some(json)));
+    // The narrow world's trees first: tests take the first IR case's world as the one
+    // with `alarm` and `door`.
+    let wide = random_trees::wide_world();
+    let worlds = [
+        ("ir_world.toml", random_trees::WORLD, TREES, 2, "ir"),
+        (
+            "ir_wide_world.toml",
+            wide.as_str(),
+            WIDE_TREES,
+            64,
+            "ir_wide",
+        ),
+    ];
+    for (file, text, trees, flags, prefix) in worlds {
+        ir_modules(&out, file, text, trees, flags, prefix, &mut cases);
     }
 
     let mut index = String::new();
@@ -135,6 +126,47 @@ fn main() {
     }
     index.push_str("];\n");
     write_if_changed(&out.join("generated.rs"), &index);
+}
+
+/// `trees` random trees with `flags` flags over the world `text` (written to `file`),
+/// each generated as module `{prefix}_{k}` and listed in `cases` with its tree's JSON.
+fn ir_modules(
+    out: &Path,
+    file: &str,
+    text: &str,
+    trees: usize,
+    flags: usize,
+    prefix: &str,
+    cases: &mut Vec<(String, PathBuf, Option<PathBuf>)>,
+) {
+    let world = out.join("random").join(file);
+    write_if_changed(&world, text);
+    let spec = Spec::parse(Source::new(file, text)).expect("IR world");
+    let mut rng = bt_synth::internals::Rng::new(0x7EE5);
+    for k in 0..trees {
+        let tree = random_trees::random_tree(&mut rng, &spec, flags);
+        let module = format!("{prefix}_{k}");
+        let json = out.join("random").join(format!("{module}.json"));
+        write_if_changed(&json, &serde_json::to_string(&tree).expect("tree JSON"));
+        let syn = Synthesis {
+            stats: Stats {
+                states: spec.world.num_states(),
+                nodes: tree.nodes.len(),
+                control_nodes: tree.control_nodes(),
+                micros: 0,
+                ..Stats::default()
+            },
+            tree,
+            derived: Vec::new(),
+            alternatives: Vec::new(),
+        };
+        let mut opts = Options::new(&module);
+        opts.spec_name = file.to_string();
+        let tokens = bt_synth::generate(&spec, &syn, &opts).unwrap_or_else(|e| panic!("{e}"));
+        let source = bt_synth::format_module(tokens).unwrap_or_else(|e| panic!("{e}"));
+        write_if_changed(&out.join(format!("{module}.rs")), &source);
+        cases.push((module, world.clone(), Some(json)));
+    }
 }
 
 fn write_if_changed(path: &Path, text: &str) {

@@ -37,6 +37,17 @@ map = """
 ">" = { labels = [], enter = ["east"] }
 "##;
 
+/// The world of the wide random trees: the same grid with 64 environment propositions,
+/// the most a spec may have, for generated modules whose `Env` is a full `u64` (and
+/// whose trees have 64 flags).
+pub fn wide_world() -> String {
+    let names: Vec<String> = (0..64).map(|i| format!("\"e{i}\"")).collect();
+    WORLD.replace(
+        "environment = [\"alarm\", \"door\"]",
+        &format!("environment = [{}]", names.join(", ")),
+    )
+}
+
 fn formula(rng: &mut Rng, spec: &Spec, depth: u32, agent: bool) -> BoolExpr {
     let leaf = depth == 0 || chance(rng, 35);
     if leaf {
@@ -64,6 +75,7 @@ struct Gen<'a> {
     spec: &'a Spec,
     nodes: Vec<Node>,
     moves: Vec<MoveTable>,
+    flags: usize,
 }
 
 impl Gen<'_> {
@@ -77,11 +89,11 @@ impl Gen<'_> {
         let rank = self.rng.below(self.moves[mov as usize].ranks as usize) as u8;
         match self.rng.below(9) {
             0 | 1 => Node::Condition(Condition::Formula(formula(self.rng, self.spec, 3, true))),
-            2 => Node::Condition(Condition::Flag(self.rng.below(2) as u16)),
+            2 => Node::Condition(Condition::Flag(self.rng.below(self.flags) as u16)),
             3 => Node::Condition(Condition::InRegion(self.rng.below(2) as u16)),
             4 => Node::Condition(Condition::Guard { mov, rank }),
-            5 => Node::Action(Action::SetFlag(self.rng.below(2) as u16)),
-            6 => Node::Action(Action::ClearFlag(self.rng.below(2) as u16)),
+            5 => Node::Action(Action::SetFlag(self.rng.below(self.flags) as u16)),
+            6 => Node::Action(Action::ClearFlag(self.rng.below(self.flags) as u16)),
             _ => Node::Action(Action::Step { mov, rank }),
         }
     }
@@ -117,11 +129,20 @@ impl Gen<'_> {
     }
 }
 
-/// A random tree over `spec`'s world, with two flags, two regions, two move tables and
-/// three guards.
-pub fn random_tree(rng: &mut Rng, spec: &Spec) -> Tree {
+/// A random tree over `spec`'s world, with `flags` flags, two regions, two move tables
+/// and three guards; with more than two environment propositions, the first guard reads
+/// every one.
+pub fn random_tree(rng: &mut Rng, spec: &Spec, flags: usize) -> Tree {
     let n = spec.world.num_states();
-    let guards: Vec<BoolExpr> = (0..3).map(|_| formula(rng, spec, 2, false)).collect();
+    let mut guards: Vec<BoolExpr> = (0..3).map(|_| formula(rng, spec, 2, false)).collect();
+    let props = spec.symbols.env.len();
+    if props > 2 {
+        // `(e0 & !e1) | (e2 & !e3) | ...`: a change of any one proposition can change it.
+        let env = |i: usize| BoolExpr::Prop(Prop::Env(i as u16));
+        guards[0] = (0..props / 2)
+            .map(|j| env(2 * j).and(env(2 * j + 1).not()))
+            .fold(BoolExpr::Const(false), BoolExpr::or);
+    }
     let moves: Vec<MoveTable> = (0..2)
         .map(|m| {
             let ranks = 1 + rng.below(3) as u8;
@@ -165,12 +186,13 @@ pub fn random_tree(rng: &mut Rng, spec: &Spec) -> Tree {
         spec,
         nodes: Vec::new(),
         moves,
+        flags,
     };
     let root = gen.node(5, true);
     Tree {
         nodes: gen.nodes,
         root,
-        flags: (0..2)
+        flags: (0..flags)
             .map(|i| Flag {
                 name: format!("p{i}*"),
                 doc: "a random flag".to_string(),

@@ -42,8 +42,15 @@ pub use crate::tree::MAX_TREE_DEPTH;
 /// The most cells of a grid (2048 x 2048).
 pub use crate::world::MAX_GRID_CELLS;
 
-/// The most agent propositions, and separately environment propositions, of a spec.
-pub use crate::spec::MAX_PROPS;
+/// The most agent propositions of a spec: a state's labels are a `u64` bitset.
+pub const MAX_AGENT_PROPS: usize = 64;
+
+/// The most environment propositions of a spec, mentioned by its formulas or not: a
+/// valuation is a `u64` bitset wherever it is passed (the interpreter, the simulator,
+/// the generated `Env::bits`, the exports' readers), so every part of the pipeline takes
+/// all of them. The game and the verifier have their own caps on the propositions the
+/// formulas mention (below).
+pub const MAX_ENV_PROPS: usize = 64;
 
 /// The most environment propositions the formulas of one spec may mention (guards are
 /// sets of valuations held in a `u64`).

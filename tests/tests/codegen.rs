@@ -13,6 +13,8 @@ bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-exampl
 bt_synth_runtime::synthesize!(mod explicit from "specs/explicit.toml");
 // 7,000 operands in one `|`: this crate's build is the test that rustc copes.
 bt_synth_runtime::synthesize!(mod wide_or from "specs/wide-or.toml");
+// 64 environment propositions, the most a spec may have: `Env` is a full `u64`.
+bt_synth_runtime::synthesize!(mod sixty_four from "specs/sixty-four-sensors.toml");
 
 /// The paper's examples: module name, path as written (relative to this crate).
 const PAPER: [(&str, &str); 3] = [
@@ -425,4 +427,35 @@ fn a_formula_of_7000_operands_builds_and_its_tree_reaches_the_goal() {
         state = wide_or::tau(state, action);
     }
     assert!(state.is_dock(), "ends in {:?}", state);
+}
+
+#[test]
+fn env_of_64_propositions_is_a_u64() {
+    use sixty_four::{tau, Env, State, Tree};
+    assert_eq!(Env::BITS, 64);
+    assert_eq!(Env::NAMES.len(), 64);
+    assert_eq!((Env::NAMES[0], Env::NAMES[63]), ("s0", "s63"));
+    assert_eq!(Env::from_bits(u64::MAX).bits(), u64::MAX);
+    let top = Env::from_bits(1 << 63);
+    assert!(top.s63 && !top.s62 && !top.s0);
+    assert_eq!(top.bits(), 1 << 63);
+    assert_eq!(Env::default().bits(), 0);
+    // The modules `build.rs` made from random trees over 64 propositions and 64 flags
+    // (the differential test ticks them against the interpreter).
+    assert_eq!(bt_tests::generated::ir_wide_0::Env::NAMES.len(), 64);
+    let all = bt_tests::generated::ir_wide_0::Env::from_bits(u64::MAX);
+    assert_eq!(all.bits(), u64::MAX);
+    assert!(all.e63);
+    // The tree reads `s63` (`G(s63 -> X !A)`): with it always raised the agent never
+    // enters A, without it the run reaches A.
+    let reaches_a = |bits: u64| {
+        let (mut tree, mut state) = (Tree::new(), State::INITIAL);
+        (0..40).any(|_| {
+            let (_, action) = tree.tick(state, &Env::from_bits(bits));
+            state = tau(state, action);
+            state.is_a()
+        })
+    };
+    assert!(reaches_a(0));
+    assert!(!reaches_a(1 << 63));
 }

@@ -121,7 +121,8 @@ fn runs_move_and_use_the_environment() {
     let moving = CASES
         .iter()
         .filter(|c| {
-            (c.run)(&env_inputs(7, 200, 2))
+            let props = Spec::load(Path::new(c.spec)).unwrap().symbols.env.len();
+            (c.run)(&env_inputs(7, 200, props.max(2)))
                 .iter()
                 .any(|s| s.action != 0)
         })

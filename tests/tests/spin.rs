@@ -60,18 +60,9 @@ struct Pan {
 
 #[test]
 fn spin_agrees_on_the_paper_examples() {
-    if !installed("spin") {
-        if std::env::var_os("CI").is_some() {
-            panic!("`spin` is not installed, and CI is set: install it (apt-get install spin)");
-        }
-        // Past the test harness's capture, so the skip shows in `cargo test`'s output.
-        let _ = writeln!(
-            std::io::stderr(),
-            "notice: `spin` is not installed; skipping the SPIN cross-check (tests/tests/spin.rs)"
-        );
+    if skip() {
         return;
     }
-    assert!(installed("gcc"), "`spin` is installed but `gcc` is not");
     let cases = cases();
     let next = AtomicUsize::new(0);
     let results = Mutex::new(Vec::new());
@@ -101,6 +92,24 @@ fn spin_agrees_on_the_paper_examples() {
         started.elapsed().as_secs_f64()
     );
     assert!(failures.is_empty(), "\n{}", failures.join("\n\n"));
+}
+
+/// Whether to skip, `spin` not being installed (a failure when `CI` is set); with
+/// `spin`, `gcc` must be there too.
+fn skip() -> bool {
+    if !installed("spin") {
+        if std::env::var_os("CI").is_some() {
+            panic!("`spin` is not installed, and CI is set: install it (apt-get install spin)");
+        }
+        // Past the test harness's capture, so the skip shows in `cargo test`'s output.
+        let _ = writeln!(
+            std::io::stderr(),
+            "notice: `spin` is not installed; skipping the SPIN cross-check (tests/tests/spin.rs)"
+        );
+        return true;
+    }
+    assert!(installed("gcc"), "`spin` is installed but `gcc` is not");
+    false
 }
 
 /// The synthesized trees of the three paper examples (3 also in its two variants
@@ -225,6 +234,7 @@ fn cases() -> Vec<Case> {
     });
 
     cases.extend(timing_cases());
+    cases.extend(many_propositions_cases());
     cases
 }
 
@@ -232,42 +242,11 @@ fn cases() -> Vec<Case> {
 /// (labelled P) and `q`, swapped by the only move `go`, under a tree that always goes.
 fn timing_cases() -> Vec<Case> {
     let case = |name, initial: &str, task: &str, assumptions: &str, expect| {
-        let text = format!(
-            "task = \"{task}\"\nenvironment = [\"e\"]\nassumptions = [{assumptions}]\n\
-             [world]\nkind = \"explicit\"\nstates = [\"p\", \"q\"]\nactions = [\"go\"]\n\
-             initial = \"{initial}\"\ntransitions = [\n\
-             {{ from = \"p\", action = \"go\", to = \"q\" }},\n\
-             {{ from = \"q\", action = \"go\", to = \"p\" }},\n]\n\
-             [world.labels]\np = [\"P\"]\n"
-        );
-        let spec = Spec::parse(Source::new(name, text)).unwrap_or_else(|e| panic!("{name}: {e}"));
-        let assumptions = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
-        let go = Tree {
-            nodes: vec![Node::Action(Action::Step { mov: 0, rank: 0 })],
-            root: 0,
-            flags: Vec::new(),
-            moves: vec![MoveTable {
-                name: "go".to_string(),
-                ranks: 1,
-                entries: vec![
-                    Entry {
-                        action: 1,
-                        guard: 0
-                    };
-                    2
-                ],
-                value: vec![0; 2],
-            }],
-            regions: Vec::new(),
-            guards: vec![BoolExpr::Const(true)],
-        };
-        Case {
+        always_go(
             name,
-            spec,
-            tree: go,
-            assumptions,
+            swap_world(name, initial, &["e"], task, assumptions),
             expect,
-        }
+        )
     };
     vec![
         // P, !P, P, ...: the next tick's state is the other one.
@@ -311,6 +290,140 @@ fn timing_cases() -> Vec<Case> {
             Expect::Holds,
         ),
     ]
+}
+
+/// The explicit world of the timing cases (`p`, labelled P, and `q`, swapped by `go`)
+/// starting in `initial`, with the environment propositions `env`, the task `task` and
+/// the declared `assumptions`.
+fn swap_world(name: &str, initial: &str, env: &[&str], task: &str, assumptions: &str) -> Spec {
+    let names: Vec<String> = env.iter().map(|e| format!("\"{e}\"")).collect();
+    let text = format!(
+        "task = \"{task}\"\nenvironment = [{}]\nassumptions = [{assumptions}]\n\
+         [world]\nkind = \"explicit\"\nstates = [\"p\", \"q\"]\nactions = [\"go\"]\n\
+         initial = \"{initial}\"\ntransitions = [\n\
+         {{ from = \"p\", action = \"go\", to = \"q\" }},\n\
+         {{ from = \"q\", action = \"go\", to = \"p\" }},\n]\n\
+         [world.labels]\np = [\"P\"]\n",
+        names.join(", ")
+    );
+    Spec::parse(Source::new(name, text)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// The names `e0`, `e1`, ... of `n` environment propositions.
+fn numbered(n: usize) -> Vec<String> {
+    (0..n).map(|i| format!("e{i}")).collect()
+}
+
+/// The case of a tree that always goes in `spec`'s swap world, under its declared
+/// assumptions.
+fn always_go(name: &'static str, spec: Spec, expect: Expect) -> Case {
+    let assumptions = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
+    Case {
+        name,
+        spec,
+        tree: go_when(BoolExpr::Const(true)),
+        assumptions,
+        expect,
+    }
+}
+
+/// A tree that goes in every state where `guard` holds (and waits elsewhere).
+fn go_when(guard: BoolExpr) -> Tree {
+    Tree {
+        nodes: vec![Node::Action(Action::Step { mov: 0, rank: 0 })],
+        root: 0,
+        flags: Vec::new(),
+        moves: vec![MoveTable {
+            name: "go".to_string(),
+            ranks: 1,
+            entries: vec![
+                Entry {
+                    action: 1,
+                    guard: 0
+                };
+                2
+            ],
+            value: vec![0; 2],
+        }],
+        regions: Vec::new(),
+        guards: vec![guard],
+    }
+}
+
+/// Eight environment propositions, past the six the export once enumerated: the tree
+/// always goes, so from `q` the next state is P, and `e0 & ... & e7` raised in `q` breaks
+/// [`EIGHT`], unless the environment raises them only in P.
+fn many_propositions_cases() -> Vec<Case> {
+    let names = numbered(8);
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let case = |name, assumptions: &str, expect| {
+        always_go(
+            name,
+            swap_world(name, "p", &names, EIGHT, assumptions),
+            expect,
+        )
+    };
+    vec![
+        case(
+            "eight propositions: raised in q",
+            "",
+            Expect::Violates(&[EIGHT]),
+        ),
+        case(
+            "eight propositions: raised only in P",
+            "\"G(e0 & e1 & e2 & e3 & e4 & e5 & e6 & e7 -> P)\"",
+            Expect::Holds,
+        ),
+    ]
+}
+
+/// The task of [`many_propositions_cases`].
+const EIGHT: &str = "G(e0 & e1 & e2 & e3 & e4 & e5 & e6 & e7 -> X !P)";
+
+/// A model of 64 environment propositions, every one read by the tree's guard, is one
+/// SPIN takes: it compiles, and its random simulations are runs of the tree. (Its state
+/// space, 2^64 valuations per tick, is for simulation, not for `pan`.)
+#[test]
+fn spin_simulates_a_model_of_64_environment_propositions() {
+    if skip() {
+        return;
+    }
+    let names = numbered(64);
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let spec = swap_world("sixty-four", "p", &names, "GF P", "");
+    let env = |i: u16| BoolExpr::Prop(bt_synth::Prop::Env(i));
+    // `(e0 & !e1) | (e2 & !e3) | ...`: reads every proposition.
+    let guard = (0..32)
+        .map(|j| env(2 * j).and(env(2 * j + 1).not()))
+        .fold(BoolExpr::Const(false), BoolExpr::or);
+    let case = Case {
+        name: "sixty-four propositions",
+        spec,
+        tree: go_when(guard),
+        assumptions: Vec::new(),
+        expect: Expect::Holds,
+    };
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("spin")
+        .join("sixty-four");
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = promela_tree(&case.spec, &case.tree, &case.assumptions).unwrap();
+    std::fs::write(dir.join("model.pml"), &model).unwrap();
+    run(&dir, "spin", &["-a", "model.pml"]);
+    run(&dir, "gcc", &["-DNOREDUCE", "-O2", "-o", "pan", "pan.c"]);
+    let mut ticks = 0;
+    for seed in [1, 2] {
+        let out = run(
+            &dir,
+            "spin",
+            &[&format!("-n{seed}"), "-u20000", "model.pml"],
+        );
+        ticks += replay(&case, &out).unwrap_or_else(|e| {
+            panic!("SPIN's simulation (seed {seed}) is not a run of the tree: {e}")
+        });
+    }
+    // 64 choices and one tick per tick: some hundred ticks in 20,000 steps.
+    assert!(ticks >= 100, "{ticks} ticks");
 }
 
 /// The spec, its synthesized tree, and its declared plus derived assumptions.

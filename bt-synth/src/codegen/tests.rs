@@ -77,3 +77,29 @@ fn resolve_names_the_path_as_written() {
     let abs = PathBuf::from("/x/y.toml");
     assert_eq!(resolve("/x/y.toml", &[]).unwrap(), abs);
 }
+
+#[test]
+fn env_holds_64_propositions_in_a_u64_and_the_tree_64_flags() {
+    let spec = crate::tree::wide::spec(64, &[]);
+    let syn = Synthesis {
+        tree: crate::tree::wide::tree(&spec),
+        derived: Vec::new(),
+        alternatives: Vec::new(),
+        stats: crate::synth::Stats::default(),
+    };
+    let text = format(generate(&spec, &syn, &Options::new("wide")).unwrap()).unwrap();
+    for part in [
+        "pub const BITS: u32 = 64;",
+        "pub const fn from_bits(bits: u64) -> Env {",
+        "pub const fn bits(self) -> u64 {",
+        "e63: bits & 9223372036854775808 != 0,",
+        "(self.e63 as u64) << 63",
+    ] {
+        assert!(text.contains(part), "no `{part}`");
+    }
+    assert!(text.contains("pub const NAMES: [&'static str; 64] = ["));
+    assert!(text.contains("e63_star: bool,"));
+    // `Env::COUNT`, `2^BITS` as a `usize`, exists only up to 16 propositions.
+    let env = &text[text.find("impl Env {").unwrap()..];
+    assert!(!env[..env.find("pub const fn from_bits").unwrap()].contains("COUNT"));
+}

@@ -1,10 +1,12 @@
 //! The closed loop (world, tree, free environment) as a Promela model for SPIN, with
 //! the task under the assumptions as an `ltl` claim.
 //!
-//! One SPIN step is one tick of the design's timing: a single `d_step` ticks the tree
-//! once in `(s_t, e_t)`, moves the world to `s_{t+1} = tau(s_t, a_t)` and sets the
-//! environment to `e_{t+1}`; one `d_step` per valuation, so the environment's choice
-//! is the loop's nondeterminism and no intermediate state is visible to the claim.
+//! One tick of the design's timing is one `d_step` that ticks the tree once in
+//! `(s_t, e_t)`, moves the world to `s_{t+1} = tau(s_t, a_t)` and sets the environment
+//! to `e_{t+1}`. The environment chooses `e_{t+1}` before it, one proposition per step
+//! (`if :: nx_e = 0 :: nx_e = 1 fi`) into `nx_*` bits that no claim reads, so a model
+//! grows with the number of propositions, not with the `2^k` valuations, and the claims
+//! see those steps as stuttering, which no `X`-free formula can tell from one step.
 //! Every environment valuation is allowed: the assumptions are the antecedent of the
 //! claim, not a restriction of the model, so SPIN needs no fairness option.
 //!
@@ -15,8 +17,8 @@
 //! bit keeps them out of every conjunct.
 //!
 //! Constant tables (`tau`, move tables, labels, regions) are `hidden`, so the state
-//! vector holds only the world state, the environment, the flags, the memory nodes'
-//! slots and the `was_*` bits. Each tick prints `tick s=.. act=.. <env>=..`, which
+//! vector holds only the world state, the environment and its next valuation, the
+//! flags, the memory nodes' slots and the `was_*` bits. Each tick prints `tick s=.. act=.. <env>=..`, which
 //! SPIN shows in simulations and in a counterexample's replay (`spin -t model.pml`).
 
 use std::fmt::Write;
@@ -27,10 +29,6 @@ use crate::spec::Spec;
 use crate::synth::Synthesis;
 use crate::tree::{Action, Condition, Entry, Machine, Node, NodeId, Tree};
 use crate::world::STAY;
-
-/// The most environment propositions a model may depend on: the loop has one
-/// `d_step` per valuation.
-pub const MAX_ENV: usize = 6;
 
 /// Statements per table-filling `d_step`, below SPIN's limit of 2048.
 const INIT_CHUNK: usize = 1500;
@@ -123,15 +121,6 @@ impl<'a> Model<'a> {
             v.sort_unstable();
             v.dedup();
         }
-        if env.len() > MAX_ENV {
-            return Err(Error::new(
-                ErrorKind::NotImplemented,
-                format!(
-                    "the model would depend on {} environment propositions; the Promela export supports at most {MAX_ENV}",
-                    env.len()
-                ),
-            ));
-        }
         let state_type = if spec.world.num_states() < i16::MAX as usize {
             "short"
         } else {
@@ -169,8 +158,9 @@ impl<'a> Model<'a> {
             self.tree.moves.len()
         );
         out.push_str(
-            " * One step is one tick: in (s, env) the tree is ticked once, s becomes\n \
-* tau(s, action) and the environment picks its next valuation, all in one d_step.\n \
+            " * One tick: the environment picks its next valuation into nx_*, one proposition\n \
+* per step; then one d_step ticks the tree in (s, env), sets s to tau(s, action)\n \
+* and env to nx_*.\n \
 * The claim `spec` is (assumptions) -> (task); `task_<i>` checks conjunct i alone.\n \
 * Run: spin -a model.pml && gcc -DNOREDUCE -O2 -o pan pan.c && ./pan -a [-N task_0];\n \
 * then `spin -t model.pml` replays a counterexample as `tick` lines.\n */\n\n",
@@ -200,6 +190,13 @@ impl<'a> Model<'a> {
         out.push_str("bit started;  /* tick 0 has begun: e_0 is chosen */\n");
         for &i in &self.env {
             let _ = writeln!(out, "bit {};", env_name(self.symbols(), i));
+        }
+        for &i in &self.env {
+            let _ = writeln!(
+                out,
+                "bit {};  /* its next value */",
+                next_name(self.symbols(), i)
+            );
         }
         for (i, f) in self.tree.flags.iter().enumerate() {
             let _ = writeln!(
@@ -534,38 +531,41 @@ hidden int ix;  /* a table index */\n",
     }
 
     fn process(&self, out: &mut String) {
-        // Each valuation as assignments, for `d_step { ...; <assignments> }`.
-        let valuations: Vec<Vec<String>> = (0..1u32 << self.env.len())
-            .map(|v| {
-                self.env
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &i)| format!("{} = {}", env_name(self.symbols(), i), v >> k & 1))
-                    .collect()
+        // The environment's choice, one proposition per step: 2 transitions each where a
+        // `d_step` per valuation would take 2^k.
+        out.push_str("/* The environment picks its next valuation, one proposition per step. */\ninline choose() {\n");
+        for &i in &self.env {
+            let nx = next_name(self.symbols(), i);
+            let _ = writeln!(out, "  if :: {nx} = 0 :: {nx} = 1 fi;");
+        }
+        out.push_str("  skip\n}\n\n");
+        let take: Vec<String> = self
+            .env
+            .iter()
+            .map(|&i| {
+                let sym = self.symbols();
+                format!("{} = {}", env_name(sym, i), next_name(sym, i))
             })
             .collect();
+        let d_step = |first: &str| {
+            let body: Vec<&str> = [first]
+                .into_iter()
+                .chain(take.iter().map(String::as_str))
+                .collect();
+            format!("d_step {{ {} }}", body.join("; "))
+        };
         out.push_str("active proctype closed_loop() {\n");
         self.init_tables(out);
-        out.push_str("  /* the environment's first valuation: tick 0 begins */\n  if\n");
-        for v in &valuations {
-            let body: Vec<&str> = v
-                .iter()
-                .map(String::as_str)
-                .chain(["started = 1"])
-                .collect();
-            let _ = writeln!(out, "  :: d_step {{ {} }}", body.join("; "));
-        }
-        out.push_str(
-            "  fi;\n  /* each step: tick, then the environment's next valuation */\n  do\n",
+        let _ = writeln!(
+            out,
+            "  /* the environment's first valuation: tick 0 begins */\n  choose();\n  {};",
+            d_step("started = 1")
         );
-        for v in &valuations {
-            let body: Vec<&str> = ["tick()"]
-                .into_iter()
-                .chain(v.iter().map(String::as_str))
-                .collect();
-            let _ = writeln!(out, "  :: d_step {{ {} }}", body.join("; "));
-        }
-        out.push_str("  od\n}\n\n");
+        let _ = writeln!(
+            out,
+            "  /* each step: the next valuation, then the tick, which takes it */\n  do\n  :: choose(); {}\n  od\n}}\n",
+            d_step("tick()")
+        );
     }
 
     fn claims(&self, out: &mut String) {
@@ -689,6 +689,11 @@ fn agent_name(sym: &Symbols, i: u16) -> String {
 
 fn env_name(sym: &Symbols, i: u16) -> String {
     format!("env_{}", sym.env[i as usize])
+}
+
+/// The bit holding an environment proposition's value for the next tick.
+fn next_name(sym: &Symbols, i: u16) -> String {
+    format!("nx_{}", sym.env[i as usize])
 }
 
 /// `text` made safe inside a Promela comment.

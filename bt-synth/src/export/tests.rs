@@ -5,13 +5,10 @@
 use std::path::PathBuf;
 
 use super::btcpp::btcpp;
-use super::promela::promela;
-use super::promela::MAX_ENV;
+use super::promela::{promela, promela_tree};
 use super::*;
-use crate::error::ErrorKind;
-use crate::ltl::{BoolExpr, Prop};
 use crate::synth::synthesize;
-use crate::tree::{Condition, Node};
+use crate::tree::{wide, Node};
 use crate::{Source, Spec};
 
 /// The spec `file` of `examples/specs`.
@@ -32,10 +29,11 @@ fn claims(text: &str) -> Vec<&str> {
     text.lines().filter(|l| l.starts_with("ltl ")).collect()
 }
 
-/// The environment steps of the loop, `d_step { tick(); ... }`.
+/// The environment's choices of the loop, one `if :: nx_e = 0 :: nx_e = 1 fi` per
+/// proposition.
 fn env_choices(text: &str) -> usize {
     text.lines()
-        .filter(|l| l.trim_start().starts_with(":: d_step { tick()"))
+        .filter(|l| l.trim_start().starts_with("if :: nx_"))
         .count()
 }
 
@@ -56,7 +54,7 @@ fn every_paper_example_exports_with_one_claim_per_conjunct() {
         for c in &claims {
             assert!(!c.contains(" X "), "{file}: {c}");
         }
-        assert_eq!(env_choices(&text), 1 << env, "{file}");
+        assert_eq!(env_choices(&text), env, "{file}");
         assert!(text.contains("active proctype closed_loop()"), "{file}");
     }
 }
@@ -146,30 +144,74 @@ map = """
     let text = promela(&spec, &syn).unwrap();
     assert!(text.contains("bit env_a;"));
     assert!(!text.contains("env_b"));
-    assert_eq!(env_choices(&text), 2);
+    assert_eq!(env_choices(&text), 1);
     // Propositions are prefixed: no clash with Promela keywords or LTL operators.
     assert!(text.contains("#define ap_A (lab_"));
 }
 
+/// The wide test tree's spec and tree, for `props` environment propositions.
+fn wide(props: usize) -> (Spec, crate::tree::Tree) {
+    let spec = wide::spec(props, &[]);
+    let tree = wide::tree(&spec);
+    (spec, tree)
+}
+
 #[test]
-fn too_many_environment_propositions_is_an_error() {
-    let names: Vec<String> = (0..=MAX_ENV).map(|i| format!("\"e{i}\"")).collect();
-    let spec = Spec::parse(Source::new(
-        "spec.toml",
-        format!(
-            "task = \"G !obstacle\"\nenvironment = [{}]\n[world]\nkind = \"grid\"\nmap = \"\"\"\n###\n#S#\n###\n\"\"\"\n[world.legend]\n\"#\" = [\"obstacle\"]\n",
-            names.join(", ")
-        ),
-    ))
-    .unwrap();
-    let mut syn = synthesize(&spec).unwrap();
-    // A condition reading every environment proposition.
-    let all = (0..=MAX_ENV as u16)
-        .map(|i| BoolExpr::Prop(Prop::Env(i)))
-        .fold(BoolExpr::Const(true), BoolExpr::and);
-    syn.tree.nodes[0] = Node::Condition(Condition::Formula(all));
-    let e = promela(&spec, &syn).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::NotImplemented, "{e}");
+fn a_model_of_64_environment_propositions_chooses_each_one_alone() {
+    for props in [40, 64] {
+        let (spec, tree) = wide(props);
+        let text = promela_tree(&spec, &tree, &[]).unwrap();
+        assert_eq!(env_choices(&text), props, "{props}");
+        let last = props - 1;
+        assert!(text.contains(&format!("bit env_e{last};\n")), "{props}");
+        assert!(text.contains(&format!("bit flag_{last};")), "{props}");
+        let take = format!("env_e{last} = nx_e{last} }}");
+        assert!(
+            text.contains("  :: choose(); d_step { tick(); env_e0 = nx_e0; ")
+                && text.contains(&take),
+            "{props}"
+        );
+        // Linear in the propositions (the tree has six nodes for each), not 2^props.
+        assert!(text.lines().count() < 100 * props, "{props}");
+        assert_eq!(promela_tree(&spec, &tree, &[]).unwrap(), text, "{props}");
+    }
+}
+
+#[test]
+fn btcpp_dot_and_json_take_64_environment_propositions_and_flags() {
+    for props in [40, 64] {
+        let (spec, tree) = wide(props);
+        let last = props - 1;
+        let options = btcpp::Options {
+            main_tree: btcpp::tree_id(&spec),
+            ports: true,
+        };
+        let out = btcpp(&spec, &tree, &options).unwrap();
+        let sidecar = out.sidecar.to_value();
+        assert_eq!(sidecar["environment"].as_array().unwrap().len(), props);
+        assert_eq!(sidecar["flags"].as_array().unwrap().len(), props);
+        assert!(
+            out.xml.contains(&format!("code=\"flag_{last}:=true\"")),
+            "{props}"
+        );
+        assert!(
+            sidecar["guards"][0]
+                .to_string()
+                .contains(&format!("\"e{last}\"")),
+            "{props}"
+        );
+        assert_eq!(btcpp(&spec, &tree, &options).unwrap().xml, out.xml);
+
+        let text = dot::dot(&tree, &spec.symbols, "wide").unwrap();
+        assert!(text.contains(&format!("[label=\"(!e{last})\"")), "{props}");
+        assert!(
+            text.contains(&format!("[label=\"[set e{last}*]\"")),
+            "{props}"
+        );
+
+        let json = json::tree_to_json(&tree);
+        assert_eq!(json::tree_from_json(json).unwrap(), tree, "{props}");
+    }
 }
 
 #[test]

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::bdd::{Bdd, Bdds, Var};
 use crate::limits::MAX_SUGGEST_LEN;
 
 /// A proposition: an agent (world label) proposition or an environment one, by index.
@@ -174,6 +175,58 @@ impl BoolExpr {
             (BoolExpr::Const(false), e) | (e, BoolExpr::Const(false)) => e,
             (BoolExpr::Const(true), _) | (_, BoolExpr::Const(true)) => BoolExpr::Const(true),
             (a, b) => BoolExpr::Or(Box::new(a), Box::new(b)),
+        }
+    }
+
+    /// The formula at a state labelled `label` (its agent propositions are constants
+    /// there), as a decision diagram of `bdds` over the variables `var` gives the
+    /// environment propositions; one without a variable counts as false.
+    pub(crate) fn to_bdd(
+        &self,
+        bdds: &mut Bdds,
+        label: u64,
+        var: &impl Fn(u16) -> Option<Var>,
+    ) -> Bdd {
+        let constant = |v: bool| if v { Bdd::TRUE } else { Bdd::FALSE };
+        match self {
+            BoolExpr::Const(v) => constant(*v),
+            BoolExpr::Prop(Prop::Agent(i)) => {
+                constant(label.checked_shr(u32::from(*i)).unwrap_or(0) & 1 == 1)
+            }
+            BoolExpr::Prop(Prop::Env(i)) => var(*i).map_or(Bdd::FALSE, |v| bdds.var(v)),
+            BoolExpr::Not(a) => {
+                let a = a.to_bdd(bdds, label, var);
+                bdds.not(a)
+            }
+            BoolExpr::And(a, b) => {
+                let a = a.to_bdd(bdds, label, var);
+                if a.is_false() {
+                    return a;
+                }
+                let b = b.to_bdd(bdds, label, var);
+                bdds.and(a, b)
+            }
+            BoolExpr::Or(a, b) => {
+                let a = a.to_bdd(bdds, label, var);
+                if a.is_true() {
+                    return a;
+                }
+                let b = b.to_bdd(bdds, label, var);
+                bdds.or(a, b)
+            }
+            BoolExpr::Implies(a, b) => {
+                let a = a.to_bdd(bdds, label, var);
+                if a.is_false() {
+                    return Bdd::TRUE;
+                }
+                let b = b.to_bdd(bdds, label, var);
+                bdds.imp(a, b)
+            }
+            BoolExpr::Iff(a, b) => {
+                let a = a.to_bdd(bdds, label, var);
+                let b = b.to_bdd(bdds, label, var);
+                bdds.iff(a, b)
+            }
         }
     }
 

@@ -351,3 +351,41 @@ fn the_render_command_writes_or_prints_and_refuses_what_it_cannot_draw() {
     );
     assert_eq!(failure.code, 2);
 }
+
+#[test]
+fn sixty_four_environment_propositions_mark_inside_their_cells() {
+    let spec = crate::tree::wide::spec(64, &[]);
+    let tree = crate::tree::wide::tree(&spec);
+    let run = simulate(&spec, &tree, &[], Strategy::Random, 6, 1);
+    let svg = world(&spec, Some(&Overlay::run(&run))).unwrap();
+    let doc = roxmltree::Document::parse(&svg).expect("well-formed SVG");
+    let centres = centres(&doc, &spec);
+    let cell = doc
+        .descendants()
+        .find_map(|n| n.attribute("data-cell"))
+        .unwrap()
+        .parse::<f64>()
+        .unwrap();
+    let mut marks = 0;
+    for n in doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("env"))
+    {
+        let tick: usize = n.attribute("data-tick").unwrap().parse().unwrap();
+        // `M x y-r L x+r y ...`: the diamond's top corner, then its right one.
+        let d: Vec<f64> = n
+            .attribute("d")
+            .unwrap()
+            .split(' ')
+            .filter_map(|t| t.parse().ok())
+            .collect();
+        let (x, y) = (d[0], d[3]);
+        let (cx, cy) = centres[run[tick].state as usize];
+        assert!(
+            (x - cx).abs() < cell / 2.0 && (y - cy).abs() < cell / 2.0,
+            "tick {tick}: a mark at ({x}, {y}) outside the cell at ({cx}, {cy})"
+        );
+        marks += 1;
+    }
+    assert_eq!(marks, run.iter().map(|s| s.env_true.len()).sum::<usize>());
+}

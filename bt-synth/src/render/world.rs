@@ -635,11 +635,13 @@ pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<
         for (k, name) in spec.symbols.env.iter().enumerate() {
             if o.env.get(i).is_some_and(|e| e.iter().any(|v| v == name)) {
                 let c = ENV_COLOURS[k % ENV_COLOURS.len()];
-                let off = g.mark * (0.3 - 0.2 * k as f64);
+                // A column of four down the cell's left side, then more columns to the
+                // right, all inside the cell (a spec may have 64 propositions).
+                let (row, col) = ((k % 4) as f64, (k / 4 % 4) as f64);
                 env_mark(
                     svg,
-                    x - g.mark * 0.3,
-                    y + off,
+                    x - g.mark * (0.3 - 0.2 * col),
+                    y + g.mark * (0.3 - 0.2 * row),
                     (g.mark * 0.18).max(2.5),
                     c,
                     &[

@@ -33,7 +33,9 @@
 //! `r * cols + c`. An explicit world instead lists `states`, `actions` (`stay` is
 //! implicit), `initial`, `transitions = [{ from, action, to }, ...]` and
 //! `[world.labels]` (state name = list of labels). Agent propositions are the labels in
-//! order of first appearance, then `propositions`; at most [`MAX_PROPS`] of each kind.
+//! order of first appearance, then `propositions`; at most
+//! [`MAX_AGENT_PROPS`](crate::limits::MAX_AGENT_PROPS) of them, and at most
+//! [`MAX_ENV_PROPS`](crate::limits::MAX_ENV_PROPS) environment propositions.
 //! The paper's scenarios are in `examples/specs/`.
 
 // `crate::Error` is large (message, location with snippet, help, notes) and fixed by the
@@ -60,7 +62,6 @@ use crate::source::Source;
 use crate::world::World;
 
 use names::error_at;
-pub use names::MAX_PROPS;
 use raw::{RawSpec, RawWorld};
 
 /// How synthesis may treat the environment.

@@ -1,5 +1,6 @@
-//! Proposition names: the identifier rule, the 64-per-kind limit, and the agent
-//! propositions collected from world labels in first-appearance order.
+//! Proposition names: the identifier rule, the limits of 64 per kind
+//! ([`MAX_AGENT_PROPS`], [`MAX_ENV_PROPS`]), and the agent propositions collected from
+//! world labels in first-appearance order.
 
 use std::collections::HashMap;
 use std::ops::Range;
@@ -7,11 +8,9 @@ use std::ops::Range;
 use toml::Spanned;
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::{MAX_AGENT_PROPS, MAX_ENV_PROPS};
 use crate::source::Source;
 use crate::spec::strings;
-
-/// Labels are `u64` bitsets, so each kind of proposition has at most this many.
-pub const MAX_PROPS: usize = 64;
 
 /// The file range of a string value's *content* (inside the quotes), so carets sit
 /// under the name itself.
@@ -72,15 +71,15 @@ impl AgentProps {
             return Ok(1 << i);
         }
         check_name(source, name, "label")?;
-        if self.names.len() == MAX_PROPS {
+        if self.names.len() == MAX_AGENT_PROPS {
             return Err(error_at(
                 source,
-                ErrorKind::Spec,
+                ErrorKind::Limit,
                 name,
                 format!(
-                    "`{}` would be agent proposition number {}; at most {MAX_PROPS} are supported",
+                    "`{}` would be agent proposition number {}; at most {MAX_AGENT_PROPS} are supported",
                     name.get_ref(),
-                    MAX_PROPS + 1
+                    MAX_AGENT_PROPS + 1
                 ),
             ));
         }
@@ -133,21 +132,30 @@ pub(super) fn environment(
     for name in list {
         check_name(source, name, "environment proposition")?;
         let n = name.get_ref();
-        let fail = |message: String| Err(error_at(source, ErrorKind::Spec, name, message));
+        let fail = |kind, message: String| Err(error_at(source, kind, name, message));
         if names.contains(n) {
-            return fail(format!("environment proposition `{n}` is declared twice"));
+            return fail(
+                ErrorKind::Spec,
+                format!("environment proposition `{n}` is declared twice"),
+            );
         }
         if agent.contains(n) {
-            return fail(format!(
-                "`{n}` is both a world label and an environment proposition; \
-                 the agent cannot both control and merely observe it"
-            ));
+            return fail(
+                ErrorKind::Spec,
+                format!(
+                    "`{n}` is both a world label and an environment proposition; \
+                     the agent cannot both control and merely observe it"
+                ),
+            );
         }
-        if names.len() == MAX_PROPS {
-            return fail(format!(
-                "`{n}` would be environment proposition number {}; at most {MAX_PROPS} are supported",
-                MAX_PROPS + 1
-            ));
+        if names.len() == MAX_ENV_PROPS {
+            return fail(
+                ErrorKind::Limit,
+                format!(
+                    "`{n}` would be environment proposition number {}; at most {MAX_ENV_PROPS} are supported",
+                    MAX_ENV_PROPS + 1
+                ),
+            );
         }
         names.push(n.clone());
     }

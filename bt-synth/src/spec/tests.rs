@@ -313,3 +313,54 @@ fn the_module_doc_example_loads() {
     assert_eq!(spec.world.num_states(), 28);
     assert_eq!(spec.symbols.agent, ["obstacle", "A", "C"]);
 }
+
+#[test]
+fn past_64_propositions_of_a_kind_is_a_located_limit_error() {
+    use crate::limits::{MAX_AGENT_PROPS, MAX_ENV_PROPS};
+    let names = |prefix: &str, n: usize| {
+        (0..n)
+            .map(|i| format!("\"{prefix}{i}\""))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let spec = |env: usize, agent: usize| {
+        format!(
+            "task = \"F A\"\nenvironment = [{}]\n[world]\nkind = \"grid\"\npropositions = [{}]\n\
+             map = \"\"\"\nSA\n\"\"\"\n[world.legend]\n\"A\" = [\"A\"]\n",
+            names("e", env),
+            names("p", agent)
+        )
+    };
+    // 64 environment propositions and 64 agent ones (`A` and 63 more) are fine.
+    let most = parse(&spec(MAX_ENV_PROPS, MAX_AGENT_PROPS - 1)).unwrap();
+    assert_eq!(spec_counts(&most), (MAX_ENV_PROPS, MAX_AGENT_PROPS));
+    for (env, agent, name, kind) in [
+        (MAX_ENV_PROPS + 1, 0, "e64", "environment"),
+        (0, MAX_AGENT_PROPS, "p63", "agent"),
+    ] {
+        let text = spec(env, agent);
+        let e = parse(&text).unwrap_err();
+        assert_eq!(e.kind, ErrorKind::Limit, "{e}");
+        assert!(
+            e.message.contains(&format!(
+                "`{name}` would be {kind} proposition number 65; at most 64 are supported"
+            )),
+            "{e}"
+        );
+        // At the name itself, where the list gives it.
+        let at = text.find(&format!("\"{name}\"")).unwrap() + 1;
+        let location = e.location.as_deref().unwrap();
+        assert_eq!(
+            (location.line, location.column),
+            (
+                text[..at].lines().count(),
+                at - text[..at].rfind('\n').unwrap()
+            ),
+            "{e}"
+        );
+    }
+}
+
+fn spec_counts(spec: &Spec) -> (usize, usize) {
+    (spec.symbols.env.len(), spec.symbols.agent.len())
+}

@@ -8,6 +8,8 @@
 mod display;
 mod run;
 mod validate;
+#[cfg(test)]
+pub(crate) mod wide;
 
 use serde::{Deserialize, Serialize};
 

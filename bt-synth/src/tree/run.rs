@@ -4,6 +4,7 @@
 use bt_runtime::{Leaves, Status};
 
 use super::{Action, Condition, Node, Tree};
+use crate::ltl::BoolExpr;
 use crate::world::{World, STAY};
 
 /// The tree's memory: `bt-runtime`'s per-node slots (used by memory nodes) and the
@@ -76,6 +77,31 @@ impl<'t> Machine<'t> {
 
     /// Tick once in state `state` of `world` with environment bitset `env`.
     pub fn tick(&self, world: &World, memory: &mut Memory, state: u32, env: u64) -> TickOutcome {
+        self.tick_with(world, memory, state, env, None)
+    }
+
+    /// [`Machine::tick`], also recording in `read` each formula a condition evaluated
+    /// (its own, or its slot's guard) and its value: any valuation giving those
+    /// formulas the same values ticks the same way from the same memory.
+    pub(crate) fn tick_reading(
+        &self,
+        world: &World,
+        memory: &mut Memory,
+        state: u32,
+        env: u64,
+        read: &mut Vec<(&'t BoolExpr, bool)>,
+    ) -> TickOutcome {
+        self.tick_with(world, memory, state, env, Some(read))
+    }
+
+    fn tick_with(
+        &self,
+        world: &World,
+        memory: &mut Memory,
+        state: u32,
+        env: u64,
+        read: Option<&mut Vec<(&'t BoolExpr, bool)>>,
+    ) -> TickOutcome {
         let rt = bt_runtime::Tree::new(&self.nodes, self.tree.root);
         let mut leaves = Leaf {
             tree: self.tree,
@@ -84,6 +110,7 @@ impl<'t> Machine<'t> {
             env,
             flags: &mut memory.flags,
             chosen: None,
+            read,
         };
         let status = bt_runtime::tick(&rt, &mut memory.slots, &mut leaves);
         TickOutcome {
@@ -93,34 +120,45 @@ impl<'t> Machine<'t> {
     }
 }
 
-struct Leaf<'a> {
-    tree: &'a Tree,
+struct Leaf<'a, 't> {
+    tree: &'t Tree,
     label: u64,
     state: u32,
     env: u64,
     flags: &'a mut [bool],
     chosen: Option<u8>,
+    read: Option<&'a mut Vec<(&'t BoolExpr, bool)>>,
 }
 
-impl Leaves for Leaf<'_> {
+impl<'t> Leaf<'_, 't> {
+    /// The value of `f`, recorded when asked to.
+    fn eval(&mut self, f: &'t BoolExpr) -> bool {
+        let v = f.eval(self.label, self.env);
+        if let Some(read) = &mut self.read {
+            read.push((f, v));
+        }
+        v
+    }
+}
+
+impl Leaves for Leaf<'_, '_> {
     fn condition(&mut self, id: u16) -> bool {
-        match &self.tree.nodes[id as usize] {
-            Node::Condition(Condition::Formula(f)) => f.eval(self.label, self.env),
+        let tree = self.tree;
+        match &tree.nodes[id as usize] {
+            Node::Condition(Condition::Formula(f)) => self.eval(f),
             Node::Condition(Condition::Flag(i)) => {
                 self.flags.get(*i as usize).copied().unwrap_or(false)
             }
-            Node::Condition(Condition::InRegion(r)) => self
-                .tree
+            Node::Condition(Condition::InRegion(r)) => tree
                 .regions
                 .get(*r as usize)
                 .is_some_and(|r| r.contains(self.state)),
-            Node::Condition(Condition::Guard { mov, rank }) => self
-                .tree
+            Node::Condition(Condition::Guard { mov, rank }) => tree
                 .moves
                 .get(*mov as usize)
                 .and_then(|m| m.entry(self.state, *rank))
-                .and_then(|e| self.tree.guards.get(e.guard as usize))
-                .is_some_and(|g| g.eval(self.label, self.env)),
+                .and_then(|e| tree.guards.get(e.guard as usize))
+                .is_some_and(|g| self.eval(g)),
             _ => false,
         }
     }
