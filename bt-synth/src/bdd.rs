@@ -199,9 +199,10 @@ fn hash3(a: u32, b: u32, c: u32) -> u64 {
     (x ^ u64::from(c)).wrapping_mul(K2)
 }
 
-/// An Fx-style hasher for the few per-call maps (keys are node ids and variable sets).
+/// An Fx-style hasher for maps keyed by node ids and small integers (SipHash would
+/// dominate the solvers' inner loops; the keys are not attacker-chosen).
 #[derive(Default, Clone, Copy)]
-struct FxHasher(u64);
+pub(crate) struct FxHasher(u64);
 
 impl FxHasher {
     #[inline]
@@ -235,7 +236,8 @@ impl Hasher for FxHasher {
 }
 
 type FxBuild = BuildHasherDefault<FxHasher>;
-type FxMap<K, V> = HashMap<K, V, FxBuild>;
+/// A map with [`FxHasher`].
+pub(crate) type FxMap<K, V> = HashMap<K, V, FxBuild>;
 type FxSet<K> = HashSet<K, FxBuild>;
 
 /// Smallest and largest computed tables (entries); between them a table has about one

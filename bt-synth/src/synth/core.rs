@@ -209,7 +209,10 @@ fn counter_play(
     } else {
         super::exact::part(spec, core)
     };
-    let g = Arena::for_task(spec, &task, declared)?;
+    // The play is drawn on the explicit game; past its limits there is no play to show.
+    let Ok(g) = Arena::for_task(spec, &task, declared) else {
+        return Ok(None);
+    };
     let machine = Machine::new(tree);
     let mut memory = machine.initial_memory();
     let win = winning_region(&g);

@@ -32,11 +32,6 @@ impl EnvSpace {
         1 << self.props.len()
     }
 
-    /// The relevant environment proposition indices.
-    pub fn props(&self) -> &[u16] {
-        &self.props
-    }
-
     /// Every valuation.
     pub fn full(&self) -> EnvMask {
         if self.size() == 64 {

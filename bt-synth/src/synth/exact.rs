@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use crate::error::Result;
 use crate::game::bits::Bits;
-use crate::game::keep::env_wins;
+use crate::game::keep::{env_wins, keepable};
 use crate::game::solve::{solve_within, wins};
 use crate::game::symbolic;
 use crate::game::symbolic::arena::SymArena;
@@ -99,7 +99,7 @@ pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved>
 pub fn solve_spec_from(
     spec: &Spec,
     assumptions: &[AssumptionPart],
-    known: Option<Solution>,
+    known: Option<Won>,
 ) -> Result<Solved> {
     if Engine::for_task(spec, &spec.task, assumptions) == Engine::Symbolic {
         return solve_symbolic(spec, assumptions);
@@ -107,8 +107,8 @@ pub fn solve_spec_from(
     let arena = Arena::new(spec, assumptions)?;
     let mut verify_micros = 0;
     let mut sol = match known {
-        Some(sol) => sol,
-        None => solve(&arena),
+        Some(Won::Explicit(sol)) => sol,
+        _ => solve(&arena),
     };
     let mut strong = false;
     let none = |verify_micros| Solved {
@@ -243,11 +243,39 @@ pub fn wins_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
     wins_task(spec, &spec.task, assumptions)
 }
 
+/// A game the agent wins, as a question of derive mode left it for [`solve_spec_from`].
+pub enum Won {
+    /// The explicit game's solution, to extract the tree from.
+    Explicit(Solution),
+    /// The symbolic game, solved again for the tree (its solve costs little).
+    Symbolic,
+}
+
 /// The solved game of `spec` under `assumptions`, when the agent wins it.
-pub fn winning(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<Solution>> {
-    let arena = Arena::new(spec, assumptions)?;
-    let sol = solve(&arena);
-    Ok(sol.wins.then_some(sol))
+pub fn winning(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<Won>> {
+    match Engine::for_task(spec, &spec.task, assumptions) {
+        Engine::Explicit => {
+            let arena = Arena::new(spec, assumptions)?;
+            let sol = solve(&arena);
+            Ok(sol.wins.then_some(Won::Explicit(sol)))
+        }
+        Engine::Symbolic => {
+            let mut arena = SymArena::for_task(spec, &spec.task, assumptions)?;
+            Ok(symbolic::solve::wins(&mut arena).then_some(Won::Symbolic))
+        }
+    }
+}
+
+/// Whether the environment can keep `assumptions` from every position the agent can
+/// lead the play to, whatever it does.
+pub fn keepable_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
+    match Engine::for_task(spec, &spec.task, assumptions) {
+        Engine::Explicit => Ok(keepable(&Arena::new(spec, assumptions)?)),
+        Engine::Symbolic => {
+            let mut arena = SymArena::for_task(spec, &spec.task, assumptions)?;
+            Ok(symbolic::keep::keepable(&mut arena))
+        }
+    }
 }
 
 fn size(arena: &Arena<'_>) -> GameSize {

@@ -8,11 +8,9 @@
 //! conjunct is needed (dropping it loses), and the environment can keep the whole set
 //! whatever the agent does ([`crate::game::keep`]).
 
-use super::exact::{winning, wins_under, wins_with};
-use super::{heuristic, with_derived, Derived};
-use crate::error::Result;
-use crate::game::Solution;
-use crate::game::{arena::Arena, keep::keepable};
+use super::exact::{keepable_under, winning, wins_under, wins_with, Won};
+use super::{every_race_assumption, heuristic, with_derived, Derived};
+use crate::error::{ErrorKind, Result};
 use crate::ltl::{AssumptionPart, BoolExpr, Prop, TaskPart};
 use crate::spec::Spec;
 
@@ -23,16 +21,20 @@ pub struct Mined {
     /// Other conjuncts that would have served instead.
     pub alternatives: Vec<String>,
     /// The game solved under the declared and the derived assumptions.
-    pub solution: Solution,
+    pub solution: Won,
 }
 
 /// The assumptions to add to `declared` so that the agent wins, or `None`.
 pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
-    let proposed = heuristic(spec).ok();
-    let mut pool: Vec<Derived> = proposed
-        .as_ref()
-        .map(|h| h.derived.clone())
-        .unwrap_or_default();
+    let proposed = heuristic(spec);
+    // Beyond what the planner's analysis takes, every race's assumption is a candidate.
+    let beyond = matches!(&proposed, Err(e) if matches!(e.kind, ErrorKind::NotImplemented | ErrorKind::Limit));
+    let proposed = proposed.ok();
+    let mut pool: Vec<Derived> = match &proposed {
+        Some(h) => h.derived.clone(),
+        None if beyond => every_race_assumption(spec),
+        None => Vec::new(),
+    };
     let alternatives = proposed
         .as_ref()
         .map(|h| h.alternatives.clone())
@@ -93,8 +95,8 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
     // The derived set must be keepable with the declared assumptions. Where the declared
     // liveness assumptions cannot be kept against every agent on their own, that is not
     // the derived set's doing: it is judged with the declared safety assumptions alone.
-    if !keepable(&Arena::new(spec, &all)?) {
-        let base: Vec<AssumptionPart> = if keepable(&Arena::new(spec, declared)?) {
+    if !keepable_under(spec, &all)? {
+        let base: Vec<AssumptionPart> = if keepable_under(spec, declared)? {
             declared.to_vec()
         } else {
             declared.iter().filter(|a| is_safety(a)).cloned().collect()
@@ -103,7 +105,7 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
             return Ok(None);
         }
         let with = with_derived(&base, &derived);
-        if !keepable(&Arena::new(spec, &with)?) {
+        if !keepable_under(spec, &with)? {
             return Ok(None);
         }
     }
@@ -134,7 +136,7 @@ fn winning_under(
     spec: &Spec,
     declared: &[AssumptionPart],
     extra: &[Derived],
-) -> Result<Option<Solution>> {
+) -> Result<Option<Won>> {
     winning(spec, &with_derived(declared, extra))
 }
 
@@ -182,9 +184,8 @@ fn part_loses(
 
 /// `GF e` and `GF !e` for every environment proposition the formulas mention.
 fn literal_fairness(spec: &Spec, declared: &[AssumptionPart]) -> Result<Vec<Derived>> {
-    let space = crate::game::arena::env_space(spec, declared)?;
     let mut out = Vec::new();
-    for &i in space.props() {
+    for i in crate::game::monitors::mentioned_env(&spec.task, declared) {
         for positive in [false, true] {
             let lit = BoolExpr::Prop(Prop::Env(i));
             let b = if positive { lit } else { lit.not() };

@@ -466,59 +466,93 @@ fn avoidance_blocks_a_goal(spec: &Spec, c: &Constraints) -> bool {
 /// raise `q` while the agent is in a state where `p` fails (it entered while `q` did
 /// not hold). One conjunct per valuation of the agent propositions `q` mentions.
 fn race_assumptions(spec: &Spec, c: &Constraints, races: &HashMap<usize, Race>) -> Vec<Derived> {
-    let mut out = Vec::new();
-    let s0_label = spec.world.label(spec.world.initial());
     let mut ids: Vec<usize> = races
         .iter()
         .filter(|(_, r)| **r == Race::Assume)
         .map(|(i, _)| *i)
         .collect();
     ids.sort_unstable();
-    for i in ids {
-        let TaskPart::ConditionalSafety { q, p } = &spec.task[i].kind else {
-            continue;
-        };
-        let agent_bits = agent_props(q);
-        let mut classes: Vec<u64> = c
-            .infos
-            .iter()
-            .filter(|info| info.races.contains(&i))
-            .map(|info| info.label & agent_bits)
-            .collect();
-        classes.sort_unstable();
-        classes.dedup();
-        for class in classes {
-            let q_here = restrict(q, class, agent_bits);
-            let here = literals(class, agent_bits).and(p.clone().not());
-            let c_part = BoolExpr::Implies(Box::new(here.clone()), Box::new(q_here.clone().not()));
-            let sym = &spec.symbols;
-            let starts_here = !p.eval(s0_label, 0) && s0_label & agent_bits == class;
-            let (formula, kind) = if starts_here {
-                (
-                    format!("G({})", c_part.display(sym)),
-                    AssumptionPart::Always { b: c_part },
-                )
-            } else {
-                let b = q_here.clone().not();
-                (
-                    format!("G({} -> X({}))", b.display(sym), c_part.display(sym)),
-                    AssumptionPart::Transition { b, c: c_part },
-                )
+    ids.into_iter()
+        .flat_map(|i| {
+            let labels = c
+                .infos
+                .iter()
+                .filter(|info| info.races.contains(&i))
+                .map(|info| info.label);
+            race_conjuncts(spec, i, labels, |kind| implied_by_declared(spec, c, kind))
+        })
+        .collect()
+}
+
+/// The race assumptions of every `G(q -> p)` whose `q` names an environment
+/// proposition, over every label of the world where `p` fails: the candidates for a spec
+/// with more environment propositions than the planner's analysis takes.
+pub(crate) fn every_race_assumption(spec: &Spec) -> Vec<Derived> {
+    let mut labels: Vec<u64> = (0..spec.world.num_states() as u32)
+        .map(|s| spec.world.label(s))
+        .collect();
+    labels.sort_unstable();
+    labels.dedup();
+    (0..spec.task.len())
+        .filter(|&i| is_race(&spec.task[i].kind))
+        .flat_map(|i| {
+            let TaskPart::ConditionalSafety { p, .. } = &spec.task[i].kind else {
+                return Vec::new();
             };
-            if implied_by_declared(spec, c, &kind) {
-                continue;
-            }
-            out.push(Derived {
-                formula,
-                reason: format!(
-                    "`{}` is a race: the agent enters `{}` only while `{}` does not hold, and the environment must not raise it while the agent is there",
-                    spec.task[i].text,
-                    here.display(sym),
-                    q_here.display(sym)
-                ),
-                kind,
-            });
+            let failing = labels.iter().copied().filter(|&l| !p.eval(l, 0));
+            race_conjuncts(spec, i, failing, |_| false)
+        })
+        .collect()
+}
+
+/// The race assumptions of conjunct `i` (`G(q -> p)`) over the labels `labels` where
+/// the race applies, less those `implied` says a declared assumption implies.
+fn race_conjuncts(
+    spec: &Spec,
+    i: usize,
+    labels: impl Iterator<Item = u64>,
+    implied: impl Fn(&AssumptionPart) -> bool,
+) -> Vec<Derived> {
+    let mut out = Vec::new();
+    let s0_label = spec.world.label(spec.world.initial());
+    let TaskPart::ConditionalSafety { q, p } = &spec.task[i].kind else {
+        return out;
+    };
+    let agent_bits = agent_props(q);
+    let mut classes: Vec<u64> = labels.map(|label| label & agent_bits).collect();
+    classes.sort_unstable();
+    classes.dedup();
+    for class in classes {
+        let q_here = restrict(q, class, agent_bits);
+        let here = literals(class, agent_bits).and(p.clone().not());
+        let c_part = BoolExpr::Implies(Box::new(here.clone()), Box::new(q_here.clone().not()));
+        let sym = &spec.symbols;
+        let starts_here = !p.eval(s0_label, 0) && s0_label & agent_bits == class;
+        let (formula, kind) = if starts_here {
+            (
+                format!("G({})", c_part.display(sym)),
+                AssumptionPart::Always { b: c_part },
+            )
+        } else {
+            let b = q_here.clone().not();
+            (
+                format!("G({} -> X({}))", b.display(sym), c_part.display(sym)),
+                AssumptionPart::Transition { b, c: c_part },
+            )
+        };
+        if implied(&kind) {
+            continue;
         }
+        out.push(Derived {
+            formula,
+            reason: format!(
+                "`{}` is a race: the agent enters `{}` only while `{}` does not hold, and the environment must not raise it while the agent is there",
+                spec.task[i].text,
+                here.display(sym),
+                q_here.display(sym)
+            ),
+            kind,
+        });
     }
     out
 }

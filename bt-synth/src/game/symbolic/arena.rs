@@ -16,7 +16,7 @@
 
 use std::collections::HashMap;
 
-use crate::bdd::{Bdd, Bdds, Var, VarSet};
+use crate::bdd::{Bdd, Bdds, FxMap, Var, VarSet};
 use crate::error::{Error, ErrorKind, Result};
 use crate::game::monitors::{mentioned_env, monitor_bits, repeated};
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
@@ -97,7 +97,7 @@ pub struct SymArena<'a> {
     /// Per class of the target: the `G(q -> X p)` conjuncts whose `p` fails there.
     nr_fail: Vec<u64>,
     /// `(class of s, nr_fail of the target)`: where moving there is forbidden.
-    blocked: HashMap<(usize, u64), Bdd>,
+    blocked: FxMap<(usize, u64), Bdd>,
     /// The agent's Büchi goals, each where it is met (per class).
     pub goals: Vec<(usize, ClassCond)>,
     /// The co-Büchi set (`FG p`, `G(q -> FG p)`), when there is one.
@@ -552,7 +552,7 @@ impl<'a> SymArena<'a> {
             bad,
             nr_q,
             nr_fail,
-            blocked: HashMap::new(),
+            blocked: FxMap::default(),
             goals,
             stay,
             fair,

@@ -9,13 +9,86 @@ use crate::bdd::Bdd;
 /// The positions from which the environment can meet every `GF b` and `FG` assumption
 /// whatever the agent does.
 pub fn env_wins(g: &mut SymArena<'_>) -> Set {
+    env_wins_against(g, false)
+}
+
+/// Whether the assumptions can be kept by the environment from every position the agent
+/// can lead the play to, by any move of the world (the symbolic form of
+/// [`crate::game::keep::keepable`]).
+pub fn keepable(g: &mut SymArena<'_>) -> bool {
+    if g.initial.is_false() {
+        return false;
+    }
+    if steady_valuation(g) {
+        return true;
+    }
+    let win = env_wins_against(g, true);
+    let ns = g.ns;
+    let mut reached = vec![Bdd::FALSE; ns];
+    let s0 = g.world.initial();
+    reached[s0 as usize] = g.initial;
+    let mut stack = vec![s0];
+    while let Some(s) = stack.pop() {
+        let here = reached[s as usize];
+        if !g.bdd.and_not(here, win[s as usize]).is_false() {
+            return false;
+        }
+        let cs = g.class(s);
+        let trig = g.trig[cs].clone();
+        let posts: Vec<u32> = g.world.post(s).collect();
+        for (tr, fires) in trig {
+            let part = g.bdd.and(here, fires);
+            if part.is_false() {
+                continue;
+            }
+            let bits = g.bdd.exists(part, g.env_vars);
+            for &t in &posts {
+                let ct = g.class(t);
+                // Any move, even one the task forbids, must leave the environment an answer.
+                if g.node(ct, tr).allowed.is_false() {
+                    return false;
+                }
+                let after = g.image(bits, ct, tr);
+                let grown = g.bdd.or(reached[t as usize], after);
+                if grown != reached[t as usize] {
+                    reached[t as usize] = grown;
+                    stack.push(t);
+                }
+            }
+        }
+    }
+    true
+}
+
+/// Whether the environment keeps every assumption by holding one valuation for ever,
+/// wherever the agent goes (no `FG` assumption): then [`keepable`]'s search is not needed.
+fn steady_valuation(g: &mut SymArena<'_>) -> bool {
+    if g.persist.is_some() {
+        return false;
+    }
+    let nc = g.class_label.len();
+    let mut every = Bdd::TRUE;
+    for c in 0..nc {
+        for tr in 0..g.ntrig() {
+            every = g.bdd.and(every, g.node(c, tr).allowed);
+        }
+        for i in 0..g.fair.len() {
+            every = g.bdd.and(every, g.fair[i].1[c]);
+        }
+    }
+    !every.is_false()
+}
+
+/// [`env_wins`] against the game's legal moves, or against every move of the world
+/// that leaves the environment an answer (`any`).
+fn env_wins_against(g: &mut SymArena<'_>, any: bool) -> Set {
     let ns = g.ns;
     let all: Set = vec![Bdd::TRUE; ns];
     let stay = match g.persist.clone() {
         None => all.clone(),
         Some(pc) => {
             let inside: Set = (0..ns as u32).map(|s| pc[g.class(s)]).collect();
-            env_safe(g, &inside)
+            env_safe(g, &inside, any)
         }
     };
     // Generalized Büchi inside `stay`: nu Z. AND_i attr_Z(b_i & stay & pre(Z)).
@@ -26,12 +99,12 @@ pub fn env_wins(g: &mut SymArena<'_>) -> Set {
             let target: Set = (0..ns as u32)
                 .map(|s| {
                     let b = g.fair[i].1[g.class(s)];
-                    let pre = env_pre(g, s, &z);
+                    let pre = env_pre(g, s, &z, any);
                     let x = g.bdd.and(z[s as usize], b);
                     g.bdd.and(x, pre)
                 })
                 .collect();
-            let a = env_attr(g, &target, &z);
+            let a = env_attr(g, &target, &z, any);
             for s in 0..ns {
                 next[s] = g.bdd.and(next[s], a[s]);
             }
@@ -41,12 +114,13 @@ pub fn env_wins(g: &mut SymArena<'_>) -> Set {
         }
         z = next;
     }
-    env_attr(g, &z, &all)
+    env_attr(g, &z, &all, any)
 }
 
-/// The positions at `s` where every legal move of the agent leads to a node at which
-/// the environment may answer inside `x` (all of them where the agent has no move).
-fn env_pre(g: &mut SymArena<'_>, s: u32, x: &Set) -> Bdd {
+/// The positions at `s` where every legal move of the agent (every move that leaves the
+/// environment an answer, when `any`) leads to a node at which the environment may
+/// answer inside `x` (all of them where the agent has no move).
+fn env_pre(g: &mut SymArena<'_>, s: u32, x: &Set, any: bool) -> Bdd {
     let cs = g.class(s);
     let trig = g.trig[cs].clone();
     let moves: Vec<(u8, u32)> = g.world.moves(s).collect();
@@ -54,11 +128,16 @@ fn env_pre(g: &mut SymArena<'_>, s: u32, x: &Set) -> Bdd {
     for (tr, fires) in trig {
         let mut every = Bdd::TRUE;
         for &(_, t) in &moves {
-            if !g.enterable(t, tr) {
+            let ct = g.class(t);
+            let movable = if any {
+                !g.node(ct, tr).allowed.is_false()
+            } else {
+                g.enterable(t, tr)
+            };
+            if !movable {
                 continue;
             }
-            let ct = g.class(t);
-            let blocked = g.blocked(cs, ct);
+            let blocked = if any { Bdd::FALSE } else { g.blocked(cs, ct) };
             let some = g.node_some(x[t as usize], ct, tr);
             // Where the move is legal, some answer must lie in `x`.
             let ok = g.bdd.or(blocked, some);
@@ -71,13 +150,13 @@ fn env_pre(g: &mut SymArena<'_>, s: u32, x: &Set) -> Bdd {
 }
 
 /// The positions of `within` from which the environment can force a visit to `target`.
-fn env_attr(g: &mut SymArena<'_>, target: &Set, within: &Set) -> Set {
+fn env_attr(g: &mut SymArena<'_>, target: &Set, within: &Set, any: bool) -> Set {
     let ns = g.ns;
     let mut y = target.clone();
     loop {
         let mut grew = false;
         for s in 0..ns as u32 {
-            let pre = env_pre(g, s, &y);
+            let pre = env_pre(g, s, &y, any);
             let add = g.bdd.and(within[s as usize], pre);
             let new = g.bdd.or(y[s as usize], add);
             if new != y[s as usize] {
@@ -92,13 +171,13 @@ fn env_attr(g: &mut SymArena<'_>, target: &Set, within: &Set) -> Set {
 }
 
 /// `nu X. cand & pre(X)`: where the environment can stay inside `cand` for ever.
-fn env_safe(g: &mut SymArena<'_>, cand: &Set) -> Set {
+fn env_safe(g: &mut SymArena<'_>, cand: &Set, any: bool) -> Set {
     let ns = g.ns;
     let mut x = cand.clone();
     loop {
         let next: Set = (0..ns as u32)
             .map(|s| {
-                let pre = env_pre(g, s, &x);
+                let pre = env_pre(g, s, &x, any);
                 g.bdd.and(x[s as usize], pre)
             })
             .collect();

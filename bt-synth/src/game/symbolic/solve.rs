@@ -10,10 +10,10 @@
 //! when a successor's set changed, and a node's answers are asked once per distinct set
 //! at its state (the diagrams are canonical: equal sets are equal handles).
 
-use std::collections::{HashMap, VecDeque};
+use std::collections::VecDeque;
 
 use super::arena::SymArena;
-use crate::bdd::Bdd;
+use crate::bdd::{Bdd, FxMap};
 use crate::world::STAY;
 
 /// A set of positions: per world state, a diagram over `(e, m)`.
@@ -71,8 +71,22 @@ struct Solver<'g, 'a> {
     /// The co-Büchi set, per state.
     h: Option<Set>,
     /// `(set at the node's state, class, pattern)` to [`SymArena::node_all`].
-    all_cache: HashMap<(Bdd, usize, usize), Bdd>,
-    some_cache: HashMap<(Bdd, usize, usize), Bdd>,
+    all_cache: FxMap<(Bdd, usize, usize), Bdd>,
+    some_cache: FxMap<(Bdd, usize, usize), Bdd>,
+    /// Per state, its legal moves in order of preference (built on first use).
+    options: Vec<Option<Vec<MoveOption>>>,
+}
+
+/// A legal move at a state after a trigger pattern: where it may be taken, and where it
+/// leads.
+#[derive(Clone, Copy)]
+struct MoveOption {
+    tr: usize,
+    action: u8,
+    t: u32,
+    ct: usize,
+    /// The positions that fire `tr` and from which no `G(q -> X p)` forbids the move.
+    legal: Bdd,
 }
 
 /// Solve the game.
@@ -120,8 +134,9 @@ fn run(g: &mut SymArena<'_>, allowed: Option<&Set>, record: bool) -> Solution {
         },
         clock: 0,
         h,
-        all_cache: HashMap::new(),
-        some_cache: HashMap::new(),
+        all_cache: FxMap::default(),
+        some_cache: FxMap::default(),
+        options: vec![None; ns],
     };
     // Doomed positions are won whatever the agent does there.
     for s in 0..ns as u32 {
@@ -145,9 +160,6 @@ fn run(g: &mut SymArena<'_>, allowed: Option<&Set>, record: bool) -> Solution {
 /// One legal move's reach at a state: the positions from which the action leads to a
 /// node the caller's condition accepts, with the environment's freedom there.
 struct Piece {
-    /// The trigger pattern of those positions.
-    tr: usize,
-    freedom: f64,
     action: u8,
     at: Bdd,
 }
@@ -186,54 +198,79 @@ impl Solver<'_, '_> {
         r
     }
 
-    /// The legal moves at `s` into nodes that `into` accepts, as pieces in order of
-    /// preference: per pattern, more answers left to the environment first, then the
-    /// earlier action (so the strategy leans on the assumptions no more than it must).
-    fn pieces(&mut self, s: u32, into: Into<'_>) -> Vec<Piece> {
-        let cs = self.g.class(s);
-        let trig = self.g.trig[cs].clone();
-        let moves: Vec<(u8, u32)> = self.g.world.moves(s).collect();
-        let mut out = Vec::new();
+    /// The legal moves at `s`, per pattern: more answers left to the environment first,
+    /// then the earlier action (so the strategy leans on the assumptions no more than it
+    /// must).
+    fn options(&mut self, s: u32) -> Vec<MoveOption> {
+        if let Some(o) = &self.options[s as usize] {
+            return o.clone();
+        }
+        let g = &mut *self.g;
+        let cs = g.class(s);
+        let trig = g.trig[cs].clone();
+        let moves: Vec<(u8, u32)> = g.world.moves(s).collect();
+        let mut out: Vec<(f64, MoveOption)> = Vec::new();
         for (tr, fires) in trig {
-            for &(a, t) in &moves {
-                if !self.g.enterable(t, tr) {
+            for &(action, t) in &moves {
+                if !g.enterable(t, tr) {
                     continue;
                 }
-                let ct = self.g.class(t);
-                let node = match into {
-                    Into::All(x) => self.node_all(x[t as usize], ct, tr),
-                    Into::AllAndSome(x, w) => {
-                        let all = self.node_all(x[t as usize], ct, tr);
-                        if all.is_false() {
-                            continue;
-                        }
-                        let some = self.node_some(w[t as usize], ct, tr);
-                        self.g.bdd.and(all, some)
-                    }
-                };
-                if node.is_false() {
+                let ct = g.class(t);
+                let blocked = g.blocked(cs, ct);
+                let legal = g.bdd.and_not(fires, blocked);
+                if legal.is_false() {
                     continue;
                 }
-                let blocked = self.g.blocked(cs, ct);
-                let legal = self.g.bdd.and_not(fires, blocked);
-                let at = self.g.bdd.and(legal, node);
-                if at.is_false() {
-                    continue;
-                }
-                let freedom = self.g.node(ct, tr).freedom;
-                out.push(Piece {
-                    tr,
+                let freedom = g.node(ct, tr).freedom;
+                out.push((
                     freedom,
-                    action: a,
+                    MoveOption {
+                        tr,
+                        action,
+                        t,
+                        ct,
+                        legal,
+                    },
+                ));
+            }
+        }
+        out.sort_by(|(fx, x), (fy, y)| {
+            x.tr.cmp(&y.tr)
+                .then(fy.partial_cmp(fx).unwrap_or(std::cmp::Ordering::Equal))
+                .then(x.action.cmp(&y.action))
+        });
+        let out: Vec<MoveOption> = out.into_iter().map(|(_, o)| o).collect();
+        self.options[s as usize] = Some(out.clone());
+        out
+    }
+
+    /// The legal moves at `s` into nodes that `into` accepts, as pieces in order of
+    /// preference ([`Solver::options`]).
+    fn pieces(&mut self, s: u32, into: Into<'_>) -> Vec<Piece> {
+        let mut out = Vec::new();
+        for o in self.options(s) {
+            let node = match into {
+                Into::All(x) => self.node_all(x[o.t as usize], o.ct, o.tr),
+                Into::AllAndSome(x, w) => {
+                    let all = self.node_all(x[o.t as usize], o.ct, o.tr);
+                    if all.is_false() {
+                        continue;
+                    }
+                    let some = self.node_some(w[o.t as usize], o.ct, o.tr);
+                    self.g.bdd.and(all, some)
+                }
+            };
+            if node.is_false() {
+                continue;
+            }
+            let at = self.g.bdd.and(o.legal, node);
+            if !at.is_false() {
+                out.push(Piece {
+                    action: o.action,
                     at,
                 });
             }
         }
-        out.sort_by(|x, y| {
-            (x.tr, y.freedom, x.action)
-                .partial_cmp(&(y.tr, x.freedom, y.action))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
         out
     }
 

@@ -1,6 +1,6 @@
 //! The symbolic game against the explicit one, position by position, on the random specs
 //! of the property tests (`tests/gen.rs`): the same doomed positions, initial positions,
-//! winning region and environment region.
+//! winning region, environment region and keepability.
 
 #[allow(dead_code)]
 #[path = "../../../../tests/gen.rs"]
@@ -8,7 +8,7 @@ mod gen;
 
 use super::arena::SymArena;
 use crate::game::arena::Arena;
-use crate::game::keep::env_wins;
+use crate::game::keep::{env_wins, keepable};
 use crate::game::solve::{solve, winning_region};
 use crate::ltl::AssumptionPart;
 use crate::source::Source;
@@ -66,6 +66,12 @@ fn the_symbolic_game_agrees_with_the_explicit_one() {
         let ss = super::solve::solve(&mut sy);
         assert_eq!(ss.wins, es.wins, "{}", at("the verdict"));
         won += usize::from(ss.wins);
+        assert_eq!(
+            super::keep::keepable(&mut sy),
+            keepable(&ex),
+            "{}",
+            at("keepability")
+        );
         let ek = env_wins(&ex);
         let sk = super::keep::env_wins(&mut sy);
         for m in 0..nm {
