@@ -47,20 +47,17 @@ pub const MAX_AGENT_PROPS: usize = 64;
 
 /// The most environment propositions of a spec, mentioned by its formulas or not: a
 /// valuation is a `u64` bitset wherever it is passed (the interpreter, the simulator,
-/// the generated `Env::bits`, the exports' readers), so every part of the pipeline takes
-/// all of them. The game and the verifier have their own caps on the propositions the
-/// formulas mention (below).
+/// the generated `Env::bits`, the exports' readers), so every part of the pipeline,
+/// synthesis included, takes all of them. The verifier has its own cap (below).
 pub const MAX_ENV_PROPS: usize = 64;
 
-/// The most environment propositions the formulas of one spec may mention (guards are
-/// sets of valuations held in a `u64`).
-pub use crate::synth::envspace::MAX_ENV as MAX_MENTIONED_ENV_PROPS;
+/// The most monitor bits of the synthesis game (one per distinct `F p`, response and
+/// triggered conjunct, and some assumptions).
+pub const MAX_MONITOR_BITS: usize = 64;
 
-/// The most monitor bits of the synthesis game.
-pub use crate::game::arena::MAX_BITS as MAX_MONITOR_BITS;
-
-/// The most positions (states x valuations x 2^bits) of the synthesis game.
-pub use crate::game::arena::MAX_POSITIONS as MAX_GAME_POSITIONS;
+/// The most transition assumptions (`G(b -> X c)`, `FG(b -> X c)`) of the synthesis
+/// game: which of them a step triggers is a `u32` bitset.
+pub const MAX_TRANSITION_ASSUMPTIONS: usize = 32;
 
 /// The most environment propositions the verifier reads.
 pub use crate::verify::env::MAX_ENV_PROPS as MAX_VERIFY_ENV_PROPS;

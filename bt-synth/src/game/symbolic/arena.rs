@@ -19,21 +19,15 @@ use std::collections::HashMap;
 use crate::bdd::{Bdd, Bdds, FxMap, Var, VarSet};
 use crate::error::{Error, ErrorKind, Result};
 use crate::game::monitors::{mentioned_env, monitor_bits, repeated};
-use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
+use crate::limits::{
+    MAX_ENV_PROPS as MAX_ENV, MAX_MONITOR_BITS as MAX_BITS,
+    MAX_TRANSITION_ASSUMPTIONS as MAX_TRANSITIONS,
+};
+use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, TaskPart};
 use crate::spec::Spec;
 use crate::world::{LabelClasses, World};
 
 pub use crate::game::arena::{BitKind, Goal};
-
-/// Most environment propositions the formulas of one spec may mention.
-pub const MAX_ENV: usize = 64;
-
-/// Most monitor bits of one game.
-pub const MAX_BITS: usize = 64;
-
-/// The most transition assumptions (`G(b -> X c)`, `FG(b -> X c)`) of one game: trigger
-/// patterns are `u32` bitsets.
-pub const MAX_TRANSITIONS: usize = 32;
 
 /// How one monitor bit updates at a node: set where `set` holds, cleared where `clear`
 /// holds (disjoint from `set`), kept elsewhere. Both are diagrams over the answer `e'`.
@@ -169,7 +163,9 @@ impl<'a> SymArena<'a> {
             .enumerate()
             .map(|(i, &p)| (p, i as Var))
             .collect();
-        let f = |bdd: &mut Bdds, e: &BoolExpr, label: u64| to_bdd(bdd, e, label, &var_of);
+        let f = |bdd: &mut Bdds, e: &BoolExpr, label: u64| {
+            e.to_bdd(bdd, label, &|p| var_of.get(&p).copied())
+        };
 
         // Trigger patterns per class, by splitting the valuations on each `b`.
         let mut pattern_id: HashMap<u32, usize> = HashMap::from([(0, 0)]);
@@ -677,7 +673,8 @@ impl<'a> SymArena<'a> {
     /// `f` at a state labelled `label`, over the valuation variables (every environment
     /// proposition `f` names must be among the mentioned ones).
     pub fn formula(&mut self, f: &BoolExpr, label: u64) -> Bdd {
-        to_bdd(&mut self.bdd, f, label, &self.var_of)
+        let var_of = &self.var_of;
+        f.to_bdd(&mut self.bdd, label, &|p| var_of.get(&p).copied())
     }
 
     /// The cube of monitor bits: those of `set` set and those of `clear` clear.
@@ -687,52 +684,5 @@ impl<'a> SymArena<'a> {
             .map(|j| (self.bit_var(j), set >> j & 1 == 1))
             .collect();
         self.bdd.cube(&lits)
-    }
-}
-
-/// `e` as a diagram over the valuation variables, with the agent's labels `label`.
-fn to_bdd(bdd: &mut Bdds, e: &BoolExpr, label: u64, var_of: &HashMap<u16, Var>) -> Bdd {
-    match e {
-        BoolExpr::Const(true) => Bdd::TRUE,
-        BoolExpr::Const(false) => Bdd::FALSE,
-        BoolExpr::Prop(Prop::Agent(i)) => {
-            if label >> i & 1 == 1 {
-                Bdd::TRUE
-            } else {
-                Bdd::FALSE
-            }
-        }
-        BoolExpr::Prop(Prop::Env(i)) => bdd.var(var_of[i]),
-        BoolExpr::Not(a) => {
-            let a = to_bdd(bdd, a, label, var_of);
-            bdd.not(a)
-        }
-        BoolExpr::And(a, b) => {
-            let a = to_bdd(bdd, a, label, var_of);
-            if a.is_false() {
-                return a;
-            }
-            let b = to_bdd(bdd, b, label, var_of);
-            bdd.and(a, b)
-        }
-        BoolExpr::Or(a, b) => {
-            let a = to_bdd(bdd, a, label, var_of);
-            if a.is_true() {
-                return a;
-            }
-            let b = to_bdd(bdd, b, label, var_of);
-            bdd.or(a, b)
-        }
-        BoolExpr::Implies(a, b) => {
-            let a = to_bdd(bdd, a, label, var_of);
-            let b = to_bdd(bdd, b, label, var_of);
-            bdd.imp(a, b)
-        }
-        BoolExpr::Iff(a, b) => {
-            let a = to_bdd(bdd, a, label, var_of);
-            let b = to_bdd(bdd, b, label, var_of);
-            let x = bdd.xor(a, b);
-            bdd.not(x)
-        }
     }
 }
