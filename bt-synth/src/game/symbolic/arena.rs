@@ -39,9 +39,13 @@ pub struct Update {
     pub clear: Bdd,
 }
 
-/// What a node of class `ct` and pattern `tr` does: the answers and the updates.
+/// What a node does: the answers and the updates. A node kind is a target class with
+/// the triggered transition assumptions that matter there (those whose `c` is not
+/// `true` at it): the others allow every answer and record nothing.
 #[derive(Clone, Debug)]
 pub struct NodeKind {
+    /// The class of the state the agent moved to.
+    pub class: usize,
     /// The valuations the environment may answer with.
     pub allowed: Bdd,
     /// Per monitor bit.
@@ -58,6 +62,34 @@ pub struct NodeKind {
 
 /// A symbolic condition on positions, per label class: a diagram over `(e, m)`.
 pub type ClassCond = Vec<Bdd>;
+
+/// The valuations at a state that trigger the same transition assumptions (among those
+/// that matter after its moves), with the moves from them.
+#[derive(Clone, Debug)]
+pub struct Split {
+    /// The triggered transition assumptions (bit `k`: the `k`-th).
+    pub pattern: u32,
+    /// The valuations.
+    pub fires: Bdd,
+    /// Every move of the world from the state, in action order.
+    pub moves: Vec<Move>,
+}
+
+/// A move of the world from a part of a state's valuations.
+#[derive(Clone, Copy, Debug)]
+pub struct Move {
+    /// The world action.
+    pub action: u8,
+    /// The state it leads to.
+    pub t: u32,
+    /// The node kind it leads to (index into the arena's nodes).
+    pub kind: usize,
+    /// The valuations at which a `G(q -> X p)` forbids it.
+    pub blocked: Bdd,
+    /// Whether the agent may take it: the environment has an answer that keeps its
+    /// assumptions' spirit, and one with which it is not doomed.
+    pub enterable: bool,
+}
 
 /// The symbolic game of one spec under a list of assumptions.
 pub struct SymArena<'a> {
@@ -78,12 +110,16 @@ pub struct SymArena<'a> {
     classes: &'a LabelClasses,
     /// Label of each class.
     pub class_label: &'a [u64],
-    /// The trigger patterns (bit `k`: the `k`-th transition assumption fired).
-    pub patterns: Vec<u32>,
-    /// Per class: the patterns that occur there with the valuations that fire each.
-    pub trig: Vec<Vec<(usize, Bdd)>>,
-    /// `[class * T + tr]`.
+    /// Per state: its valuations split by the transition assumptions that matter after
+    /// its moves, each part with the moves from it.
+    splits: Vec<Vec<Split>>,
+    /// The node kinds that occur: a target class and the triggered transition
+    /// assumptions that matter there.
     nodes: Vec<NodeKind>,
+    /// `(target class, pattern)` to its index in [`SymArena::nodes`].
+    kind_of: FxMap<(usize, u32), usize>,
+    /// Per class: the transition assumptions whose `c` is not `true` there.
+    matters: Vec<u32>,
     /// Per class: positions where a safety conjunct fails (over `e` and `m`).
     pub bad: ClassCond,
     /// The `G(q -> X p)` conjuncts: per class of the mover, each conjunct's `q`.
@@ -103,8 +139,6 @@ pub struct SymArena<'a> {
     pub persist: Option<ClassCond>,
     /// Per state: valuations from which the environment has doomed itself.
     pub doomed: Vec<Bdd>,
-    /// `[t * T + tr]`: the environment may answer at `t` with a valuation not doomed.
-    invite: Vec<bool>,
     /// The initial positions (at the initial state).
     pub initial: Bdd,
     /// The variable of each mentioned environment proposition.
@@ -117,6 +151,23 @@ impl<'a> SymArena<'a> {
         spec: &'a Spec,
         task: &[Conjunct<TaskPart>],
         assumptions: &[AssumptionPart],
+    ) -> Result<SymArena<'a>> {
+        let arena = SymArena::build(spec, task, assumptions, false)?;
+        // An `Offered` bit's monitor in the tree tells the last step's pattern from the
+        // transition assumptions' `b` alone: the states must split on all of them.
+        if arena.bits.iter().any(|b| matches!(b, BitKind::Offered(_))) {
+            return SymArena::build(spec, task, assumptions, true);
+        }
+        Ok(arena)
+    }
+
+    /// [`SymArena::for_task`], each state's valuations split on every transition
+    /// assumption's `b` when `full_split`, else on those that matter after its moves.
+    fn build(
+        spec: &'a Spec,
+        task: &[Conjunct<TaskPart>],
+        assumptions: &[AssumptionPart],
+        full_split: bool,
     ) -> Result<SymArena<'a>> {
         let world = &spec.world;
         let env = mentioned_env(task, assumptions);
@@ -167,13 +218,40 @@ impl<'a> SymArena<'a> {
             e.to_bdd(bdd, label, &|p| var_of.get(&p).copied())
         };
 
-        // Trigger patterns per class, by splitting the valuations on each `b`.
-        let mut pattern_id: HashMap<u32, usize> = HashMap::from([(0, 0)]);
-        let mut patterns = vec![0u32];
-        let mut trig = Vec::with_capacity(nc);
-        for &label in class_label {
+        // Which transition assumptions matter at each class: those whose `c` is not
+        // `true` there (the others allow every answer and break nothing).
+        let mut matters = vec![0u32; nc];
+        for (c, &label) in class_label.iter().enumerate() {
+            for (k, t) in transitions.iter().enumerate() {
+                if !f(&mut bdd, t.2, label).is_true() {
+                    matters[c] |= 1 << k;
+                }
+            }
+        }
+        let ns = world.num_states();
+        // Per state, its valuations split on the `b` of the assumptions that matter after
+        // one of its moves; states of one class with the same ones share the split.
+        let mut split_of: FxMap<(usize, u32), Vec<(u32, Bdd)>> = FxMap::default();
+        let mut state_split: Vec<(usize, u32)> = Vec::with_capacity(ns);
+        for s in 0..ns as u32 {
+            let cs = classes.of(s);
+            let after = if full_split {
+                u32::MAX
+            } else {
+                world
+                    .post(s)
+                    .fold(0u32, |acc, t| acc | matters[classes.of(t)])
+            };
+            state_split.push((cs, after));
+            if split_of.contains_key(&(cs, after)) {
+                continue;
+            }
+            let label = class_label[cs];
             let mut parts = vec![(0u32, Bdd::TRUE)];
             for (k, t) in transitions.iter().enumerate() {
+                if after >> k & 1 == 0 {
+                    continue;
+                }
                 let b = f(&mut bdd, t.1, label);
                 let mut next = Vec::with_capacity(parts.len() * 2);
                 for (pat, set) in parts {
@@ -188,20 +266,40 @@ impl<'a> SymArena<'a> {
                 }
                 parts = next;
             }
-            let mut here: Vec<(usize, Bdd)> = parts
-                .into_iter()
-                .map(|(pat, set)| {
-                    let id = *pattern_id.entry(pat).or_insert_with(|| {
-                        patterns.push(pat);
-                        patterns.len() - 1
-                    });
-                    (id, set)
+            parts.sort_by_key(|&(pat, _)| pat);
+            split_of.insert((cs, after), parts);
+        }
+        // The node kinds that occur, in order of first occurrence (the initial state's
+        // first: its pattern is 0).
+        let mut kinds: Vec<(usize, u32)> = Vec::new();
+        let mut kind_of: FxMap<(usize, u32), usize> = FxMap::default();
+        let mut kind = |ct: usize, pat: u32, kinds: &mut Vec<(usize, u32)>| -> usize {
+            let key = (ct, pat & matters[ct]);
+            *kind_of.entry(key).or_insert_with(|| {
+                kinds.push(key);
+                kinds.len() - 1
+            })
+        };
+        let s0 = world.initial();
+        kind(classes.of(s0), 0, &mut kinds);
+        // Per state, per part: its pattern, valuations, and moves `(action, target, kind)`.
+        type Part = (u32, Bdd, Vec<(u8, u32, usize)>);
+        let mut state_moves: Vec<Vec<Part>> = Vec::with_capacity(ns);
+        for s in 0..ns as u32 {
+            let parts = &split_of[&state_split[s as usize]];
+            let here = parts
+                .iter()
+                .map(|&(pat, fires)| {
+                    let moves = world
+                        .moves(s)
+                        .map(|(a, t)| (a, t, kind(classes.of(t), pat, &mut kinds)))
+                        .collect();
+                    (pat, fires, moves)
                 })
                 .collect();
-            here.sort_by_key(|&(id, _)| id);
-            trig.push(here);
+            state_moves.push(here);
         }
-        let ntrig = patterns.len();
+        let nk = kinds.len();
 
         // The bits decided by the answers: `Offered(j)` for a declared `GF b` the agent
         // must let the environment keep where that depends on the last step's pattern.
@@ -212,23 +310,23 @@ impl<'a> SymArena<'a> {
                 _ => None,
             })
             .collect();
-        let mut allowed = vec![Bdd::FALSE; nc * ntrig];
+        let mut base = vec![Bdd::TRUE; nc];
         for (c, &label) in class_label.iter().enumerate() {
-            let mut base = Bdd::TRUE;
             for b in &always {
                 let x = f(&mut bdd, b, label);
-                base = bdd.and(base, x);
+                base[c] = bdd.and(base[c], x);
             }
-            for (tr, &pat) in patterns.iter().enumerate() {
-                let mut ok = base;
-                for (k, t) in transitions.iter().enumerate() {
-                    if t.3 && pat >> k & 1 == 1 {
-                        let x = f(&mut bdd, t.2, label);
-                        ok = bdd.and(ok, x);
-                    }
+        }
+        let mut allowed = vec![Bdd::FALSE; nk];
+        for (n, &(ct, pat)) in kinds.iter().enumerate() {
+            let mut ok = base[ct];
+            for (k, t) in transitions.iter().enumerate() {
+                if t.3 && pat >> k & 1 == 1 {
+                    let x = f(&mut bdd, t.2, class_label[ct]);
+                    ok = bdd.and(ok, x);
                 }
-                allowed[c * ntrig + tr] = ok;
             }
+            allowed[n] = ok;
         }
         let mut bits = bits;
         let mut obligations: Vec<(usize, Option<ClassCond>)> = Vec::new();
@@ -237,34 +335,37 @@ impl<'a> SymArena<'a> {
                 continue;
             };
             let ce: Vec<Bdd> = class_label.iter().map(|&l| f(&mut bdd, b, l)).collect();
-            let mut offers = vec![false; nc * ntrig];
-            for c in 0..nc {
-                for tr in 0..ntrig {
-                    let x = bdd.and(allowed[c * ntrig + tr], ce[c]);
-                    offers[c * ntrig + tr] = !x.is_false();
-                }
-            }
-            let live = |c: usize, tr: usize| !allowed[c * ntrig + tr].is_false();
-            if (0..nc).all(|c| (0..ntrig).all(|tr| !live(c, tr) || offers[c * ntrig + tr])) {
+            // Per kind: whether the environment may answer with `b` there, when it may
+            // answer at all.
+            let live: Vec<Option<bool>> = kinds
+                .iter()
+                .enumerate()
+                .map(|(n, &(ct, _))| {
+                    (!allowed[n].is_false()).then(|| !bdd.and(allowed[n], ce[ct]).is_false())
+                })
+                .collect();
+            if live.iter().all(|o| *o != Some(false)) {
                 continue;
             }
-            let by_state = (0..nc).all(|c| {
-                let mut here = (0..ntrig)
-                    .filter(|&tr| live(c, tr))
-                    .map(|tr| offers[c * ntrig + tr]);
-                let first = here.next();
-                here.all(|o| Some(o) == first)
-            });
+            // Per class: whether every live kind offers `b`, and whether they agree.
+            let mut per_class: Vec<Option<bool>> = vec![None; nc];
+            let mut by_state = true;
+            for (n, &(ct, _)) in kinds.iter().enumerate() {
+                let Some(o) = live[n] else { continue };
+                match per_class[ct] {
+                    None => per_class[ct] = Some(o),
+                    Some(p) if p != o => by_state = false,
+                    Some(_) => {}
+                }
+            }
             if by_state {
-                let per_class = (0..nc)
-                    .map(|c| {
-                        let o = (0..ntrig)
-                            .filter(|&tr| live(c, tr))
-                            .all(|tr| offers[c * ntrig + tr]);
-                        if o {
-                            Bdd::TRUE
-                        } else {
+                let per_class = per_class
+                    .iter()
+                    .map(|o| {
+                        if *o == Some(false) {
                             Bdd::FALSE
+                        } else {
+                            Bdd::TRUE
                         }
                     })
                     .collect();
@@ -288,11 +389,12 @@ impl<'a> SymArena<'a> {
         let bit_var = |j: usize| (ne + j) as Var;
         let bit_vars = (0..nb).fold(VarSet::default(), |s, j| s.with(bit_var(j)));
 
-        // Monitor updates per (class, pattern).
-        let mut nodes = Vec::with_capacity(nc * ntrig);
-        for (c, &label) in class_label.iter().enumerate() {
-            for (tr, &pat) in patterns.iter().enumerate() {
-                let ok = allowed[c * ntrig + tr];
+        // Monitor updates per node kind.
+        let mut nodes = Vec::with_capacity(nk);
+        {
+            for (n, &(c, pat)) in kinds.iter().enumerate() {
+                let label = class_label[c];
+                let ok = allowed[n];
                 let mut update = Vec::with_capacity(nb);
                 for kind in &bits {
                     let (set, clear) = match kind {
@@ -347,6 +449,7 @@ impl<'a> SymArena<'a> {
                 }
                 let freedom = bdd.sat_count(ok, env_vars);
                 nodes.push(NodeKind {
+                    class: c,
                     allowed: ok,
                     update,
                     subst,
@@ -517,21 +620,17 @@ impl<'a> SymArena<'a> {
         // A node is open where some answer keeps the `FG` assumptions' spirit: inside
         // their `b`, and breaking no `FG(b -> X c)` (its bit would be set).
         if let Some(pc) = &persist {
-            for c in 0..nc {
-                for tr in 0..ntrig {
-                    let n = &nodes[c * ntrig + tr];
-                    // The persist condition after the update, with every bit's new value.
-                    let after = bdd.compose(pc[c], &n.subst);
-                    // Broken bits are set or cleared by `e'` alone: `after` does not depend
-                    // on the bits they replace. Any old value of the others will do.
-                    let calm = bdd.and(n.allowed, after);
-                    let calm = bdd.exists(calm, bit_vars);
-                    nodes[c * ntrig + tr].open = !calm.is_false();
-                }
+            for n in &mut nodes {
+                // The persist condition after the update, with every bit's new value.
+                let after = bdd.compose(pc[n.class], &n.subst);
+                // Broken bits are set or cleared by `e'` alone: `after` does not depend
+                // on the bits they replace. Any old value of the others will do.
+                let calm = bdd.and(n.allowed, after);
+                let calm = bdd.exists(calm, bit_vars);
+                n.open = !calm.is_false();
             }
         }
 
-        let ns = world.num_states();
         let mut arena = SymArena {
             world,
             bdd,
@@ -542,9 +641,10 @@ impl<'a> SymArena<'a> {
             ns,
             classes,
             class_label,
-            patterns,
-            trig,
+            splits: Vec::new(),
             nodes,
+            kind_of,
+            matters,
             bad,
             nr_q,
             nr_fail,
@@ -554,27 +654,50 @@ impl<'a> SymArena<'a> {
             fair,
             persist,
             doomed: Vec::new(),
-            invite: Vec::new(),
             initial: Bdd::FALSE,
             var_of,
         };
+        let mut splits = Vec::with_capacity(ns);
+        for (s, here) in state_moves.into_iter().enumerate() {
+            let cs = arena.class(s as u32);
+            let mut out = Vec::with_capacity(here.len());
+            for (pattern, fires, moves) in here {
+                let moves = moves
+                    .into_iter()
+                    .map(|(action, t, kind)| {
+                        let ct = arena.nodes[kind].class;
+                        Move {
+                            action,
+                            t,
+                            kind,
+                            blocked: arena.blocked(cs, ct),
+                            enterable: false,
+                        }
+                    })
+                    .collect();
+                out.push(Split {
+                    pattern,
+                    fires,
+                    moves,
+                });
+            }
+            splits.push(out);
+        }
+        arena.splits = splits;
         arena.doomed = super::doomed::doomed(&mut arena);
-        let mut invite = Vec::with_capacity(ns * ntrig);
-        for t in 0..ns as u32 {
-            let ct = arena.class(t);
-            for tr in 0..ntrig {
-                let x = arena.bdd.and_not(
-                    arena.nodes[ct * ntrig + tr].allowed,
-                    arena.doomed[t as usize],
-                );
-                invite.push(!x.is_false());
+        for s in 0..ns {
+            for i in 0..arena.splits[s].len() {
+                for j in 0..arena.splits[s][i].moves.len() {
+                    let m = arena.splits[s][i].moves[j];
+                    let n = &arena.nodes[m.kind];
+                    let invite = arena.bdd.and_not(n.allowed, arena.doomed[m.t as usize]);
+                    arena.splits[s][i].moves[j].enterable = n.open && !invite.is_false();
+                }
             }
         }
-        arena.invite = invite;
-        let s0 = world.initial();
-        let c0 = arena.class(s0);
-        // Every bit starts clear: at the start it is what the first update sets.
-        let n0 = arena.nodes[c0 * ntrig].clone();
+        // Every bit starts clear: at the start it is what the first update sets (the
+        // initial state's kind, pattern 0, is the first).
+        let n0 = arena.nodes[0].clone();
         let mut init = n0.allowed;
         for (j, u) in n0.update.iter().enumerate() {
             let v = arena.bdd.var(bit_var(j));
@@ -592,21 +715,26 @@ impl<'a> SymArena<'a> {
         self.classes.of(s)
     }
 
-    /// Number of trigger patterns.
-    pub fn ntrig(&self) -> usize {
-        self.patterns.len()
+    /// The valuations of state `s` split by the transition assumptions they trigger, with
+    /// the moves from each part.
+    pub fn splits(&self, s: u32) -> &[Split] {
+        &self.splits[s as usize]
     }
 
-    /// The node kind of class `ct` and pattern `tr`.
-    pub fn node(&self, ct: usize, tr: usize) -> &NodeKind {
-        &self.nodes[ct * self.patterns.len() + tr]
+    /// The node kinds that occur.
+    pub fn nodes(&self) -> &[NodeKind] {
+        &self.nodes
     }
 
-    /// Whether the agent may move into `t` after pattern `tr`: the environment has an
-    /// answer that keeps its assumptions' spirit and one with which it is not doomed.
-    pub fn enterable(&self, t: u32, tr: usize) -> bool {
-        let ntrig = self.patterns.len();
-        self.nodes[self.class(t) * ntrig + tr].open && self.invite[t as usize * ntrig + tr]
+    /// Node kind `n`.
+    pub fn node(&self, n: usize) -> &NodeKind {
+        &self.nodes[n]
+    }
+
+    /// The kind of the node after a move to a state of class `ct` from valuations that
+    /// trigger `pattern`, if such a node occurs in the game.
+    pub fn kind_of(&self, ct: usize, pattern: u32) -> Option<usize> {
+        self.kind_of.get(&(ct, pattern & self.matters[ct])).copied()
     }
 
     /// Where the agent at a state of class `cs` may not move to a state of class `ct`:
@@ -627,27 +755,27 @@ impl<'a> SymArena<'a> {
         out
     }
 
-    /// The monitor values at which every answer of node `(ct, tr)` lies in `x` (a
+    /// The monitor values at which every answer of a node of kind `kind` lies in `x` (a
     /// diagram over `(e, m)` at the node's state): `forall e'. allowed -> x[m := upd]`.
-    pub fn node_all(&mut self, x: Bdd, ct: usize, tr: usize) -> Bdd {
-        let n = &self.nodes[ct * self.patterns.len() + tr];
+    pub fn node_all(&mut self, x: Bdd, kind: usize) -> Bdd {
+        let n = &self.nodes[kind];
         let (allowed, subst) = (n.allowed, n.subst.clone());
         let after = self.bdd.compose(x, &subst);
         self.bdd.imp_forall(allowed, after, self.env_vars)
     }
 
-    /// The monitor values at which some answer of node `(ct, tr)` lies in `x`.
-    pub fn node_some(&mut self, x: Bdd, ct: usize, tr: usize) -> Bdd {
-        let n = &self.nodes[ct * self.patterns.len() + tr];
+    /// The monitor values at which some answer of a node of kind `kind` lies in `x`.
+    pub fn node_some(&mut self, x: Bdd, kind: usize) -> Bdd {
+        let n = &self.nodes[kind];
         let (allowed, subst) = (n.allowed, n.subst.clone());
         let after = self.bdd.compose(x, &subst);
         self.bdd.and_exists(allowed, after, self.env_vars)
     }
 
-    /// The positions the environment may answer with at node `(ct, tr)` from the
+    /// The positions the environment may answer with at a node of kind `kind` from the
     /// monitor values `m` (a diagram over the bits): `allowed & m'` updated bit by bit.
-    pub fn image(&mut self, m: Bdd, ct: usize, tr: usize) -> Bdd {
-        let n = self.nodes[ct * self.patterns.len() + tr].clone();
+    pub fn image(&mut self, m: Bdd, kind: usize) -> Bdd {
+        let n = self.nodes[kind].clone();
         let mut r = self.bdd.and(m, n.allowed);
         for (j, u) in n.update.iter().enumerate() {
             if u.set.is_false() && u.clear.is_false() {

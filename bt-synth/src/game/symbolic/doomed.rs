@@ -8,17 +8,14 @@ use crate::bdd::Bdd;
 /// Per state, the valuations from which the environment has doomed itself.
 pub fn doomed(g: &mut SymArena<'_>) -> Vec<Bdd> {
     let ns = g.ns;
-    let ntrig = g.ntrig();
-    let nc = g.class_label.len();
-    let any_dead = (0..nc).any(|c| (0..ntrig).any(|tr| g.node(c, tr).allowed.is_false()));
+    let any_dead = g.nodes().iter().any(|n| n.allowed.is_false());
     let mut every_node_serves = true;
     for i in 0..g.fair.len() {
-        for c in 0..nc {
-            for tr in 0..ntrig {
-                let b = g.fair[i].1[c];
-                let x = g.bdd.and(g.node(c, tr).allowed, b);
-                every_node_serves &= !x.is_false();
-            }
+        for n in 0..g.nodes().len() {
+            let node = g.node(n);
+            let b = g.fair[i].1[node.class];
+            let x = g.bdd.and(node.allowed, b);
+            every_node_serves &= !x.is_false();
         }
     }
     if !any_dead && every_node_serves {
@@ -70,15 +67,13 @@ pub fn doomed(g: &mut SymArena<'_>) -> Vec<Bdd> {
 /// The valuations at `s` from which some move of the world and some answer the
 /// assumptions allow lead into `w` (per state, over the valuation variables).
 fn some_step(g: &mut SymArena<'_>, s: u32, w: &[Bdd]) -> Bdd {
-    let cs = g.class(s);
-    let trig = g.trig[cs].clone();
-    let posts: Vec<u32> = g.world.post(s).collect();
+    let splits = g.splits(s).to_vec();
     let mut out = Bdd::FALSE;
-    for (tr, fires) in trig {
-        for &t in &posts {
-            let ct = g.class(t);
-            let allowed = g.node(ct, tr).allowed;
-            let some = g.bdd.and_exists(allowed, w[t as usize], g.env_vars);
+    for split in splits {
+        let fires = split.fires;
+        for mv in split.moves {
+            let allowed = g.node(mv.kind).allowed;
+            let some = g.bdd.and_exists(allowed, w[mv.t as usize], g.env_vars);
             // `w` is over the valuation alone: `some` is a constant.
             if !some.is_false() {
                 out = g.bdd.or(out, fires);

@@ -27,6 +27,8 @@ struct Symbolic<'g, 'a> {
     /// Per `(goal, keep)`: the monitor bits the strategy reads there.
     reads: HashMap<(usize, Keep), Vec<usize>>,
     guard_of: HashMap<(Bdd, Bdd), u16>,
+    /// The trigger patterns the states' valuations split into, ascending.
+    patterns: Vec<u32>,
     /// The first limit met while building (the skeleton asks infallibly).
     failed: Option<String>,
 }
@@ -39,8 +41,14 @@ pub fn extract(
     assumptions: &[AssumptionPart],
 ) -> Result<Tree> {
     let reached = reachable(spec, g, sol);
+    let mut patterns: Vec<u32> = (0..g.ns as u32)
+        .flat_map(|s| g.splits(s).iter().map(|p| p.pattern).collect::<Vec<_>>())
+        .collect();
+    patterns.sort_unstable();
+    patterns.dedup();
     let mut game = Symbolic {
         g,
+        patterns,
         sol,
         reached,
         reads: HashMap::new(),
@@ -83,8 +91,7 @@ fn reachable(spec: &Spec, g: &mut SymArena<'_>, sol: &Solution) -> Vec<Bdd> {
     while let Some(s) = stack.pop() {
         queued[s as usize] = false;
         let here = reached[s as usize];
-        let cs = g.class(s);
-        let trig = g.trig[cs].clone();
+        let splits = g.splits(s).to_vec();
         for (k, &use_k) in when.iter().enumerate() {
             let here = g.bdd.and(here, use_k);
             if here.is_false() {
@@ -95,17 +102,17 @@ fn reachable(spec: &Spec, g: &mut SymArena<'_>, sol: &Solution) -> Vec<Bdd> {
                 if from.is_false() {
                     continue;
                 }
-                let Some(t) = g.world.tau(s, entry.action) else {
-                    continue;
-                };
-                let ct = g.class(t);
-                for &(tr, fires) in &trig {
-                    let part = g.bdd.and(from, fires);
+                for split in &splits {
+                    let Some(mv) = split.moves.iter().find(|m| m.action == entry.action) else {
+                        continue;
+                    };
+                    let t = mv.t;
+                    let part = g.bdd.and(from, split.fires);
                     if part.is_false() {
                         continue;
                     }
                     let bits = g.bdd.exists(part, g.env_vars);
-                    let after = g.image(bits, ct, tr);
+                    let after = g.image(bits, mv.kind);
                     let after = g.bdd.and(after, sol.win[t as usize]);
                     let grown = g.bdd.or(reached[t as usize], after);
                     if grown != reached[t as usize] {
@@ -200,16 +207,21 @@ impl Solved for Symbolic<'_, '_> {
     }
 
     fn patterns(&self) -> Vec<u32> {
-        self.g.patterns.clone()
+        self.patterns.clone()
     }
 
     fn offers_after(&mut self, tr: usize, b: &BoolExpr) -> Vec<bool> {
+        let pattern = self.patterns[tr];
         let g = &mut *self.g;
         let nc = g.class_label.len();
         let per_class: Vec<bool> = (0..nc)
             .map(|c| {
+                // A kind that does not occur is never entered after this pattern.
+                let Some(kind) = g.kind_of(c, pattern) else {
+                    return false;
+                };
                 let bb = g.formula(b, g.class_label[c]);
-                let x = g.bdd.and(g.node(c, tr).allowed, bb);
+                let x = g.bdd.and(g.node(kind).allowed, bb);
                 !x.is_false()
             })
             .collect();

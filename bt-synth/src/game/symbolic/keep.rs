@@ -33,22 +33,20 @@ pub fn keepable(g: &mut SymArena<'_>) -> bool {
         if !g.bdd.and_not(here, win[s as usize]).is_false() {
             return false;
         }
-        let cs = g.class(s);
-        let trig = g.trig[cs].clone();
-        let posts: Vec<u32> = g.world.post(s).collect();
-        for (tr, fires) in trig {
-            let part = g.bdd.and(here, fires);
+        let splits = g.splits(s).to_vec();
+        for split in splits {
+            let part = g.bdd.and(here, split.fires);
             if part.is_false() {
                 continue;
             }
             let bits = g.bdd.exists(part, g.env_vars);
-            for &t in &posts {
-                let ct = g.class(t);
+            for mv in split.moves {
+                let t = mv.t;
                 // Any move, even one the task forbids, must leave the environment an answer.
-                if g.node(ct, tr).allowed.is_false() {
+                if g.node(mv.kind).allowed.is_false() {
                     return false;
                 }
-                let after = g.image(bits, ct, tr);
+                let after = g.image(bits, mv.kind);
                 let grown = g.bdd.or(reached[t as usize], after);
                 if grown != reached[t as usize] {
                     reached[t as usize] = grown;
@@ -68,10 +66,10 @@ fn steady_valuation(g: &mut SymArena<'_>) -> bool {
     }
     let nc = g.class_label.len();
     let mut every = Bdd::TRUE;
+    for n in 0..g.nodes().len() {
+        every = g.bdd.and(every, g.node(n).allowed);
+    }
     for c in 0..nc {
-        for tr in 0..g.ntrig() {
-            every = g.bdd.and(every, g.node(c, tr).allowed);
-        }
         for i in 0..g.fair.len() {
             every = g.bdd.and(every, g.fair[i].1[c]);
         }
@@ -121,24 +119,22 @@ fn env_wins_against(g: &mut SymArena<'_>, any: bool) -> Set {
 /// environment an answer, when `any`) leads to a node at which the environment may
 /// answer inside `x` (all of them where the agent has no move).
 fn env_pre(g: &mut SymArena<'_>, s: u32, x: &Set, any: bool) -> Bdd {
-    let cs = g.class(s);
-    let trig = g.trig[cs].clone();
-    let moves: Vec<(u8, u32)> = g.world.moves(s).collect();
+    let splits = g.splits(s).to_vec();
     let mut out = Bdd::FALSE;
-    for (tr, fires) in trig {
+    for split in splits {
+        let fires = split.fires;
         let mut every = Bdd::TRUE;
-        for &(_, t) in &moves {
-            let ct = g.class(t);
+        for mv in split.moves {
             let movable = if any {
-                !g.node(ct, tr).allowed.is_false()
+                !g.node(mv.kind).allowed.is_false()
             } else {
-                g.enterable(t, tr)
+                mv.enterable
             };
             if !movable {
                 continue;
             }
-            let blocked = if any { Bdd::FALSE } else { g.blocked(cs, ct) };
-            let some = g.node_some(x[t as usize], ct, tr);
+            let blocked = if any { Bdd::FALSE } else { mv.blocked };
+            let some = g.node_some(x[mv.t as usize], mv.kind);
             // Where the move is legal, some answer must lie in `x`.
             let ok = g.bdd.or(blocked, some);
             every = g.bdd.and(every, ok);

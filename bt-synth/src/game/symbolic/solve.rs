@@ -70,9 +70,9 @@ struct Solver<'g, 'a> {
     clock: u32,
     /// The co-Büchi set, per state.
     h: Option<Set>,
-    /// `(set at the node's state, class, pattern)` to [`SymArena::node_all`].
-    all_cache: FxMap<(Bdd, usize, usize), Bdd>,
-    some_cache: FxMap<(Bdd, usize, usize), Bdd>,
+    /// `(set at the node's state, node kind)` to [`SymArena::node_all`].
+    all_cache: FxMap<(Bdd, usize), Bdd>,
+    some_cache: FxMap<(Bdd, usize), Bdd>,
     /// Per state, its legal moves in order of preference (built on first use).
     options: Vec<Option<Vec<MoveOption>>>,
 }
@@ -81,10 +81,11 @@ struct Solver<'g, 'a> {
 /// leads.
 #[derive(Clone, Copy)]
 struct MoveOption {
-    tr: usize,
+    /// Which part of the state's valuations it is taken from.
+    part: usize,
     action: u8,
     t: u32,
-    ct: usize,
+    kind: usize,
     /// The positions that fire `tr` and from which no `G(q -> X p)` forbids the move.
     legal: Bdd,
 }
@@ -174,27 +175,27 @@ enum Into<'s> {
 }
 
 impl Solver<'_, '_> {
-    fn node_all(&mut self, x: Bdd, ct: usize, tr: usize) -> Bdd {
+    fn node_all(&mut self, x: Bdd, kind: usize) -> Bdd {
         if x.is_false() {
             return Bdd::FALSE;
         }
-        if let Some(&r) = self.all_cache.get(&(x, ct, tr)) {
+        if let Some(&r) = self.all_cache.get(&(x, kind)) {
             return r;
         }
-        let r = self.g.node_all(x, ct, tr);
-        self.all_cache.insert((x, ct, tr), r);
+        let r = self.g.node_all(x, kind);
+        self.all_cache.insert((x, kind), r);
         r
     }
 
-    fn node_some(&mut self, x: Bdd, ct: usize, tr: usize) -> Bdd {
+    fn node_some(&mut self, x: Bdd, kind: usize) -> Bdd {
         if x.is_false() {
             return Bdd::FALSE;
         }
-        if let Some(&r) = self.some_cache.get(&(x, ct, tr)) {
+        if let Some(&r) = self.some_cache.get(&(x, kind)) {
             return r;
         }
-        let r = self.g.node_some(x, ct, tr);
-        self.some_cache.insert((x, ct, tr), r);
+        let r = self.g.node_some(x, kind);
+        self.some_cache.insert((x, kind), r);
         r
     }
 
@@ -206,36 +207,33 @@ impl Solver<'_, '_> {
             return o.clone();
         }
         let g = &mut *self.g;
-        let cs = g.class(s);
-        let trig = g.trig[cs].clone();
-        let moves: Vec<(u8, u32)> = g.world.moves(s).collect();
+        let splits = g.splits(s).to_vec();
         let mut out: Vec<(f64, MoveOption)> = Vec::new();
-        for (tr, fires) in trig {
-            for &(action, t) in &moves {
-                if !g.enterable(t, tr) {
+        for (part, split) in splits.into_iter().enumerate() {
+            for mv in split.moves {
+                if !mv.enterable {
                     continue;
                 }
-                let ct = g.class(t);
-                let blocked = g.blocked(cs, ct);
-                let legal = g.bdd.and_not(fires, blocked);
+                let legal = g.bdd.and_not(split.fires, mv.blocked);
                 if legal.is_false() {
                     continue;
                 }
-                let freedom = g.node(ct, tr).freedom;
+                let freedom = g.node(mv.kind).freedom;
                 out.push((
                     freedom,
                     MoveOption {
-                        tr,
-                        action,
-                        t,
-                        ct,
+                        part,
+                        action: mv.action,
+                        t: mv.t,
+                        kind: mv.kind,
                         legal,
                     },
                 ));
             }
         }
         out.sort_by(|(fx, x), (fy, y)| {
-            x.tr.cmp(&y.tr)
+            x.part
+                .cmp(&y.part)
                 .then(fy.partial_cmp(fx).unwrap_or(std::cmp::Ordering::Equal))
                 .then(x.action.cmp(&y.action))
         });
@@ -250,13 +248,13 @@ impl Solver<'_, '_> {
         let mut out = Vec::new();
         for o in self.options(s) {
             let node = match into {
-                Into::All(x) => self.node_all(x[o.t as usize], o.ct, o.tr),
+                Into::All(x) => self.node_all(x[o.t as usize], o.kind),
                 Into::AllAndSome(x, w) => {
-                    let all = self.node_all(x[o.t as usize], o.ct, o.tr);
+                    let all = self.node_all(x[o.t as usize], o.kind);
                     if all.is_false() {
                         continue;
                     }
-                    let some = self.node_some(w[o.t as usize], o.ct, o.tr);
+                    let some = self.node_some(w[o.t as usize], o.kind);
                     self.g.bdd.and(all, some)
                 }
             };
