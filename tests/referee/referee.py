@@ -9,8 +9,12 @@ verifier: the point is independence.
 Usage:
     referee.py realizable SPEC.toml [--assume F]... [--plain]   # realizable / unrealizable
     referee.py derived SPEC.toml --assume F [--assume F]...   # checks a derived set
-    referee.py gen --seed N --out DIR [--count K]     # writes random small specs
+    referee.py gen --seed N --out DIR [--count K] [PROFILE]   # writes random small specs
     referee.py selftest                               # the hand-made ground truth
+    referee.py crosscheck [--seed N] [--count K] [PROFILE]   # the internal cross-checks
+
+PROFILE: `--profile wide|classic` (default wide), `--env-props LO-HI`, `--reach-goals LO-HI`,
+`--max-weight N` (0: no cap).
 
 Exit codes: 0 realizable (derived: all checks pass), 1 unrealizable (derived: a check
 fails), 2 bad input or outside the GR(1)-expressible fragment.
@@ -28,8 +32,10 @@ is made total (below), so the "plus one" safety convention never matters.
 Variables. The system (agent) owns one integer `s` (the world state, numbered in
 row-major order for grids, in list order for explicit worlds) and the invitation
 booleans `i<k>` (below). The environment owns one boolean per declared environment
-proposition, one boolean per task monitor, `bad`, the sinks `lost` and `won`, `fol`,
-and the counters `cb`, `cg` (below). A game state (x, y) is one tick: it fixes w_t.
+proposition that some formula (task or assumption) mentions (one no formula mentions
+changes nothing and is left out), one boolean per task monitor, `bad`, the sinks `lost`
+and `won`, `fol`, and the counters `cb`, `cg` (below). A game state (x, y) is one
+tick: it fixes w_t.
 
 Initial condition. The start s0 is fixed, so the system's initial condition is
 `s = s0` and the environment's initial condition is written over environment
@@ -126,13 +132,29 @@ Derived-assumption checks (`derived` mode) for a set D of derived conjuncts:
       away), that is no fault of D: (c) is then judged on the declared `G b` and
       `G(b -> X c)` plus D.
 
-Random specs (`gen`): grids of 1-3 rows and 2-4 columns of free cells, walls
-(`obstacle`), one-way cells (`> < ^ v`: entered only by that move) and rooms labelled
-`ra`, `rb`, `rc`, or explicit worlds of 2-5 states with random `go`/`back` moves and
-labels `obstacle`, `r1`..`r3`; 0-3 environment propositions; 1-3 task conjuncts of
-the GR(1)-expressible fragment (optionally `G !obstacle`), with small Boolean `p`
-over labels and `q` over labels and environment; 0-2 declared `G b`, `GF b` or
-`G(b -> X c)` when there are environment propositions. Deterministic in the seed.
+Random specs (`gen`, the class `Profile`): grids of 1-3 rows and 2-4 columns of free
+cells, walls (`obstacle`), one-way cells (`> < ^ v`: entered only by that move) and
+rooms labelled `ra`, `rb`, ..., or explicit worlds of 2-5 states with random
+`go`/`back` moves and labels `obstacle`, `r1`, ...; task conjuncts of the
+GR(1)-expressible fragment (optionally `G !obstacle`), with small Boolean `p` over
+labels and `q` over labels and environment; declared `G b`, `GF b` or `G(b -> X c)`
+when there are environment propositions. Two profiles:
+  * `classic` (issue 8, seed for seed the first generator): 0-3 environment
+    propositions, 1-3 rooms, 1-3 conjuncts of the eight forms, 0-2 assumptions.
+  * `wide` (issue 22, the default): 3-8 environment propositions, 2-5 room labels on
+    more room cells (45% instead of 30%), 0-3 conjuncts of the eight forms and 0-8
+    distinct reach goals `F p` (`p` a room the world has, mostly), shuffled; `q`, `b`,
+    `c` of 1-3 distinct propositions, each atom even odds an environment proposition
+    not drawn yet (so that the formulas mention most of them); 0-4 assumptions. The
+    world is redrawn (seeded) until some state carries a room. The
+    reach goals are drawn last, as many as keep the weight (environment propositions
+    the formulas mention plus distinct monitor conjuncts) at most 10: bt-synth's game
+    today is exponential in that sum (its synth and check took 10-20 ms per spec up to
+    8, 40-90 ms at 9-10, 0.3 s at 11, 1.4 s at 12, 5 s at 13, 19 s at 14, on 300
+    uncapped specs), and CI judges 300 specs. `--max-weight 0` lifts the cap.
+`--env-props`, `--reach-goals` and `--max-weight` override a profile's settings.
+Deterministic in the seed and the profile; a spec's first line is the `gen` command
+that writes it.
 
 Formulas: our ASCII syntax (`G F X U ! & | -> <-> true false`, parentheses, also `[]`
 `<>` `&&` `||` `~` and the Unicode operators), precedence tightest first: unary, `U`
@@ -141,6 +163,8 @@ is a chain of operators (`GF p`); otherwise a proposition.
 """
 
 import contextlib
+import dataclasses
+import functools
 import io
 import os
 import random
@@ -532,13 +556,16 @@ def load_text(text, extra_assumptions=()):
     for text_a in as_list(raw.get("assumptions")) + list(extra_assumptions):
         for f in conjuncts(parse(text_a)):
             assumptions.append(classify_assumption(f))
+    mentioned = set()
     for part in task + assumptions:
         for g in part[1:]:
             if g is not None:
                 unknown = props_of(g) - known
                 if unknown:
                     raise Unsupported(f"unknown proposition(s) {sorted(unknown)}")
-    return Spec(world, env, task, assumptions)
+                mentioned |= props_of(g)
+    # An environment proposition no formula mentions changes nothing: left out.
+    return Spec(world, [e for e in env if e in mentioned], task, assumptions)
 
 
 def load(path, extra_assumptions=()):
@@ -549,11 +576,38 @@ def load(path, extra_assumptions=()):
 # ---------------------------------------------------------------- the omega game
 
 
+CUDD_CACHE_SLOTS = 2**12
+
+
+class _SmallCudd:
+    """What omega's `fol` module calls for a new BDD manager: CUDD with a 4096-slot
+    computed table instead of dd's 2^18 (8 MB to allocate and clear for every game, a
+    third of a small spec's time). CUDD grows the table as it needs: only speed changes."""
+
+    @staticmethod
+    def BDD():
+        import dd.cudd
+
+        return dd.cudd.BDD(initial_cache_size=CUDD_CACHE_SLOTS)
+
+
 def _omega():
     from omega.games import gr1
+    from omega.symbolic import fol
     from omega.symbolic import temporal as trl
 
+    if getattr(fol, "_bdd", None).__name__ == "dd.cudd":
+        fol._bdd = _SmallCudd
     return gr1, trl
+
+
+def _expr(aut, text):
+    """`aut.add_expr(text)`, once per automaton: the same small expressions (`s' = 3`,
+    `e1'`) recur, and omega parses each afresh."""
+    cache = aut.__dict__.setdefault("_referee_exprs", {})
+    if text not in cache:
+        cache[text] = aut.add_expr(text)
+    return cache[text]
 
 
 class Encoder:
@@ -566,7 +620,7 @@ class Encoder:
         self.cache = {}
 
     def state_is(self, k, primed):
-        return self.aut.add_expr(f"s{chr(39) if primed else ''} = {k}")
+        return _expr(self.aut, f"s{chr(39) if primed else ''} = {k}")
 
     def label(self, name, where):
         key = (name, where)
@@ -590,7 +644,7 @@ class Encoder:
         if k == "prop":
             if f[1] in self.env_var:
                 v = self.env_var[f[1]]
-                return a.add_expr(v + "'" if where == "next" else v)
+                return _expr(a, v + "'" if where == "next" else v)
             return self.label(f[1], where)
         if k == "not":
             return ~self.bdd(f[1], where)
@@ -638,8 +692,8 @@ def _moves(aut, world):
     for k, out in enumerate(world.succ):
         v = aut.false
         for j in out:
-            v |= aut.add_expr(f"s' = {j}")
-        u |= aut.add_expr(f"s = {k}") & v
+            v |= _expr(aut, f"s' = {j}")
+        u |= _expr(aut, f"s = {k}") & v
     return u
 
 
@@ -717,7 +771,7 @@ def _task_game(spec, plain):
         aut.varlist["env"] = aut.varlist["env"] + ["cb"]
     aut.prime_varlists()
     s0 = spec.world.s0
-    A = aut.add_expr
+    A = functools.partial(_expr, aut)
     bad, lost, won = A("bad"), A("lost"), A("won")
     badp, lostp, wonp = A("bad'"), A("lost'"), A("won'")
     env_vars = list(enc.env_var.values())
@@ -866,7 +920,7 @@ def _counter_goal(aut, goals, name):
     aut.declare_variables(**{name: (0, n - 1)})
     aut.varlist["env"] = aut.varlist["env"] + [name]
     aut.prime_varlists()
-    A = aut.add_expr
+    A = functools.partial(_expr, aut)
     upd = aut.true
     for j, g in enumerate(goals):
         here = A(f"{name} = {j}")
@@ -981,8 +1035,108 @@ def check_derived(text, derived):
 
 # ---------------------------------------------------------------- random specs
 
-LABELS = ["ra", "rb", "rc"]
+LABELS = ["ra", "rb", "rc", "rd", "re", "rf"]  # grid rooms; the map character is the second letter
+EXPLICIT_LABELS = ["r1", "r2", "r3", "r4", "r5", "r6"]
 ONE_WAY = {">": "east", "<": "west", "^": "north", "v": "south"}
+FORMS = ["G", "F", "GF", "resp", "cgf", "next", "race", "trig"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Profile:
+    """What `gen_spec` draws. Every count is drawn with `rng.choice` from a tuple (a
+    value listed twice is twice as likely): `env` environment propositions, `other`
+    conjuncts of the eight forms below, `reach` further `F p` conjuncts (with any, the
+    task's conjuncts are then shuffled), `assumptions` declared assumptions (when there
+    are environment propositions), `labels` room labels (of the first `max(labels)`);
+    `atoms` the count of distinct propositions in each Boolean `q`, `b` and `c` (empty:
+    the first generator's `_bool`, one or two), `fresh` the chance that an atom is an
+    environment proposition not drawn yet (so that the formulas mention more of them),
+    `rooms` the share of room cells (and of room labels per explicit state). `max_weight` (0: none) caps the reach
+    goals: the environment propositions the formulas mention plus the monitor conjuncts
+    (`F p`, `G(q -> F p)`, `G(q -> GF p)`, `G(q -> G p)`, distinct) stay within it, the
+    reach goals drawn last among the values of `reach` that fit. `flags`: the overrides,
+    as `gen`'s options, to name in the spec's first line."""
+
+    name: str
+    env: tuple
+    other: tuple
+    reach: tuple = ()
+    assumptions: tuple = (0, 0, 1, 1, 2)
+    labels: tuple = (1, 2, 3)
+    atoms: tuple = ()
+    fresh: float = 0.0
+    rooms: float = 0.3
+    max_weight: int = 0
+    flags: str = ""
+
+    def with_ranges(self, env=None, reach=None, max_weight=None):
+        """The profile with `env` / `reach` (a (lo, hi) pair, inclusive) drawn uniformly,
+        and `max_weight` if given."""
+        p = self
+        if max_weight is not None:
+            p = dataclasses.replace(p, max_weight=max_weight, flags=p.flags + f" --max-weight {max_weight}")
+        if env is not None:
+            p = dataclasses.replace(p, env=tuple(range(env[0], env[1] + 1)),
+                                    flags=p.flags + f" --env-props {env[0]}-{env[1]}")
+        if reach is not None:
+            p = dataclasses.replace(p, reach=tuple(range(reach[0], reach[1] + 1)),
+                                    flags=p.flags + f" --reach-goals {reach[0]}-{reach[1]}")
+        return p
+
+    def describe(self):
+        def span(t):
+            return f"{min(t)}-{max(t)}" if t else "none"
+
+        return (f"{self.name}{self.flags} (environment propositions {span(self.env)}, reach goals "
+                f"{span(self.reach)}, other conjuncts {span(self.other)}, assumptions "
+                f"{span(self.assumptions)}, weight {self.max_weight or 'not'} capped)")
+
+
+PROFILES = {
+    # The first generator (issue 8), seed for seed: 0-3 environment propositions, 1-3
+    # conjuncts of the eight forms, 0-2 assumptions.
+    "classic": Profile("classic", env=(0, 1, 1, 2, 2, 3), other=(1, 2, 3)),
+    # Issue 22, point 7: 3-8 environment propositions, 0-8 reach goals mixed with 0-3
+    # conjuncts of the eight forms, 0-4 assumptions, on the same small worlds.
+    "wide": Profile("wide", env=tuple(range(3, 9)), other=(0, 1, 1, 2, 2, 3),
+                    reach=tuple(range(0, 9)), assumptions=(0, 1, 1, 2, 2, 3, 4),
+                    labels=(2, 3, 4, 4, 5), atoms=(1, 2, 2, 3), fresh=0.5, rooms=0.45,
+                    max_weight=10),
+}
+DEFAULT_PROFILE = "wide"
+
+
+def parse_range(text):
+    """`LO-HI` (or one number) as an inclusive (lo, hi) pair."""
+    lo, _, hi = text.partition("-")
+    lo, hi = int(lo), int(hi or lo)
+    if not 0 <= lo <= hi:
+        raise ValueError(f"bad range {text!r}")
+    return lo, hi
+
+
+def add_profile_args(ap):
+    ap.add_argument("--profile", choices=sorted(PROFILES), default=DEFAULT_PROFILE,
+                    help=f"the random specs' shape (default {DEFAULT_PROFILE})")
+    ap.add_argument("--env-props", type=parse_range, metavar="LO-HI",
+                    help="environment propositions, overriding the profile's")
+    ap.add_argument("--reach-goals", type=parse_range, metavar="LO-HI",
+                    help="reach goals `F p`, overriding the profile's")
+    ap.add_argument("--max-weight", type=int, metavar="N",
+                    help="cap on mentioned environment propositions + monitor conjuncts (0: none)")
+
+
+def profile_from_args(a):
+    return PROFILES[a.profile].with_ranges(a.env_props, a.reach_goals, a.max_weight)
+
+
+def weight(task, assumptions, env):
+    """The environment propositions `task` and `assumptions` (formula texts) mention,
+    plus the distinct monitor conjuncts of `task`."""
+    mentioned = set(env) & set().union(*(props_of(parse(t)) for t in task + assumptions))
+    parts = [parse(t) for t in task]
+    monitors = {show(f) for f in parts if classify_task(f)[0] in ("F", "resp", "cgf", "trig")}
+    return len(mentioned) + len(monitors)
 
 
 def _bool(rng, props, depth=1):
@@ -1001,23 +1155,46 @@ def _bool(rng, props, depth=1):
     return f"({atom} {op} {other})"
 
 
-def gen_spec(seed):
-    rng = random.Random(seed)
-    env = [f"e{i}" for i in range(rng.choice([0, 1, 1, 2, 2, 3]))]
-    lines = [f"# referee gen seed {seed}"]
+def _cond(rng, props, prof, env, seen):
+    """A Boolean `q`, `b` or `c` over `props` as the profile draws it. With `atoms`, each
+    atom is, with chance `fresh`, an environment proposition no formula mentions yet
+    (`seen` holds those some formula does), else any proposition of `props` not in it
+    yet."""
+    if not prof.atoms or not props:
+        return _bool(rng, props)
+    atoms = []
+    for _ in range(min(rng.choice(prof.atoms), len(props))):
+        new = [p for p in props if p in env and p not in seen and p not in atoms]
+        if new and rng.random() < prof.fresh:
+            atoms.append(rng.choice(new))
+        else:
+            atoms.append(rng.choice([p for p in props if p not in atoms]))
+        if atoms[-1] in env:
+            seen.add(atoms[-1])
+    f = None
+    for a in atoms:
+        a = "!" + a if rng.random() < 0.3 else a
+        f = a if f is None else f"({a} {rng.choice(['&', '|', '->'])} {f})"
+    return f
+
+
+def _gen_world(rng, labels, rooms):
+    """A grid of 1-3 rows and 2-4 columns, or an explicit world of 2-5 states: (its
+    TOML lines, its propositions, the labels some state carries). `rooms`: the chance
+    that a cell is a room, or that a state carries a given room label."""
     if rng.random() < 0.6:
         rows, cols = rng.randint(1, 3), rng.randint(2, 4)
         if rows * cols < 3:
             cols = 3
-        used = rng.sample(LABELS, rng.randint(1, 3))
+        used = rng.sample(LABELS[:max(labels)], rng.choice(labels))
         cells = []
         for _ in range(rows * cols):
             r = rng.random()
-            if r < 0.45:
+            if r < 0.75 - rooms:
                 cells.append(".")
-            elif r < 0.6:
+            elif r < 0.9 - rooms:
                 cells.append("#")
-            elif r < 0.7:
+            elif r < 1 - rooms:
                 cells.append(rng.choice(list(ONE_WAY)))
             else:
                 cells.append(rng.choice(used)[1])  # 'a' for ra, ...
@@ -1035,36 +1212,77 @@ def gen_spec(seed):
             world.append(f'"{lab[1]}" = ["{lab}"]')
         for ch, move in ONE_WAY.items():
             world.append(f'"{ch}" = {{ labels = [], enter = ["{move}"] }}')
-    else:
-        n = rng.randint(2, 5)
-        states = [f"s{i}" for i in range(n)]
-        used = ["r1", "r2", "r3"][: rng.randint(1, 3)]
-        props = ["obstacle"] + used
-        trans = []
-        for i in range(n):
-            for act in ("go", "back"):
-                if rng.random() < 0.6:
-                    trans.append(f'{{ from = "s{i}", action = "{act}", to = "s{rng.randrange(n)}" }}')
-        world = ["[world]", 'kind = "explicit"', f"states = {states!r}".replace("'", '"'),
-                 'actions = ["go", "back"]', 'initial = "s0"',
-                 f"propositions = {props!r}".replace("'", '"'),
-                 "transitions = [" + ", ".join(trans) + "]", "", "[world.labels]"]
-        for i in range(1, n):
-            labs = [p for p in props if rng.random() < (0.12 if p == "obstacle" else 0.3)]
-            if labs:
-                world.append(f"s{i} = {labs!r}".replace("'", '"'))
+        return world, props, [lab for lab in used if lab[1] in cells]
+    n = rng.randint(2, 5)
+    states = [f"s{i}" for i in range(n)]
+    used = EXPLICIT_LABELS[: rng.choice(labels)]
+    props = ["obstacle"] + used
+    trans = []
+    for i in range(n):
+        for act in ("go", "back"):
+            if rng.random() < 0.6:
+                trans.append(f'{{ from = "s{i}", action = "{act}", to = "s{rng.randrange(n)}" }}')
+    world = ["[world]", 'kind = "explicit"', f"states = {states!r}".replace("'", '"'),
+             'actions = ["go", "back"]', 'initial = "s0"',
+             f"propositions = {props!r}".replace("'", '"'),
+             "transitions = [" + ", ".join(trans) + "]", "", "[world.labels]"]
+    present = set()
+    for i in range(1, n):
+        labs = [p for p in props if rng.random() < (0.12 if p == "obstacle" else rooms)]
+        if labs:
+            world.append(f"s{i} = {labs!r}".replace("'", '"'))
+            present.update(labs)
+    return world, props, [lab for lab in used if lab in present]
+
+
+def _unary(op, p):
+    return f"{op} {p}" if p[0] != "(" else f"{op}{p}"
+
+
+def _reach_goals(rng, rooms, n):
+    """`n` distinct reach goals `F p` (fewer if the rooms do not make that many), `p`
+    over the rooms the world has: a room (chance 0.7 while one is left), else its
+    negation, a disjunction or an implication of two. Goals on a label no state
+    carries, or on two rooms at once (no grid cell is), would leave few realizable
+    specs. (`p` reads no environment proposition: bt-synth's `F p` is over agent
+    propositions.)"""
+    single = list(rooms)
+    other = [f"!{a}" for a in rooms] + [f"({a} | {b})" for i, a in enumerate(rooms) for b in rooms[i + 1:]]
+    other += [f"({a} -> {b})" for a in rooms for b in rooms if a != b]
+    goals = []
+    for _ in range(n):
+        pool = single if single and (rng.random() < 0.7 or not other) else other
+        if not pool:
+            break
+        goals.append(_unary("F", pool.pop(rng.randrange(len(pool)))))
+    return goals
+
+
+def gen_spec(seed, profile=None):
+    """A random spec, deterministic in (seed, profile); the default profile is
+    `DEFAULT_PROFILE`. The first line names both, to regenerate it."""
+    prof = profile or PROFILES[DEFAULT_PROFILE]
+    rng = random.Random(seed)
+    env = [f"e{i}" for i in range(rng.choice(prof.env))]
+    lines = [f"# referee gen seed {seed}: referee.py gen --seed {seed} --profile {prof.name}{prof.flags}"]
+    world, props, present = _gen_world(rng, prof.labels, prof.rooms)
+    for _ in range(20):  # a world with a room, for the reach goals (a redraw is seeded too)
+        if present or not prof.reach:
+            break
+        world, props, present = _gen_world(rng, prof.labels, prof.rooms)
     labs = [p for p in props if p != "obstacle"]
+    seen = set()  # the environment propositions drawn so far
     task = []
     if rng.random() < 0.5:
         task.append("G !obstacle")
-    for _ in range(rng.randint(1, 3)):
+    for _ in range(rng.choice(prof.other)):
         p = _bool(rng, labs)
-        q = _bool(rng, labs + env)
-        form = rng.choice(["G", "F", "GF", "resp", "cgf", "next", "race", "trig"])
+        q = _cond(rng, labs + env, prof, env, seen)
+        form = rng.choice(FORMS)
         task.append({
-            "G": f"G {p}" if p[0] != "(" else f"G{p}",
-            "F": f"F {p}" if p[0] != "(" else f"F{p}",
-            "GF": f"GF {p}" if p[0] != "(" else f"GF{p}",
+            "G": _unary("G", p),
+            "F": _unary("F", p),
+            "GF": _unary("GF", p),
             "resp": f"G({q} -> F {p})",
             "cgf": f"G({q} -> GF {p})",
             "next": f"G({q} -> X {p})",
@@ -1073,11 +1291,19 @@ def gen_spec(seed):
         }[form])
     assumptions = []
     if env:
-        for _ in range(rng.choice([0, 0, 1, 1, 2])):
-            b = _bool(rng, env + labs)
-            c = _bool(rng, env)
+        for _ in range(rng.choice(prof.assumptions)):
+            b = _cond(rng, env + labs, prof, env, seen)
+            c = _cond(rng, env, prof, env, seen)
             form = rng.choice(["G", "GF", "GF", "trans", "trans"])
             assumptions.append({"G": f"G({b})", "GF": f"GF({b})", "trans": f"G({b} -> X({c}))"}[form])
+    if prof.reach:
+        rooms = present or labs
+        spare = prof.max_weight - weight(task, assumptions, env) if prof.max_weight else max(prof.reach)
+        fits = [k for k in prof.reach if k <= spare] or [0]
+        task += _reach_goals(rng, rooms, rng.choice(fits))
+        if not [t for t in task if t != "G !obstacle"]:
+            task += _reach_goals(rng, rooms, 1)
+        rng.shuffle(task)
     head = [f'task = "{" & ".join(task)}"']
     if env:
         head.append(f"environment = {env!r}".replace("'", '"'))
@@ -1125,6 +1351,20 @@ map = \"\"\"
 "." = []
 "a" = ["ra"]
 ">" = { labels = [], enter = ["west"] }
+"""
+
+# tests/referee/disagreements/gf-parking-after-doomed-valuation.toml: rd on no cell.
+PARK = """
+[world]
+kind = "grid"
+start = [0, 1]
+propositions = ["rd"]
+map = \"\"\"
+a.
+\"\"\"
+[world.legend]
+"." = []
+"a" = ["ra"]
 """
 
 # (name, spec text, extra assumptions, expected realizable, why)
@@ -1190,6 +1430,12 @@ SELFTEST = [
     ("the environment dooms itself only with the agent's help", 'task = "G(e0 -> ra) & GF rb"\n'
      'environment = ["e0"]\nassumptions = "GF(!e0 | ra) & G(e0 -> X e0)"\n' + CORRIDOR, [], False,
      "after e0 the agent must sit in ra for GF(!e0 | ra), and GF rb fails"),
+    ("no win by parking when the environment could doom itself",
+     'task = "G(e0 -> F rd)"\nenvironment = ["e0", "e2"]\nassumptions = ["GF !ra", "G(e2 -> X false)"]\n'
+     + PARK, [], False, "e0 leaves F rd (no state has rd) pending for ever; parking in ra breaks GF !ra"),
+    ("the same with e2 forbidden", 'task = "G(e0 -> F rd)"\nenvironment = ["e0", "e2"]\n'
+     'assumptions = ["GF !ra", "G !e2"]\n' + PARK, [], False,
+     "the environment's strategies are the same: never e2"),
     ("derived race assumption makes it realizable", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n'
      + CORRIDOR, ["G(!e0 -> X(ra -> !e0))", "GF !e0"], True, "enter ra only on !e0; it stays off"),
 ]
@@ -1291,14 +1537,18 @@ def doomed_symbolic(spec, vals):
     return out
 
 
-def crosscheck(start, count):
+EXPLICIT_MAX_ENV = 4  # the explicit graph search enumerates 2^(2 env) moves per state
+
+
+def crosscheck(start, count, profile=None):
     """Random specs: (1) our verdict and plain GR(1) (omega's own Streett solver) agree
     without assumptions, and ours is never more generous; (2) the doomed positions of
-    the BDD fixpoint are those of an explicit graph search."""
-    bad = n = 0
+    the BDD fixpoint are those of an explicit graph search (on specs with at most
+    `EXPLICIT_MAX_ENV` environment propositions)."""
+    bad = n = explicit_n = 0
     for seed in range(start, start + count):
         try:
-            spec = load_text(gen_spec(seed))
+            spec = load_text(gen_spec(seed, profile))
         except Unsupported:
             continue
         n += 1
@@ -1307,11 +1557,14 @@ def crosscheck(start, count):
         if not consistent(spec, ob, gr):
             bad += 1
             print(f"FAIL seed {seed}: obliging {ob}, plain GR(1) {gr}")
-        explicit, vals = doomed_explicit(spec)
-        if doomed_symbolic(spec, vals) != explicit:
-            bad += 1
-            print(f"FAIL seed {seed}: doomed positions differ")
-    print(f"crosscheck: {n - bad} passed, {bad} failed")
+        if len(spec.env) <= EXPLICIT_MAX_ENV:
+            explicit_n += 1
+            explicit, vals = doomed_explicit(spec)
+            if doomed_symbolic(spec, vals) != explicit:
+                bad += 1
+                print(f"FAIL seed {seed}: doomed positions differ")
+    print(f"crosscheck: {n - bad} passed, {bad} failed (doomed positions searched explicitly "
+          f"on {explicit_n} with at most {EXPLICIT_MAX_ENV} environment propositions)")
     return 1 if bad else 0
 
 
@@ -1353,10 +1606,12 @@ def main(argv):
     g.add_argument("--seed", type=int, required=True)
     g.add_argument("--count", type=int, default=1)
     g.add_argument("--out", required=True)
+    add_profile_args(g)
     sub.add_parser("selftest")
     c = sub.add_parser("crosscheck")
     c.add_argument("--seed", type=int, default=0)
     c.add_argument("--count", type=int, default=200)
+    add_profile_args(c)
     a = ap.parse_args(argv)
     try:
         if a.cmd == "realizable":
@@ -1378,13 +1633,13 @@ def main(argv):
             for seed in range(a.seed, a.seed + a.count):
                 path = os.path.join(a.out, f"seed-{seed}.toml")
                 with open(path, "w", encoding="utf-8") as fh:
-                    fh.write(gen_spec(seed))
+                    fh.write(gen_spec(seed, profile_from_args(a)))
                 print(path)
             return 0
         if a.cmd == "selftest":
             return selftest()
         if a.cmd == "crosscheck":
-            return crosscheck(a.seed, a.count)
+            return crosscheck(a.seed, a.count, profile_from_args(a))
     except Unsupported as e:
         print(f"unsupported: {e}", file=sys.stderr)
         return 2

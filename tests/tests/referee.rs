@@ -12,6 +12,15 @@
 //! derive-mode categories the current synthesis already promises to meet are then the
 //! fatal ones (a tree: realizable under its assumptions), and the rest are reported.
 //! Once strict mode exists, every category is fatal.
+//!
+//! The specs come from the generator's default profile, `wide` (issue 22, point 7: 3-8
+//! environment propositions, up to 8 reach goals). A spec the binary refuses at one of
+//! its documented size limits (today: more than 6 environment propositions in the
+//! formulas) is neither an agreement nor a disagreement: the soak counts it apart as
+//! `refused-limit` and this test prints the count. To make such refusals fatal, set
+//! `REFUSALS = "disagree"` in `tests/referee/soak.py`. A disagreement on one of the
+//! exact specs in that file's `KNOWN` (a bt-synth bug, minimized and explained under
+//! `tests/referee/disagreements/`) is printed and counted apart, not fatal.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -94,10 +103,18 @@ fn referee_agrees_with_synthesis_on_random_specs() {
     let (ok, text) = run(&python, &["tests/referee/referee.py", "selftest"]);
     assert!(ok, "the referee fails its own ground truth:\n{text}");
     // And its internal cross-checks: omega's own GR(1) solver where the readings
-    // coincide, an explicit graph search for the positions the environment is doomed in.
+    // coincide, an explicit graph search for the positions the environment is doomed in
+    // (on the first generator's specs, few enough propositions for that search).
     let (ok, text) = run(
         &python,
-        &["tests/referee/referee.py", "crosscheck", "--count", "100"],
+        &[
+            "tests/referee/referee.py",
+            "crosscheck",
+            "--count",
+            "100",
+            "--profile",
+            "classic",
+        ],
     );
     assert!(ok, "the referee fails its cross-checks:\n{text}");
 
@@ -131,12 +148,27 @@ fn referee_agrees_with_synthesis_on_random_specs() {
     );
     assert!(ok, "the referee disagrees with bt-synth:\n{text}");
     // The soak must have judged specs and compared verdicts, or it proved nothing.
-    let agreed: usize = text
+    let closing = text
         .lines()
         .find_map(|l| l.strip_prefix("soak: "))
-        .and_then(|l| l.split_whitespace().next())
-        .and_then(|n| n.parse().ok())
         .expect("the soak's closing line");
+    // "soak: 709 agree, 0 disagree, 0 fatal, 4 refused-limit (not compared), 0 known (not fatal)"
+    let count = |what: &str| -> usize {
+        closing
+            .split(", ")
+            .find_map(|part| part.split_once(what)?.0.trim().parse().ok())
+            .unwrap_or_else(|| panic!("no `{what}` count in the soak's closing line: {closing}"))
+    };
+    let agreed = count(" agree");
+    let refused = count(" refused-limit");
+    let _ = writeln!(
+        std::io::stderr(),
+        "referee soak: {agreed} agreements, {} disagreements, {refused} specs refused at a \
+         size limit (not compared, not counted as disagreements), {} known disagreements \
+         (bt-synth bugs in tests/referee/disagreements, not fatal)",
+        count(" disagree"),
+        count(" known")
+    );
     assert!(agreed >= 300, "only {agreed} comparisons:\n{text}");
     if strict {
         assert!(
