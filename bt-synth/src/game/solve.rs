@@ -241,6 +241,8 @@ struct Solver<'a, 'b> {
     /// Per Büchi goal: the positions where it is met ([`pattern`]), built by the first
     /// round that asks.
     met: Vec<Option<Bits>>,
+    /// The positions where the environment has doomed itself.
+    doomed: Bits,
 }
 
 /// Solve the game.
@@ -321,6 +323,7 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
         queue: Vec::new(),
         unfair: vec![None; g.fair.len()],
         met: vec![None; g.goals.len()],
+        doomed: Bits::new(0),
     };
     // Safe positions (or doomed ones) inside `allowed`, less the states where a
     // triggered `G(q -> G p)` fails.
@@ -347,6 +350,7 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
     for p in doomed.ones() {
         solver.record_all(p, crate::world::STAY);
     }
+    solver.doomed = doomed.clone();
     let win = solver.top(&universe, &doomed);
     let wins = !g.initial.is_empty() && g.initial.iter().all(|&p| win[p]);
     Solution {
@@ -1009,8 +1013,12 @@ impl Solver<'_, '_> {
             }
         }
         let fed: Vec<u32> = (0..g.ns as u32).filter(|&t| feeds[t as usize]).collect();
+        // The environment leads the play on only where it keeps its assumptions: a
+        // position it has doomed itself at is won, but answering with it is no way on.
+        let mut live = y.clone();
+        live.assign_in(0..live.len(), |w, v| v & !self.doomed.words()[w]);
         let mut queue: VecDeque<usize> = VecDeque::new();
-        self.seeds_among(y, &fed, &feeds, |q| queue.push_back(q));
+        self.seeds_among(&live, &fed, &feeds, |q| queue.push_back(q));
         let mut nodes = std::mem::take(&mut self.scratch);
         while let Some(q) = queue.pop_front() {
             nodes.clear();

@@ -618,17 +618,22 @@ impl Solver<'_, '_> {
     fn cooperative(&mut self, y: &Set, x: &Set) -> Vec<Vec<(u8, Bdd)>> {
         let ns = self.g.ns;
         let mut waits: Vec<Vec<(u8, Bdd)>> = vec![Vec::new(); ns];
-        let mut w = y.clone();
+        // The environment leads the play on only where it keeps its assumptions: a
+        // position it has doomed itself at is won, but answering with it is no way on.
+        let mut w: Set = (0..ns)
+            .map(|s| self.g.bdd.and_not(y[s], self.g.doomed[s]))
+            .collect();
         let mut mark = vec![false; ns];
         let mut changed: Vec<u32> = (0..ns as u32)
-            .filter(|&s| !y[s as usize].is_false())
+            .filter(|&s| !w[s as usize].is_false())
             .collect();
         while !changed.is_empty() {
             let movers = self.movers(&changed, &mut mark);
             let before = w.clone();
             let mut next = Vec::new();
             for s in movers {
-                let open = self.g.bdd.and_not(x[s as usize], before[s as usize]);
+                let outside = self.g.bdd.and_not(x[s as usize], y[s as usize]);
+                let open = self.g.bdd.and_not(outside, before[s as usize]);
                 if open.is_false() {
                     continue;
                 }
