@@ -1353,7 +1353,7 @@ map = \"\"\"
 ">" = { labels = [], enter = ["west"] }
 """
 
-# tests/referee/disagreements/gf-parking-after-doomed-valuation.toml: rd on no cell.
+# tests/regressions/wait-ended-only-by-self-doom.toml: rd on no cell.
 PARK = """
 [world]
 kind = "grid"

@@ -82,9 +82,7 @@ REFUSALS = "count"
 # spec's text, and that file. Their disagreements are reported as known, not fatal,
 # and a known spec that agrees again is reported, to be taken out. Only that exact
 # spec is excused: the same bug anywhere else is a disagreement.
-KNOWN = {
-    "682fcf5490dd0161": "gf-parking-after-doomed-valuation.toml",  # wide, seed 197
-}
+KNOWN: dict = {}
 
 
 def limit_refusal(code, out):

@@ -91,3 +91,11 @@ fn a_start_on_an_obstacle_is_fine_when_the_task_allows_it() {
     let syn = synthesize(&load("start-on-obstacle.toml")).expect("nothing forbids it");
     assert_eq!(syn.derived_formula(), "true");
 }
+
+#[test]
+fn a_wait_the_environment_could_end_only_by_dooming_itself_is_no_wait() {
+    // Parked in `ra` under `GF !ra`, the agent waited for the environment to move on;
+    // its only way on was `e2`, after which `G(e2 -> X false)` leaves it no valuation.
+    let err = synthesize(&load("wait-ended-only-by-self-doom.toml")).expect_err("no solution");
+    assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
+}
