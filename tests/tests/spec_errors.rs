@@ -311,7 +311,7 @@ fn at_most_64_agent_propositions() {
     let e = parse_err(&text);
     // obstacle and A come first from the legend, so p62 is number 65.
     let column = line.find("\"p62\"").unwrap() + 2;
-    assert_at(&e, ErrorKind::Spec, 4, column);
+    assert_at(&e, ErrorKind::Limit, 4, column);
     assert!(e.message.contains("64"), "{e}");
 }
 
@@ -321,7 +321,7 @@ fn at_most_64_environment_propositions() {
     let line = format!("environment = [{}]", names.join(", "));
     let e = parse_err(&grid("#S.A#", "").replace("task", &format!("{line}\ntask")));
     let column = line.find("\"e64\"").unwrap() + 2;
-    assert_at(&e, ErrorKind::Spec, 1, column);
+    assert_at(&e, ErrorKind::Limit, 1, column);
 }
 
 // ---- explicit worlds -----------------------------------------------------------------
