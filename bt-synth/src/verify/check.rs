@@ -8,6 +8,7 @@
 use std::collections::VecDeque;
 use std::time::Instant;
 
+use super::classes::Classes;
 use super::env::{assumption_text, env_props, Assumptions, EnvSpace};
 use super::fair::fair_sccs;
 use super::lasso::{self, Namer};
@@ -23,45 +24,79 @@ use crate::tree::{check_formula, Condition, Machine, Node, Tree};
 type Pred<'a> = Box<dyn Fn(u32) -> bool + 'a>;
 
 pub(super) fn run(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> Result<Verdict> {
+    run_with(spec, tree, assumptions, false)
+}
+
+/// [`run`]; with `singletons`, one class per valuation (the tests' reference).
+pub(super) fn run_with(
+    spec: &Spec,
+    tree: &Tree,
+    assumptions: &[AssumptionPart],
+    singletons: bool,
+) -> Result<Verdict> {
     let started = Instant::now();
     tree.validate(&spec.world, &spec.symbols)?;
     check_formulas(spec, assumptions)?;
-    let env = EnvSpace::new(read_env_props(spec, tree, assumptions), &spec.symbols)?;
+    let mut env = EnvSpace::new(read_env_props(spec, tree, assumptions), &spec.symbols)?;
+    env.singletons = singletons;
     let monitors = Monitors::new(&spec.task)?;
     let machine = Machine::new(tree);
     let assume = Assumptions::split(assumptions);
     let world = &spec.world;
-    let p = Product::explore(&Loop {
-        world,
-        machine: &machine,
-        env: &env,
-        assume: &assume,
-        monitors: &monitors,
-    })?;
+    let mut classes = Classes::new(&env, world, tree, &monitors, &assume);
+    let p = Product::explore(
+        &Loop {
+            world,
+            machine: &machine,
+            assume: &assume,
+            monitors: &monitors,
+        },
+        &mut classes,
+    )?;
+    let classes = &classes;
     let namer = Namer {
         world,
         symbols: &spec.symbols,
         tree,
-        env: &env,
+        classes,
     };
-    let letter = |v: u32| p.letter(world, &env, v);
+    // Every formula read below but `GF b` and `FG b` is an atom at the states it is
+    // read at, so its value at the representative is its value on the whole cell.
+    let letter = |v: u32| p.letter(world, classes, v);
     let eval = |e: &BoolExpr, v: u32| {
         let (l, x) = letter(v);
         e.eval(l, x)
     };
-    let fair_state = |v: u32| {
-        let (l, e) = letter(v);
-        assume.fair_state(l, e)
-    };
+    // What the fairness assumptions see in each product state's cell, read once: the
+    // searches below ask per edge.
+    let n = p.len() as u32;
+    let fair_at: Vec<bool> = (0..n)
+        .map(|v| {
+            let (cells, c) = p.class(classes, v);
+            cells.fair(c)
+        })
+        .collect();
+    let gf_at: Vec<Vec<bool>> = (0..assume.recurrent.len())
+        .map(|i| {
+            (0..n)
+                .map(|v| {
+                    let (cells, c) = p.class(classes, v);
+                    cells.recurrent(c, i).is_some()
+                })
+                .collect()
+        })
+        .collect();
+    let fair_state = |v: u32| fair_at[v as usize];
     let fair_step = |u: u32, w: u32| {
-        let (l, e) = letter(u);
-        let (l2, e2) = letter(w);
-        assume.fair_step(l, e, l2, e2)
+        assume.eventual.is_empty() || {
+            let (l, e) = letter(u);
+            let (l2, e2) = letter(w);
+            assume.fair_step(l, e, l2, e2)
+        }
     };
-    let gf: Vec<Pred> = assume
-        .recurrent
+    let gf: Vec<Pred> = gf_at
         .iter()
-        .map(|b| Box::new(move |v: u32| eval(b, v)) as Pred)
+        .map(|at| Box::new(move |v: u32| at[v as usize]) as Pred)
         .collect();
     let gf_refs: Vec<&dyn Fn(u32) -> bool> = gf.iter().map(|b| b.as_ref()).collect();
 
@@ -75,7 +110,8 @@ pub(super) fn run(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> R
         product_edges: p.succ.len(),
         initial_states: p.initial,
         tree_memories: p.memories.len(),
-        env_valuations: env.len(),
+        env_valuations: env.valuations(),
+        env_classes: classes.cells_met(),
         monitor_bits: monitors.bits(),
         fair_components: fair.len(),
         micros: 0,
@@ -217,7 +253,7 @@ pub(super) fn run(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> R
 
     // Vacuity.
     if let Some(v) = p.dead_end {
-        let reason = dead_end_reason(spec, assumptions, &p, &env, v);
+        let reason = dead_end_reason(spec, assumptions, &p, classes, v);
         return vacuous(VacuityKind::DeadEnd, reason, lasso::prefix(&p, v), stats);
     }
     let liveness: Vec<String> = assumptions
@@ -349,7 +385,7 @@ fn counterexample(
         kind,
         reason,
         prefix: namer.steps(p, prefix, 0),
-        cycle: namer.steps(p, cycle, prefix.len()),
+        cycle: namer.cycle_steps(p, cycle, prefix.len()),
         violation_step,
         complete,
         also_violated: Vec::new(),
@@ -470,17 +506,19 @@ fn dead_end_reason(
     spec: &Spec,
     assumptions: &[AssumptionPart],
     prod: &Product,
-    env: &EnvSpace,
+    classes: &Classes<'_>,
     v: u32,
 ) -> String {
     let world = &spec.world;
-    let (l, e) = prod.letter(world, env, v);
+    let (l, e) = prod.letter(world, classes, v);
     let s = prod.state[v as usize];
     let a = prod.action[v as usize];
     let s2 = world.tau(s, a).unwrap_or(s);
     let l2 = world.label(s2);
     let mut broken: Vec<String> = Vec::new();
-    for &e2 in &env.bits {
+    // The cells of `s2` are its atoms' classes, the `G b` and the `c` of `G(b -> X c)`
+    // among them: one valuation of each shows what every valuation breaks.
+    for &e2 in &classes.cells(s2).rep {
         for x in assumptions {
             let breaks = match x {
                 AssumptionPart::Always { b } => !b.eval(l2, e2),

@@ -1,54 +1,89 @@
-//! The environment's side of the closed loop: the valuations it can choose, and the
-//! assumptions that restrict its choices (`G b`, `G(b -> X c)`) or its infinite behaviour
-//! (`GF b`, `FG b`, `FG(b -> X c)`, as fairness).
+//! The environment's side of the closed loop: the propositions it drives, and the
+//! assumptions that restrict its choices (`G b`, `G(b -> X c)`) or its infinite
+//! behaviour (`GF b`, `FG b`, `FG(b -> X c)`, as fairness).
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::ltl::{AssumptionPart, BoolExpr, Prop, Symbols};
 
-/// The most environment propositions the verifier enumerates (`2^12` valuations).
-pub const MAX_ENV_PROPS: usize = 12;
+/// The most environment propositions the verifier reads: a spec has at most 64, and a
+/// valuation is a `u64`.
+pub const MAX_ENV_PROPS: usize = 64;
 
-/// The valuations of the environment propositions that anything reads.
+/// The environment propositions that anything reads. The closed loop is explored over
+/// classes of their valuations (`classes`, on the sets of `sets`), never over the `2^k`
+/// valuations themselves.
 pub(super) struct EnvSpace {
-    /// The propositions enumerated, as indices into `Symbols::env`.
+    /// The propositions read, as indices into `Symbols::env`, ascending.
     pub props: Vec<u16>,
-    /// `bits[v]`: valuation `v` as a bitset over `Symbols::env`.
-    pub bits: Vec<u64>,
+    /// The position among `props` of each environment proposition read, by index into
+    /// `Symbols::env`.
+    index: Vec<Option<usize>>,
+    /// Every variable an atom everywhere, so that each class is one valuation: the
+    /// enumeration the classes replace, kept as the tests' reference.
+    pub singletons: bool,
 }
 
 impl EnvSpace {
-    /// All valuations of `props` (indices into `symbols.env`, distinct). Propositions
-    /// that no formula and no tree node reads are left out: the closed loop cannot tell
-    /// their values apart, so enumerating them would only copy the product.
+    /// The space of `props` (indices into `symbols.env`). Propositions that no formula
+    /// and no tree node reads are left out: the closed loop cannot tell their values
+    /// apart.
     pub fn new(mut props: Vec<u16>, symbols: &Symbols) -> Result<EnvSpace> {
         props.sort_unstable();
         props.dedup();
-        if props.len() > MAX_ENV_PROPS {
+        if props.len() > MAX_ENV_PROPS || props.last().is_some_and(|&p| p >= 64) {
             let names: Vec<&str> = props.iter().map(|&i| symbols.name(Prop::Env(i))).collect();
             return Err(Error::new(
                 ErrorKind::NotImplemented,
                 format!(
-                    "the closed loop reads {} environment propositions ({}); the verifier enumerates at most {MAX_ENV_PROPS}",
+                    "the closed loop reads {} environment propositions ({}); the verifier supports at most {MAX_ENV_PROPS}",
                     props.len(),
                     names.join(", ")
                 ),
             ));
         }
-        let bits = (0..1u64 << props.len())
-            .map(|v| {
-                props
-                    .iter()
-                    .enumerate()
-                    .filter(|(j, _)| v >> j & 1 == 1)
-                    .fold(0u64, |acc, (_, &p)| acc | 1 << p)
-            })
-            .collect();
-        Ok(EnvSpace { props, bits })
+        let mut index = vec![None; 64];
+        for (j, &p) in props.iter().enumerate() {
+            index[p as usize] = Some(j);
+        }
+        Ok(EnvSpace {
+            props,
+            index,
+            singletons: false,
+        })
     }
 
-    /// Number of valuations.
-    pub fn len(&self) -> usize {
-        self.bits.len()
+    /// Number of valuations the closed loop can tell apart, `2^k` (saturating).
+    pub fn valuations(&self) -> usize {
+        1usize
+            .checked_shl(self.props.len() as u32)
+            .unwrap_or(usize::MAX)
+    }
+
+    /// The position of environment proposition `p` among those read.
+    pub fn index(&self, p: u16) -> Option<usize> {
+        self.index.get(p as usize).copied().flatten()
+    }
+
+    /// The valuation (a bitset over `Symbols::env`) of a decision diagram variable
+    /// assignment: variable `k - 1 - j` is the `j`-th proposition read, so that the
+    /// numerically least assignment is the least valuation.
+    pub fn bits(&self, assignment: u128) -> u64 {
+        let k = self.props.len();
+        self.props
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| assignment >> (k - 1 - j) & 1 == 1)
+            .fold(0u64, |acc, (_, &p)| acc | 1 << p)
+    }
+
+    /// The variable assignment of a valuation.
+    pub fn assignment(&self, bits: u64) -> u128 {
+        let k = self.props.len();
+        self.props
+            .iter()
+            .enumerate()
+            .filter(|(_, &p)| bits >> p & 1 == 1)
+            .fold(0u128, |acc, (j, _)| acc | 1 << (k - 1 - j))
     }
 }
 
@@ -106,11 +141,6 @@ impl<'a> Assumptions<'a> {
                 .step
                 .iter()
                 .all(|(b, c)| !b.eval(l, e) || c.eval(l2, e2))
-    }
-
-    /// Whether a fair cycle may pass through `(label, env)` (the `FG b` assumptions).
-    pub fn fair_state(&self, label: u64, env: u64) -> bool {
-        self.persistent.iter().all(|b| b.eval(label, env))
     }
 
     /// Whether a fair cycle may take the step from `(l, e)` to `(l2, e2)` (the

@@ -5,7 +5,7 @@ use std::collections::{HashMap, VecDeque};
 
 use serde::Serialize;
 
-use super::env::EnvSpace;
+use super::classes::Classes;
 use super::product::{Product, ROOT};
 use crate::ltl::{Prop, Symbols};
 use crate::tree::Tree;
@@ -23,7 +23,10 @@ pub struct Step {
     pub state_index: u32,
     /// The agent propositions that hold there.
     pub labels: Vec<String>,
-    /// The environment propositions that hold (those the closed loop reads).
+    /// The environment propositions that hold (those the closed loop reads): one
+    /// valuation of the class of valuations the run is in, all of which the closed loop
+    /// answers alike (the least; in a cycle, one that keeps the `FG b` assumptions and,
+    /// where it can, shows a `GF b` not shown yet).
     pub env: Vec<String>,
     /// The tree's memory flags that are set before the tick.
     pub flags: Vec<String>,
@@ -119,11 +122,12 @@ pub(super) struct Namer<'a> {
     pub world: &'a World,
     pub symbols: &'a Symbols,
     pub tree: &'a Tree,
-    pub env: &'a EnvSpace,
+    pub classes: &'a Classes<'a>,
 }
 
 impl Namer<'_> {
-    /// The steps of `ids`, numbered from tick `first`.
+    /// The steps of `ids`, numbered from tick `first`, each with its cell's
+    /// representative valuation.
     pub fn steps(&self, p: &Product, ids: &[u32], first: usize) -> Vec<Step> {
         ids.iter()
             .enumerate()
@@ -131,12 +135,42 @@ impl Namer<'_> {
             .collect()
     }
 
+    /// The steps of a fair cycle `ids`: each with a valuation of its cell that keeps the
+    /// `FG b` assumptions, and, at the first state where a `GF b` not yet shown can
+    /// hold, one where it does (any valuation of a cell has the same successors, so the
+    /// run stays one the closed loop can take).
+    pub fn cycle_steps(&self, p: &Product, ids: &[u32], first: usize) -> Vec<Step> {
+        let recurrent = &self.classes.recurrent;
+        let mut shown = vec![false; recurrent.len()];
+        ids.iter()
+            .enumerate()
+            .map(|(k, &v)| {
+                let (cells, c) = p.class(self.classes, v);
+                let env = (0..recurrent.len())
+                    .filter(|&i| !shown[i])
+                    .find_map(|i| cells.recurrent(c, i))
+                    .unwrap_or_else(|| cells.fair_rep(c));
+                let label = self.world.label(p.state[v as usize]);
+                for (seen, b) in shown.iter_mut().zip(recurrent) {
+                    *seen |= b.eval(label, env);
+                }
+                self.step_with(p, v, first + k, env)
+            })
+            .collect()
+    }
+
     /// Product state `v` as the step at `tick`.
     pub fn step(&self, p: &Product, v: u32, tick: usize) -> Step {
+        let (cells, c) = p.class(self.classes, v);
+        self.step_with(p, v, tick, cells.rep[c as usize])
+    }
+
+    /// Product state `v` as the step at `tick`, the environment showing `env` (a
+    /// valuation of its cell).
+    fn step_with(&self, p: &Product, v: u32, tick: usize, env: u64) -> Step {
         let v = v as usize;
         let s = p.state[v];
         let label = self.world.label(s);
-        let env = self.env.bits[p.env[v] as usize];
         let memory = &p.memories[p.mem[v] as usize];
         Step {
             tick,
@@ -147,7 +181,8 @@ impl Namer<'_> {
                 .map(|i| self.symbols.agent[i].clone())
                 .collect(),
             env: self
-                .env
+                .classes
+                .env()
                 .props
                 .iter()
                 .filter(|&&i| env >> i & 1 == 1)

@@ -2,27 +2,32 @@
 //! synthesis code path.
 //!
 //! [`verify`] explores every reachable combination of world state, tree memory (the
-//! runtime's slots and the flags), environment valuation and task monitor bits, ticking
-//! the tree through `bt-runtime`'s interpreter ([`Machine`](crate::tree::Machine)) with
-//! the timing of `DESIGN.md` (sense, act, the world answers, the environment chooses
-//! `e_{t+1}`). Safety parts are checked by reachability of a bad state or step (the
-//! shortest counterexample); `F`, `GF`, `FG` and responses by a search for a fair cycle
-//! that violates them, with `GF b` assumptions as Büchi fairness and `FG` assumptions
+//! runtime's slots and the flags), class of environment valuations (those that the
+//! formulas read at the state cannot tell apart) and task monitor bits, ticking the tree
+//! through `bt-runtime`'s interpreter ([`Machine`](crate::tree::Machine)) with the timing
+//! of `DESIGN.md` (sense, act, the world answers, the environment chooses `e_{t+1}`).
+//! Safety parts are checked by reachability of a bad state or step (the shortest
+//! counterexample); `F`, `GF`, `FG` and responses by a search for a fair cycle that
+//! violates them, with `GF b` assumptions as Büchi fairness and `FG` assumptions
 //! restricting the cycle. It also checks that the assumptions are not vacuous in the
 //! closed loop: the environment always has a move, some run keeps the assumptions
 //! forever, and every reachable state can still continue into such a run.
 //!
 //! Files: `product` (exploration), `monitor` (the task as observers), `env`
-//! (valuations and assumptions), `fair` (fair components), `lasso` (counterexamples),
-//! `check` (choosing the verdict).
+//! (propositions and assumptions), `sets` (sets of valuations), `classes` (the classes
+//! of valuations at each state), `doomed` (where the environment cannot keep its
+//! assumptions), `fair` (fair components), `lasso` (counterexamples), `check` (choosing
+//! the verdict).
 
 mod check;
+mod classes;
 mod doomed;
 pub(crate) mod env;
 pub mod fair;
 mod lasso;
 pub(crate) mod monitor;
 pub(crate) mod product;
+mod sets;
 #[cfg(test)]
 mod tests;
 
@@ -44,16 +49,23 @@ pub const VERIFY_ENV_VAR: &str = "BT_SYNTH_VERIFY";
 /// The size of the explored closed loop and the time it took.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Stats {
-    /// Reachable product states `(world state, tree memory, environment, monitors)`.
+    /// Reachable product states `(world state, tree memory, class of environment
+    /// valuations, monitors)`.
     pub product_states: usize,
     /// Product edges (steps the environment's assumptions allow).
     pub product_edges: usize,
-    /// Initial product states (one per allowed initial environment valuation).
+    /// Initial product states (one per allowed class of initial environment valuations).
     pub initial_states: usize,
     /// Distinct tree memories (slots and flags) met.
     pub tree_memories: usize,
-    /// Environment valuations enumerated (`2^k` for the `k` propositions read).
+    /// Environment valuations the closed loop covers: `2^k` for the `k` propositions
+    /// read (saturating at `usize::MAX`). They are explored by class (`env_classes`),
+    /// not one by one.
     pub env_valuations: usize,
+    /// Classes of environment valuations explored: the cells of the distinct
+    /// partitions met, a partition being what the formulas read at a world state tell
+    /// apart (states alike share one).
+    pub env_classes: usize,
     /// Task monitor bits per product state.
     pub monitor_bits: usize,
     /// Strongly connected components in which a run can keep the assumptions forever.

@@ -170,6 +170,43 @@ impl Monitors {
         }
     }
 
+    /// The formulas whose value at a state can change a monitor there, whatever its
+    /// neighbours: the bit updates (applied at the state entered), the bad-state
+    /// conditions, the `p` of `G(q -> X p)` (read at the step's target) and the cycle
+    /// conditions of the liveness parts. The `q` of `G(q -> X p)` is in [`Self::edges`].
+    pub fn atoms(&self) -> Vec<&BoolExpr> {
+        let mut out: Vec<&BoolExpr> = Vec::new();
+        for u in &self.updates {
+            match u {
+                Update::Latch(e) => out.push(e),
+                Update::Pending { q, p } => out.extend([q, p]),
+            }
+        }
+        for w in &self.watches {
+            match w {
+                Watch::State(e)
+                | Watch::Invariance { p: e, .. }
+                | Watch::Edge { p: e, .. }
+                | Watch::Recurrence { p: e, .. }
+                | Watch::Persistence { p: e, .. } => out.push(e),
+                Watch::Reach { .. } | Watch::Response { .. } => {}
+            }
+        }
+        out
+    }
+
+    /// The `(q, p)` of every `G(q -> X p)`: `q` matters at a state only where a
+    /// successor can violate `p`.
+    pub fn edges(&self) -> Vec<(&BoolExpr, &BoolExpr)> {
+        self.watches
+            .iter()
+            .filter_map(|w| match w {
+                Watch::Edge { q, p } => Some((q, p)),
+                _ => None,
+            })
+            .collect()
+    }
+
     /// Whether conjunct `k` is a safety part (checked by reachability).
     pub fn is_safety(&self, k: usize) -> bool {
         matches!(

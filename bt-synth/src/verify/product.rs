@@ -1,18 +1,21 @@
 //! The closed loop as an explicit graph: breadth-first exploration of every reachable
-//! product state `(s, tree memory, e, monitor bits)`.
+//! product state `(s, tree memory, cell of e, monitor bits)`.
 //!
 //! A product state is tick t before the tree is ticked: the agent in `s_t`, the tree's
-//! memory from the earlier ticks, the environment's `e_t`, and the task monitors over
+//! memory from the earlier ticks, the class of the environment's `e_t` (a cell of the
+//! valuations that `s_t`'s atoms tell apart, `classes`), and the task monitors over
 //! `w_0 .. w_t`. Its successors: tick the tree once through `bt-runtime`'s interpreter
-//! (action `a_t`, new memory), move to `s_{t+1} = tau(s_t, a_t)` (an unavailable action
-//! leaves the agent in place), and let the environment choose any `e_{t+1}` that the
-//! `G b` and `G(b -> X c)` assumptions allow. Ids are given in discovery order, so the
-//! queue is the id range and the first bad state met is one nearest to the start.
+//! with the cell's representative (action `a_t`, new memory; every valuation of the
+//! cell gives the same), move to `s_{t+1} = tau(s_t, a_t)` (an unavailable action
+//! leaves the agent in place), and let the environment choose any cell of `s_{t+1}`
+//! that the `G b` and `G(b -> X c)` assumptions allow. Ids are given in discovery order,
+//! so the queue is the id range and the first bad state met is one nearest to the start.
 
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
-use super::env::{Assumptions, EnvSpace};
+use super::classes::{Cells, Classes};
+use super::env::Assumptions;
 use super::fair::Graph;
 use super::monitor::Monitors;
 use crate::error::{Error, ErrorKind, Result};
@@ -41,8 +44,10 @@ pub(super) struct Product {
     pub state: Vec<u32>,
     /// Interned tree memory (index into `memories`).
     pub mem: Vec<u32>,
-    /// Environment valuation (index into the [`EnvSpace`]).
-    pub env: Vec<u16>,
+    /// The partition of the world state's valuations (see [`Classes`]).
+    pub part: Vec<u32>,
+    /// Class of the environment valuation: a cell of that partition.
+    pub cell: Vec<u32>,
     /// Task monitor bits.
     pub mon: Vec<u64>,
     /// The world action the tree chooses in each state.
@@ -72,7 +77,7 @@ pub(super) struct Product {
 /// A fast hasher for the small integer keys of the product (SipHash dominates
 /// exploration time otherwise; the keys are not attacker-chosen).
 #[derive(Default)]
-struct Fx(u64);
+pub(super) struct Fx(u64);
 
 impl Hasher for Fx {
     fn write(&mut self, bytes: &[u8]) {
@@ -100,13 +105,12 @@ impl Hasher for Fx {
     }
 }
 
-type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<Fx>>;
+pub(super) type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<Fx>>;
 
 /// What exploration needs to know.
 pub(super) struct Loop<'a> {
     pub world: &'a World,
     pub machine: &'a Machine<'a>,
-    pub env: &'a EnvSpace,
     pub assume: &'a Assumptions<'a>,
     pub monitors: &'a Monitors,
 }
@@ -125,19 +129,27 @@ impl Product {
         self.state.len()
     }
 
-    /// The trace letter of product state `v`: its world label and environment bits.
-    pub fn letter(&self, world: &World, env: &EnvSpace, v: u32) -> (u64, u64) {
+    /// The trace letter of product state `v`: its world label and the environment
+    /// bits of its cell's representative.
+    pub fn letter(&self, world: &World, classes: &Classes<'_>, v: u32) -> (u64, u64) {
+        let (cells, c) = self.class(classes, v);
+        (world.label(self.state[v as usize]), cells.rep[c as usize])
+    }
+
+    /// The partition of product state `v`'s world state and its cell there.
+    pub fn class<'c>(&self, classes: &'c Classes<'_>, v: u32) -> (&'c Cells, u32) {
         let v = v as usize;
-        (world.label(self.state[v]), env.bits[self.env[v] as usize])
+        (classes.part(self.part[v]), self.cell[v])
     }
 
     /// Explore every product state reachable from the initial ones.
-    pub fn explore(l: &Loop<'_>) -> Result<Product> {
+    pub fn explore(l: &Loop<'_>, classes: &mut Classes<'_>) -> Result<Product> {
         let n_task = l.monitors.watches.len();
         let mut p = Product {
             state: Vec::new(),
             mem: Vec::new(),
-            env: Vec::new(),
+            part: Vec::new(),
+            cell: Vec::new(),
             mon: Vec::new(),
             action: Vec::new(),
             start: vec![0],
@@ -150,7 +162,7 @@ impl Product {
             doomed: Vec::new(),
             bad: vec![None; n_task],
         };
-        let mut ids: FxMap<(u32, u32, u16, u64), u32> = FxMap::default();
+        let mut ids: FxMap<(u32, u32, u32, u64), u32> = FxMap::default();
         let mut mem_ids: FxMap<Memory, u32> = FxMap::default();
         let mut intern_mem = |m: Memory, memories: &mut Vec<Memory>| -> u32 {
             if let Some(&id) = mem_ids.get(&m) {
@@ -163,8 +175,9 @@ impl Product {
         };
         // Adds the state if new; returns its id.
         let add = |p: &mut Product,
-                   ids: &mut FxMap<(u32, u32, u16, u64), u32>,
-                   key: (u32, u32, u16, u64),
+                   ids: &mut FxMap<(u32, u32, u32, u64), u32>,
+                   key: (u32, u32, u32, u64),
+                   part: u32,
                    parent: u32|
          -> Result<u32> {
             if let Some(&id) = ids.get(&key) {
@@ -182,7 +195,8 @@ impl Product {
             ids.insert(key, id);
             p.state.push(key.0);
             p.mem.push(key.1);
-            p.env.push(key.2);
+            p.part.push(part);
+            p.cell.push(key.2);
             p.mon.push(key.3);
             p.depth.push(if parent == ROOT {
                 0
@@ -193,14 +207,19 @@ impl Product {
             Ok(id)
         };
 
-        let doomed_at = super::doomed::doomed(l.world, l.env, l.assume);
+        let env = classes.env();
+        let doomed_at = super::doomed::doomed(l.world, env, l.assume);
+        // Per partition, the cell of the doomed search's coarser partition (of the same
+        // label) that holds each of its cells.
+        let mut coarse: FxMap<u32, Vec<u32>> = FxMap::default();
         let s0 = l.world.initial();
         let m0 = intern_mem(l.machine.initial_memory(), &mut p.memories);
         let label0 = l.world.label(s0);
-        for (v, &e) in l.env.bits.iter().enumerate() {
+        let part0 = classes.build(s0)?;
+        for (c, &e) in classes.part(part0).rep.iter().enumerate() {
             if l.assume.allows_state(label0, e) {
-                let key = (s0, m0, v as u16, l.monitors.update(0, label0, e));
-                add(&mut p, &mut ids, key, ROOT)?;
+                let key = (s0, m0, c as u32, l.monitors.update(0, label0, e));
+                add(&mut p, &mut ids, key, part0, ROOT)?;
             }
         }
         p.initial = p.state.len();
@@ -208,13 +227,16 @@ impl Product {
         let safety: Vec<usize> = (0..n_task).filter(|&k| l.monitors.is_safety(k)).collect();
         let mut i = 0usize;
         while i < p.state.len() {
-            let (s, m, v, mon) = (p.state[i], p.mem[i], p.env[i], p.mon[i]);
+            let (s, m, c, mon) = (p.state[i], p.mem[i], p.cell[i], p.mon[i]);
             let label = l.world.label(s);
-            let e = l.env.bits[v as usize];
-            let doomed = doomed_at
-                .get(s as usize * l.env.bits.len() + v as usize)
-                .copied()
-                .unwrap_or(false);
+            let reps = &classes.part(p.part[i]).rep;
+            let e = reps[c as usize];
+            let doomed = !doomed_at.is_empty() && {
+                let map = coarse
+                    .entry(p.part[i])
+                    .or_insert_with(|| reps.iter().map(|&r| doomed_at.cell(label, r)).collect());
+                doomed_at.at(s, map[c as usize])
+            };
             // A violation where the environment is doomed is no counterexample: no run
             // that keeps the assumptions passes there.
             for &k in &safety {
@@ -232,12 +254,13 @@ impl Product {
             let m2 = intern_mem(memory, &mut p.memories);
             let label2 = l.world.label(s2);
             let before = p.succ.len();
-            for (v2, &e2) in l.env.bits.iter().enumerate() {
+            let part2 = classes.build(s2)?;
+            for (c2, &e2) in classes.part(part2).rep.iter().enumerate() {
                 if !l.assume.allows_step(label, e, label2, e2) {
                     continue;
                 }
-                let key = (s2, m2, v2 as u16, l.monitors.update(mon, label2, e2));
-                let j = add(&mut p, &mut ids, key, i as u32)?;
+                let key = (s2, m2, c2 as u32, l.monitors.update(mon, label2, e2));
+                let j = add(&mut p, &mut ids, key, part2, i as u32)?;
                 p.succ.push(j);
                 for &k in &safety {
                     if p.bad[k].is_none()

@@ -10,11 +10,21 @@ use crate::tree::{Action, Condition, Entry, Flag, MoveTable, Node, NodeId};
 /// `home -forward-> hall -forward-> lab`, and `back` the other way; the environment's
 /// `busy` and `door`.
 fn spec(task: &str, assumptions: &[&str]) -> Spec {
+    spec_with(task, assumptions, &[])
+}
+
+/// [`spec`], with more environment propositions `more` after `busy` and `door`.
+fn spec_with(task: &str, assumptions: &[&str], more: &[&str]) -> Spec {
     let list: Vec<String> = assumptions.iter().map(|a| format!("{a:?}")).collect();
+    let env: Vec<String> = ["busy", "door"]
+        .iter()
+        .chain(more)
+        .map(|e| format!("{e:?}"))
+        .collect();
     let text = format!(
         r#"
 task = {task:?}
-environment = ["busy", "door"]
+environment = [{}]
 assumptions = [{}]
 [world]
 kind = "explicit"
@@ -32,6 +42,7 @@ home = ["home"]
 hall = ["hall"]
 lab = ["goal"]
 "#,
+        env.join(", "),
         list.join(", ")
     );
     Spec::parse(Source::new("spec.toml", text)).unwrap()
@@ -562,7 +573,9 @@ fn bad_assumptions_and_limits_are_errors() {
     };
     assert_eq!(verify(&s, &t, &[bad]).unwrap_err().kind, ErrorKind::Spec);
 
-    let names: Vec<String> = (0..13).map(|i| format!("e{i}")).collect();
+    // Every environment proposition a spec can declare is read, and the closed loop
+    // is explored by class: one here, where the agent never enters `A`.
+    let names: Vec<String> = (0..64).map(|i| format!("e{i}")).collect();
     let list: Vec<String> = names.iter().map(|n| format!("{n:?}")).collect();
     let text = format!(
         "task = \"G(({}) -> !A)\"\nenvironment = [{}]\n[world]\nkind = \"grid\"\nmap = \"\"\"\n#S.A#\n\"\"\"\n[world.legend]\n\"#\" = [\"obstacle\"]\n\".\" = []\n\"A\" = [\"A\"]\n",
@@ -578,10 +591,22 @@ fn bad_assumptions_and_limits_are_errors() {
         regions: Vec::new(),
         guards: Vec::new(),
     };
-    let e = verify(&s, &t, &[]).unwrap_err();
+    let v = verify(&s, &t, &[]).unwrap();
+    assert!(v.is_verified(), "{v:?}");
+    assert_eq!(v.stats().env_valuations, usize::MAX, "2^64, saturated");
+    assert_eq!(v.stats().env_classes, 1);
+    // Past the limit (no spec gets there: it declares at most 64), the same error as
+    // before.
+    let symbols = crate::ltl::Symbols {
+        agent: Vec::new(),
+        env: (0..65).map(|i| format!("e{i}")).collect(),
+    };
+    let e = super::env::EnvSpace::new((0..65).collect(), &symbols)
+        .err()
+        .unwrap();
     assert_eq!(e.kind, ErrorKind::NotImplemented);
     assert!(
-        e.message.contains("13 environment propositions"),
+        e.message.contains("65 environment propositions"),
         "{}",
         e.message
     );
@@ -620,4 +645,232 @@ fn doomed_positions_are_searched_unless_one_valuation_keeps_everything() {
     let found = doomed(&s.world, &env, &Assumptions::split(&parts));
     assert!(!found.is_empty());
     assert!(found.iter().all(|&d| d), "{found:?}");
+}
+
+/// `m` one-cell rooms `Rj` below a corridor, walled from each other, and the task
+/// `G !obstacle` and `F Rj & G(ej -> X !Rj)` for each, with `GF !ej` declared: the agent waits above a
+/// room until `ej` is low. `m` environment propositions, each read only next to its room.
+fn rooms(m: usize) -> Spec {
+    let chars: Vec<char> = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRTUVWXYZ0123456789"
+        .chars()
+        .collect();
+    let corridor = format!("#S{}#", ".".repeat(2 * m - 2));
+    let below: String = (0..2 * m + 1)
+        .map(|c| if c % 2 == 1 { chars[c / 2] } else { '#' })
+        .collect();
+    let task: Vec<String> = (0..m)
+        .map(|j| format!("F R{j} & G(e{j} -> X !R{j})"))
+        .collect();
+    let env: Vec<String> = (0..m).map(|j| format!("\"e{j}\"")).collect();
+    let fair: Vec<String> = (0..m).map(|j| format!("\"GF !e{j}\"")).collect();
+    let legend: Vec<String> = (0..m)
+        .map(|j| format!("\"{}\" = [\"R{j}\"]", chars[j]))
+        .collect();
+    let text = format!(
+        "task = \"G !obstacle & {}\"\nenvironment = [{}]\nassumptions = [{}]\nmode = \"strict\"\n[world]\nkind = \"grid\"\nstart = \"S\"\nmap = \"\"\"\n{corridor}\n{below}\n\"\"\"\n[world.legend]\n\"#\" = [\"obstacle\"]\n\".\" = []\n{}\n",
+        task.join(" & "),
+        env.join(", "),
+        fair.join(", "),
+        legend.join("\n")
+    );
+    Spec::parse(Source::new("rooms.toml", text)).unwrap()
+}
+
+/// With 16 and 32 environment propositions the closed loop is explored by class: a
+/// synthesized tree verifies, and one whose guards no longer look at `ej` enters a room
+/// while `ej` holds.
+#[test]
+fn many_environment_propositions_are_explored_by_class() {
+    for m in [16, 32] {
+        let s = rooms(m);
+        let syn = crate::synth::synthesize(&s).unwrap();
+        let v = verify_synthesis(&s, &syn).unwrap();
+        assert!(v.is_verified(), "{m} rooms: {}", v.summary());
+        let st = v.stats();
+        assert_eq!(st.env_valuations, 1usize << m);
+        // A few classes per state where one room's `ej` matters, one elsewhere.
+        assert!(
+            st.env_classes <= 4 * s.world.num_states(),
+            "{m} rooms: {st:?}"
+        );
+        let mut blind = syn.tree.clone();
+        for g in &mut blind.guards {
+            *g = BoolExpr::Const(true);
+        }
+        let v = verify(&s, &blind, &assumptions_of(&s, &syn)).unwrap();
+        let c = v
+            .counterexample()
+            .unwrap_or_else(|| panic!("{m} rooms: {}", v.summary()));
+        assert!(c.conjunct.starts_with("G(e"), "{m} rooms: {}", v.summary());
+        // The run shows `ej` the tick before it enters `Rj`.
+        let all: Vec<&Step> = c.prefix.iter().chain(&c.cycle).collect();
+        let at = c.violation_step.unwrap();
+        let j = c.conjunct[2..].split(' ').next().unwrap();
+        assert!(all[at - 1].env.iter().any(|e| e == j), "{c:?}");
+    }
+}
+
+/// The classes give the verdicts of enumerating every valuation: random trees in the
+/// three-room world, against tasks and assumptions of every form, checked both ways.
+#[test]
+fn classes_give_the_verdicts_of_enumeration() {
+    const TASKS: &[&str] = &[
+        "F goal",
+        "G !goal",
+        "GF goal & GF home",
+        "FG goal",
+        "G(busy -> F goal)",
+        "F goal & G(busy -> X !goal)",
+        "F goal & G(busy -> !goal)",
+        "G(hall -> G !home)",
+        "G(busy -> GF home)",
+        "G(door -> FG goal)",
+        "GF goal & G(door -> X !hall) & G(busy -> F home)",
+        "G(busy & door -> !hall) & F goal",
+    ];
+    const ASSUMPTIONS: &[&[&str]] = &[
+        &[],
+        &["GF !busy"],
+        &["GF !busy", "G(!busy -> X(goal -> !busy))"],
+        &["FG !busy"],
+        &["FG(hall -> X !busy)"],
+        &["G busy", "GF !busy"],
+        &["GF home"],
+        &["G(busy -> X !busy)", "GF !busy"],
+        &["GF door", "GF !door", "FG !busy"],
+        &["G !(busy & door)", "GF busy", "GF door"],
+        &["FG door", "GF busy", "G(hall -> X !door)"],
+        &["G(door -> X door)", "GF !door"],
+    ];
+    const GUARDS: &[&str] = &[
+        "true",
+        "true",
+        "busy",
+        "!busy",
+        "door",
+        "!door",
+        "busy & !door",
+        "busy | door",
+    ];
+    // Half the cases read 8 propositions, so that the sets are decision diagrams.
+    const MORE: &[&str] = &["x0", "x1", "x2", "x3", "x4", "x5"];
+    const MORE_GUARDS: &[&str] = &["x0", "!x1 & busy", "x2 | door", "x3 -> x4"];
+    const MORE_ASSUMPTIONS: &[&str] = &["G(x0 -> X !x1)", "GF (x2 & x5)", "G !(x3 & x4)"];
+    const STATES: &[&str] = &["home", "hall", "lab"];
+    const ACTIONS: &[&str] = &["stay", "forward", "back"];
+    let mut next = xorshift(0x2545_f491_4f6c_dd1d);
+    let (mut verified, mut failed) = (0, 0);
+    for case in 0..600 {
+        let wide = next(2) == 1;
+        let mut assumptions = ASSUMPTIONS[next(ASSUMPTIONS.len())].to_vec();
+        let guards: Vec<&str> = if wide {
+            assumptions.push(MORE_ASSUMPTIONS[next(MORE_ASSUMPTIONS.len())]);
+            GUARDS.iter().chain(MORE_GUARDS).copied().collect()
+        } else {
+            GUARDS.to_vec()
+        };
+        let more = if wide { MORE } else { &[] };
+        let s = spec_with(TASKS[next(TASKS.len())], &assumptions, more);
+        let mut b = Build::new(&s);
+        let policy = |b: &mut Build, next: &mut dyn FnMut(usize) -> usize| {
+            let rows: Vec<(&str, Vec<(&str, &str)>)> = STATES
+                .iter()
+                .map(|&st| {
+                    let n = 1 + next(2);
+                    let row = (0..n)
+                        .map(|_| (ACTIONS[next(3)], guards[next(guards.len())]))
+                        .collect();
+                    (st, row)
+                })
+                .collect();
+            let rows: Vec<(&str, &[(&str, &str)])> =
+                rows.iter().map(|(st, r)| (*st, r.as_slice())).collect();
+            b.policy(&rows)
+        };
+        let root = match next(3) {
+            0 => policy(&mut b, &mut next),
+            1 => {
+                let c1 = b.cond(guards[next(guards.len())]);
+                let p1 = policy(&mut b, &mut next);
+                let f1 = b.fallback(vec![c1, p1]);
+                let c2 = b.cond(["goal", "home", "hall & door"][next(3)]);
+                let p2 = policy(&mut b, &mut next);
+                let f2 = b.fallback(vec![c2, p2]);
+                b.seq(vec![f1, f2], next(2) == 1)
+            }
+            _ => {
+                // A flag set on one formula and cleared on another picks the policy.
+                let f = b.flag();
+                let g = b.cond(["goal", "busy", "door & hall"][next(3)]);
+                let clear = b.add(Node::Action(Action::ClearFlag(f)));
+                let met = b.seq(vec![g, clear], false);
+                let q = b.cond(guards[next(guards.len())]);
+                let set = b.add(Node::Action(Action::SetFlag(f)));
+                let trig = b.seq(vec![q, set], false);
+                let yes = b.cond("true");
+                let monitor = b.fallback(vec![met, trig, yes]);
+                let pending = b.add(Node::Condition(Condition::Flag(f)));
+                let p1 = policy(&mut b, &mut next);
+                let serve = b.seq(vec![pending, p1], false);
+                let p2 = policy(&mut b, &mut next);
+                let act = b.fallback(vec![serve, p2]);
+                b.seq(vec![monitor, act], false)
+            }
+        };
+        let tree = b.done(root);
+        let parts = declared(&s);
+        let by_class = check::run_with(&s, &tree, &parts, false).unwrap();
+        let by_valuation = check::run_with(&s, &tree, &parts, true).unwrap();
+        assert_eq!(
+            outcome(&by_class),
+            outcome(&by_valuation),
+            "case {case}: {}\n{tree:?}",
+            s.task
+                .iter()
+                .map(|c| c.text.as_str())
+                .collect::<Vec<_>>()
+                .join(" & ")
+        );
+        assert!(by_class.stats().product_states <= by_valuation.stats().product_states);
+        if by_class.is_verified() {
+            verified += 1;
+        } else {
+            failed += 1;
+        }
+    }
+    // Both verdicts are common, so the comparison means something.
+    assert!(
+        verified > 30 && failed > 30,
+        "{verified} verified, {failed} not"
+    );
+}
+
+/// What must not depend on exploring by class: the verdict, what is violated and
+/// where, and what is vacuous.
+fn outcome(v: &Verdict) -> String {
+    match v {
+        Verdict::Verified { .. } => "verified".into(),
+        Verdict::Counterexample {
+            counterexample: c, ..
+        } => format!(
+            "{} {:?} also {:?} at {:?} prefix {} complete {}",
+            c.conjunct,
+            c.kind,
+            c.also_violated,
+            c.violation_step,
+            c.prefix.len(),
+            c.complete
+        ),
+        Verdict::Vacuous { vacuity, .. } => format!("{:?} {}", vacuity.kind, vacuity.path.len()),
+    }
+}
+
+/// A seeded pseudo-random choice among `n` (xorshift), for reproducible random cases.
+pub(super) fn xorshift(mut seed: u64) -> impl FnMut(usize) -> usize {
+    move |n: usize| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % n as u64) as usize
+    }
 }
