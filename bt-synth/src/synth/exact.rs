@@ -48,14 +48,9 @@ impl Engine {
         let ne = crate::game::monitors::mentioned_env(task, assumptions).len();
         let nb = crate::game::monitors::monitor_bits(task, assumptions).len();
         let vars = ne + nb;
-        let positions = spec
-            .world
-            .num_states()
-            .checked_shl(vars as u32)
-            .unwrap_or(usize::MAX);
         if ne > crate::synth::envspace::MAX_ENV
             || nb > crate::game::arena::MAX_BITS
-            || positions > crate::game::arena::MAX_POSITIONS
+            || positions(spec.world.num_states(), vars as u32) > crate::game::arena::MAX_POSITIONS
             || vars >= SYMBOLIC_FROM_VARS
         {
             Engine::Symbolic
@@ -70,7 +65,8 @@ impl Engine {
 pub struct GameSize {
     /// Positions (state x valuation x monitor bits).
     pub positions: usize,
-    /// Agent moves between positions and environment nodes, and environment answers.
+    /// Agent moves between positions and environment nodes, and environment answers
+    /// (0 for the symbolic game, whose edges are not enumerated).
     pub edges: usize,
 }
 
@@ -206,9 +202,20 @@ fn solve_symbolic(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved>
 fn symbolic_size(arena: &SymArena<'_>) -> GameSize {
     let vars = (arena.env.len() + arena.bits.len()) as u32;
     GameSize {
-        positions: arena.ns.checked_shl(vars).unwrap_or(usize::MAX),
+        positions: positions(arena.ns, vars),
         edges: 0,
     }
+}
+
+/// `states x 2^vars`, saturating.
+fn positions(states: usize, vars: u32) -> usize {
+    if vars >= 64 {
+        return usize::MAX;
+    }
+    (states as u128)
+        .saturating_mul(1u128 << vars)
+        .try_into()
+        .unwrap_or(usize::MAX)
 }
 
 /// Whether the agent wins `task` under `assumptions`, on the game [`Engine::for_task`]
