@@ -99,3 +99,24 @@ fn a_wait_the_environment_could_end_only_by_dooming_itself_is_no_wait() {
     let err = synthesize(&load("wait-ended-only-by-self-doom.toml")).expect_err("no solution");
     assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
 }
+
+#[test]
+fn both_games_give_a_verified_tree_when_no_step_has_triggered_yet() {
+    // `synthesize` verifies its tree; an unverified one is an `Unverified` error.
+    for game in ["explicit", "symbolic"] {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_bt-synth-cli"))
+            .args(["-q", "synth"])
+            .arg(
+                Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("regressions/offered-before-any-step.toml"),
+            )
+            .env("BT_SYNTH_GAME", game)
+            .output()
+            .expect("run bt-synth");
+        assert!(
+            out.status.success(),
+            "{game}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}

@@ -41,8 +41,13 @@ pub fn extract(
     assumptions: &[AssumptionPart],
 ) -> Result<Tree> {
     let reached = reachable(spec, g, sol);
-    let mut patterns: Vec<u32> = (0..g.ns as u32)
-        .flat_map(|s| g.splits(s).iter().map(|p| p.pattern).collect::<Vec<_>>())
+    // Pattern 0 too: at the first tick no step has triggered anything, and the tree's
+    // `Offered` monitors must have a branch for it even where every split fires one.
+    let mut patterns: Vec<u32> = std::iter::once(0)
+        .chain(
+            (0..g.ns as u32)
+                .flat_map(|s| g.splits(s).iter().map(|p| p.pattern).collect::<Vec<_>>()),
+        )
         .collect();
     patterns.sort_unstable();
     patterns.dedup();
