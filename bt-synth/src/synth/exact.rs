@@ -119,30 +119,19 @@ pub fn solve_spec_from(
         let tree = extract(spec, &arena, &sol, assumptions);
         // Ids are 16-bit: a larger tree is refused with the figure, never wrapped.
         tree.check_size(spec)?;
-        let started = Instant::now();
-        let verdict = crate::verify::verify(spec, &tree, assumptions)?;
-        verify_micros += started.elapsed().as_micros();
-        match verdict {
-            Verdict::Verified { .. } => {
-                return Ok(Solved {
-                    tree: Some(tree),
-                    size: size(&arena),
-                    verify_micros,
-                })
-            }
-            Verdict::Vacuous { .. } if !strong => {
-                strong = true;
-                let allowed = Bits::from_bools(&env_wins(&arena));
-                sol = solve_within(&arena, Some(&allowed));
-            }
-            Verdict::Vacuous { .. } => return Ok(none(verify_micros)),
-            other => {
-                let e = crate::verify::unverified_error(&other, "the tree extracted from the game");
-                let mut err = super::internal(spec, &e.message);
-                err.notes.extend(e.notes);
-                return Err(err);
-            }
+        if verified(spec, &tree, assumptions, &mut verify_micros, "game")? {
+            return Ok(Solved {
+                tree: Some(tree),
+                size: size(&arena),
+                verify_micros,
+            });
         }
+        if strong {
+            return Ok(none(verify_micros));
+        }
+        strong = true;
+        let allowed = Bits::from_bools(&env_wins(&arena));
+        sol = solve_within(&arena, Some(&allowed));
     }
 }
 
@@ -162,38 +151,53 @@ fn solve_symbolic(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved>
         }
         let tree = symbolic::extract::extract(spec, &mut arena, &sol, assumptions)?;
         tree.check_size(spec)?;
-        let started = Instant::now();
-        let verdict = crate::verify::verify(spec, &tree, assumptions)?;
-        verify_micros += started.elapsed().as_micros();
-        match verdict {
-            Verdict::Verified { .. } => {
-                return Ok(Solved {
-                    tree: Some(tree),
-                    size: symbolic_size(&arena),
-                    verify_micros,
-                })
-            }
-            Verdict::Vacuous { .. } if !strong => {
-                strong = true;
-                let allowed = symbolic::keep::env_wins(&mut arena);
-                sol = symbolic::solve::solve_within(&mut arena, Some(&allowed));
-            }
-            Verdict::Vacuous { .. } => {
-                return Ok(Solved {
-                    tree: None,
-                    size: GameSize::default(),
-                    verify_micros,
-                })
-            }
-            other => {
-                let e = crate::verify::unverified_error(
-                    &other,
-                    "the tree extracted from the symbolic game",
-                );
-                let mut err = super::internal(spec, &e.message);
-                err.notes.extend(e.notes);
-                return Err(err);
-            }
+        if verified(
+            spec,
+            &tree,
+            assumptions,
+            &mut verify_micros,
+            "symbolic game",
+        )? {
+            return Ok(Solved {
+                tree: Some(tree),
+                size: symbolic_size(&arena),
+                verify_micros,
+            });
+        }
+        if strong {
+            return Ok(Solved {
+                tree: None,
+                size: GameSize::default(),
+                verify_micros,
+            });
+        }
+        strong = true;
+        let allowed = symbolic::keep::env_wins(&mut arena);
+        sol = symbolic::solve::solve_within(&mut arena, Some(&allowed));
+    }
+}
+
+/// Verify a tree extracted from the `game`: `true` when verified, `false` when it wins
+/// only vacuously; any other verdict is an internal error. Adds the time to `micros`.
+fn verified(
+    spec: &Spec,
+    tree: &Tree,
+    assumptions: &[AssumptionPart],
+    micros: &mut u128,
+    game: &str,
+) -> Result<bool> {
+    let started = Instant::now();
+    let verdict = crate::verify::verify(spec, tree, assumptions)?;
+    *micros += started.elapsed().as_micros();
+    match verdict {
+        Verdict::Verified { .. } => Ok(true),
+        Verdict::Vacuous { .. } => Ok(false),
+        other => {
+            let what = format!("the tree extracted from the {game}");
+            let e = crate::verify::unverified_error(&other, &what);
+            let mut err = super::internal(spec, &e.message);
+            err.notes.extend(e.notes);
+            Err(err)
         }
     }
 }
