@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use crate::error::{Error, ErrorKind, Result};
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, TaskPart};
 use crate::spec::Spec;
-use crate::synth::envspace::{EnvSpace, MAX_ENV};
+use crate::game::envspace::{EnvSpace, MAX_ENV};
 use crate::world::{prefetch, InMove, LabelClasses, World};
 
 /// Most monitor bits a game may need (positions grow as `2^bits`).

@@ -155,8 +155,10 @@ fn env_wins_in(v: &View<'_, '_>) -> Vec<bool> {
     env_attr(v, &z, &all)
 }
 
-/// Whether the assumptions of `g` can be kept by the environment from every position
-/// the agent can lead the play to.
+/// Whether the environment can keep the assumptions of `g` against every agent: from
+/// some initial valuation (the start's valuation is the environment's to pick), it has
+/// a strategy that keeps them whatever moves of the world the agent makes. Where it
+/// answers into a position it cannot keep them from, that is its own doing.
 pub fn keepable(g: &Arena<'_>) -> bool {
     if g.initial.is_empty() {
         return false;
@@ -166,34 +168,7 @@ pub fn keepable(g: &Arena<'_>) -> bool {
     }
     let v = View::new(g, true);
     let win = env_wins_in(&v);
-    let mut reach = vec![false; v.num_positions()];
-    let mut stack: Vec<usize> = g.initial.iter().map(|&p| v.fold(p)).collect();
-    for &p in &stack {
-        reach[p] = true;
-    }
-    while let Some(p) = stack.pop() {
-        if !win[p] {
-            return false;
-        }
-        // Any move, even one the task forbids, must leave the environment an answer.
-        let (_, s, e) = g.decode(p);
-        let tr = g.trig_of[g.class(s) * g.nv + e] as usize;
-        if g.world
-            .moves(s)
-            .any(|(_, t)| g.allowed[g.class(t) * g.ntrig + tr] == 0)
-        {
-            return false;
-        }
-        v.actions(p, |_, n| {
-            v.answers(n, |q| {
-                if !reach[q] {
-                    reach[q] = true;
-                    stack.push(q);
-                }
-            })
-        });
-    }
-    true
+    g.initial.iter().any(|&p| win[v.fold(p)])
 }
 
 /// Whether the environment keeps every assumption by holding one valuation for ever,

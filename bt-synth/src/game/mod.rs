@@ -20,6 +20,7 @@
 
 pub mod arena;
 pub mod bits;
+pub mod envspace;
 pub mod extract;
 pub mod keep;
 pub mod monitors;

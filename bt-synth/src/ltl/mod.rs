@@ -99,6 +99,19 @@ pub enum TaskPart {
 }
 
 impl TaskPart {
+    /// Whether it is a safety conjunct (`G p`, `G(q -> p)`, `G(q -> X p)`,
+    /// `G(q -> G p)`): one a finite run can break.
+    #[must_use]
+    pub fn is_safety(&self) -> bool {
+        matches!(
+            self,
+            TaskPart::Safety { .. }
+                | TaskPart::ConditionalSafety { .. }
+                | TaskPart::NextResponse { .. }
+                | TaskPart::Invariance { .. }
+        )
+    }
+
     /// Its Boolean formulas: `q` (where there is one), then `p`.
     #[must_use]
     pub fn formulas(&self) -> Vec<&BoolExpr> {
@@ -180,6 +193,16 @@ pub enum AssumptionPart {
 }
 
 impl AssumptionPart {
+    /// Whether it is a safety assumption (`G b`, `G(b -> X c)`): one a finite run can
+    /// break.
+    #[must_use]
+    pub fn is_safety(&self) -> bool {
+        matches!(
+            self,
+            AssumptionPart::Always { .. } | AssumptionPart::Transition { .. }
+        )
+    }
+
     /// Its Boolean formulas: `b`, then `c` where there is one.
     #[must_use]
     pub fn formulas(&self) -> Vec<&BoolExpr> {

@@ -1,9 +1,11 @@
 //! Explanations from the game: the smallest set of task conjuncts that still has no
-//! solution (conjuncts dropped one at a time while it stays unsolvable), the state the
-//! environment wins from, and what derive mode would add.
+//! solution (conjuncts dropped one at a time while it stays unsolvable), why in the
+//! world's terms where the world alone decides it, the environment's counter-play, and
+//! what derive mode would add. Every fact a message states is computed here, on the
+//! game or the world.
 
 use super::exact::wins_with;
-use super::{heuristic, labels, mine};
+use super::{labels, mine};
 use std::collections::HashMap;
 
 use crate::error::{Error, ErrorKind, Explanation, PlayStep, Result};
@@ -22,7 +24,7 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
         .map(|&i| format!("`{}`", spec.task[i].text))
         .collect();
     let core_line = if core.is_empty() {
-        "the declared assumptions cannot be kept from the start: no initial valuation satisfies them"
+        "the declared assumptions alone leave the agent without a winning strategy, whatever the task"
             .to_string()
     } else {
         format!(
@@ -30,13 +32,7 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             names.join(", ")
         )
     };
-    // The planner's reasons say why in the world's terms; the game confirms them. Strict
-    // mode names the game's own reason, so it does not run the planner.
-    let planner = (!strict).then(|| heuristic(spec));
-    let mut err = match planner {
-        Some(Err(e)) if e.kind == ErrorKind::Unsatisfiable => e,
-        _ => own_error(spec, &core, strict),
-    };
+    let mut err = own_error(spec, declared, &core, strict);
     let explanation = err.explanation.get_or_insert_with(|| {
         Box::new(Explanation {
             conjunct: "the task".to_string(),
@@ -123,7 +119,7 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
 fn minimal_core(spec: &Spec, declared: &[AssumptionPart]) -> Result<Vec<usize>> {
     let mut keep: Vec<usize> = (0..spec.task.len()).collect();
     let mut order: Vec<usize> = keep.clone();
-    order.sort_by_key(|&i| is_safety(&spec.task[i].kind));
+    order.sort_by_key(|&i| spec.task[i].kind.is_safety());
     for i in order {
         let rest: Vec<usize> = keep.iter().copied().filter(|&j| j != i).collect();
         if !wins_with(spec, &rest, declared)? {
@@ -133,46 +129,56 @@ fn minimal_core(spec: &Spec, declared: &[AssumptionPart]) -> Result<Vec<usize>> 
     Ok(keep)
 }
 
-pub(super) fn is_safety(kind: &TaskPart) -> bool {
-    matches!(
-        kind,
-        TaskPart::Safety { .. }
-            | TaskPart::ConditionalSafety { .. }
-            | TaskPart::NextResponse { .. }
-            | TaskPart::Invariance { .. }
-    )
-}
-
-fn own_error(spec: &Spec, core: &[usize], strict: bool) -> Error {
-    let start = spec.world.state_name(spec.world.initial());
+/// The error for the smallest unsolvable set `core`: the goal it names, and why, in the
+/// world's terms where they decide it (no goal state reachable through the states the
+/// safety conjuncts allow; no run of the world at all, where the environment has no
+/// say), else the game's (the environment can keep the agent from it).
+fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: bool) -> Error {
+    let world = &spec.world;
+    let start = world.state_name(world.initial());
     // Name the goal the environment keeps the agent from, else the safety conjunct.
     let named = core
         .iter()
         .copied()
-        .find(|&i| !is_safety(&spec.task[i].kind))
+        .find(|&i| !spec.task[i].kind.is_safety())
         .or(core.first().copied());
     let text = named.map_or_else(|| "the task".to_string(), |i| spec.task[i].text.clone());
-    let under = if strict {
-        "under the declared assumptions alone"
-    } else {
-        "even with the assumptions synthesis may derive"
-    };
-    let reason = if core.is_empty() {
-        format!(
-            "no environment valuation keeps the declared assumptions in the start state {start}"
-        )
-    } else if core.len() == 1 {
-        format!("the environment can keep the agent from meeting `{text}` from the start {start}, {under}")
-    } else {
+    let with_others = {
         let others: Vec<&str> = core
             .iter()
             .filter(|&&i| Some(i) != named)
             .map(|&i| spec.task[i].text.as_str())
             .collect();
-        format!(
-            "the environment can keep the agent from meeting `{text}` together with `{}` from the start {start}, {under}",
-            others.join("` and `")
-        )
+        if others.is_empty() {
+            format!("`{text}`")
+        } else {
+            format!("`{text}` together with `{}`", others.join("` and `"))
+        }
+    };
+    let env_has_say = !crate::game::monitors::mentioned_env(&spec.task, declared).is_empty();
+    let under = if declared.is_empty() {
+        ""
+    } else if strict {
+        ", under the declared assumptions alone"
+    } else {
+        ", even with the assumptions derive mode may add"
+    };
+    let mut chain = Vec::new();
+    let s0_label = world.label(world.initial());
+    let violated_at_start = core.iter().copied().find(|&i| {
+        matches!(&spec.task[i].kind, TaskPart::Safety { p } if !p.eval(s0_label, 0))
+    });
+    let reason = if let Some(i) = violated_at_start {
+        format!("the start state {start} violates `{}`", spec.task[i].text)
+    } else if core.is_empty() {
+        format!("under the declared assumptions the agent cannot win from the start {start} even with no task conjunct")
+    } else if let Some(why) = named.and_then(|i| unreachable_goal(spec, core, i)) {
+        chain.push(why.clone());
+        why
+    } else if !env_has_say {
+        format!("no run of the world from the start {start} meets {with_others}")
+    } else {
+        format!("the environment can keep the agent from meeting {with_others} from the start {start}{under}")
     };
     let mut err = Error::new(
         ErrorKind::Unsatisfiable,
@@ -187,10 +193,62 @@ fn own_error(spec: &Spec, core: &[usize], strict: bool) -> Error {
         conjunct: text,
         state: start,
         reason,
-        chain: Vec::new(),
+        chain,
         ..Default::default()
     }));
     err
+}
+
+/// Where goal conjunct `goal` of `core` asks for states that no path from the start
+/// reaches through the states its `G p` conjuncts allow: that fact, in words.
+fn unreachable_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<String> {
+    let p = match &spec.task[goal].kind {
+        TaskPart::Reach { p }
+        | TaskPart::Recurrence { p, .. }
+        | TaskPart::Persistence { p, .. } => p,
+        _ => return None,
+    };
+    let world = &spec.world;
+    let fences: Vec<usize> = core
+        .iter()
+        .copied()
+        .filter(|&i| matches!(spec.task[i].kind, TaskPart::Safety { .. }))
+        .collect();
+    let allowed = |s: u32| {
+        fences.iter().all(|&i| match &spec.task[i].kind {
+            TaskPart::Safety { p } => p.eval(world.label(s), 0),
+            _ => true,
+        })
+    };
+    let s0 = world.initial();
+    if !allowed(s0) {
+        return None;
+    }
+    let mut seen = vec![false; world.num_states()];
+    let mut stack = vec![s0];
+    seen[s0 as usize] = true;
+    while let Some(s) = stack.pop() {
+        if p.eval(world.label(s), 0) {
+            return None;
+        }
+        for t in world.post(s) {
+            if allowed(t) && !seen[t as usize] {
+                seen[t as usize] = true;
+                stack.push(t);
+            }
+        }
+    }
+    let through = if fences.is_empty() {
+        String::new()
+    } else {
+        let names: Vec<&str> = fences.iter().map(|&i| spec.task[i].text.as_str()).collect();
+        format!(" through states allowed by `{}`", names.join("` and `"))
+    };
+    Some(format!(
+        "no state where `{}` holds can be reached from the start {}{through}",
+        p.display(&spec.symbols),
+        world.state_name(s0)
+    ))
 }
 
 /// One play from a losing start: the agent runs `tree` (derive mode's), the environment

@@ -48,7 +48,7 @@ impl Engine {
         let ne = crate::game::monitors::mentioned_env(task, assumptions).len();
         let nb = crate::game::monitors::monitor_bits(task, assumptions).len();
         let vars = ne + nb;
-        if ne > crate::synth::envspace::MAX_ENV
+        if ne > crate::game::envspace::MAX_ENV
             || nb > crate::game::arena::MAX_BITS
             || positions(spec.world.num_states(), vars as u32) > crate::game::arena::MAX_POSITIONS
             || vars >= SYMBOLIC_FROM_VARS
@@ -305,5 +305,53 @@ fn size(arena: &Arena<'_>) -> GameSize {
     GameSize {
         positions,
         edges: edges * arena.nm,
+    }
+}
+
+/// The moves the agent can guarantee to its goals from the start, summed over its goal
+/// tables, when it wins `spec` under `assumptions`: derive mode's measure for
+/// preferring one assumption over another that serves as well.
+pub fn start_cost(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<u64>> {
+    match Engine::for_task(spec, &spec.task, assumptions) {
+        Engine::Explicit => {
+            let arena = Arena::new(spec, assumptions)?;
+            let sol = solve(&arena);
+            if !sol.wins {
+                return Ok(None);
+            }
+            let st = &sol.strategy;
+            Ok(Some(
+                (0..st.goals())
+                    .map(|k| {
+                        arena
+                            .initial
+                            .iter()
+                            .map(|&p| st.rank(k, p))
+                            .filter(|&r| r != u32::MAX)
+                            .max()
+                            .map_or(0, u64::from)
+                    })
+                    .sum(),
+            ))
+        }
+        Engine::Symbolic => {
+            let mut arena = SymArena::for_task(spec, &spec.task, assumptions)?;
+            let sol = symbolic::solve::solve(&mut arena);
+            if !sol.wins {
+                return Ok(None);
+            }
+            let s0 = spec.world.initial();
+            let mut total = 0u64;
+            for k in 0..sol.strategy.goals() {
+                let mut top = 0u64;
+                for e in sol.strategy.at(k, s0) {
+                    if !arena.bdd.and(e.guard, arena.initial).is_false() {
+                        top = top.max(u64::from(e.rank));
+                    }
+                }
+                total += top;
+            }
+            Ok(Some(total))
+        }
     }
 }

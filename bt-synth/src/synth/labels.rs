@@ -4,7 +4,6 @@
 
 use std::ops::Range;
 
-use super::core::is_safety;
 use super::exact::wins_with;
 use super::mine;
 use crate::error::{Error, Result};
@@ -53,9 +52,9 @@ pub(super) fn blockers(
     if core.is_empty() && declared.len() == spec.assumptions.len() {
         let blocking = unkeepable(spec, declared)?;
         let message = if blocking.len() == 1 {
-            "no valuation at the start keeps this"
+            "under this the agent cannot win even with no task conjunct"
         } else {
-            "no valuation at the start keeps this and the other labelled assumptions"
+            "under this and the other labelled assumptions the agent cannot win even with no task conjunct"
         };
         for j in blocking {
             err = label(err, spec, spec.assumptions[j].span.clone(), message);
@@ -76,7 +75,7 @@ pub(super) fn blockers(
         let mut order = core.to_vec();
         order.sort_by_key(|&i| {
             let at = spec.source.location(spec.task[i].span.clone());
-            (named != Some(&at), is_safety(&spec.task[i].kind))
+            (named != Some(&at), spec.task[i].kind.is_safety())
         });
         for i in order {
             let rest: Vec<usize> = (0..spec.task.len()).filter(|&j| j != i).collect();
@@ -127,8 +126,9 @@ fn against_declared(mut err: Error, spec: &Spec, declared: &[AssumptionPart]) ->
     Ok(err)
 }
 
-/// A smallest set of the declared assumptions that no valuation at the start keeps
-/// (each dropped while the rest still cannot be kept), as indices into `declared`.
+/// A smallest set of the declared assumptions under which the agent cannot win even
+/// with no task conjunct (each dropped while the rest still lose), as indices into
+/// `declared`.
 fn unkeepable(spec: &Spec, declared: &[AssumptionPart]) -> Result<Vec<usize>> {
     let mut keep: Vec<usize> = (0..declared.len()).collect();
     for i in 0..declared.len() {

@@ -1,24 +1,30 @@
 //! Derive mode: the environment assumptions to add when the declared ones do not let the
-//! agent win, found on the exact game (after Chatterjee, Henzinger and Jobstmann,
+//! agent win, decided on the exact game (after Chatterjee, Henzinger and Jobstmann,
 //! CONCUR 2008: safety first, then fairness, each pruned to what is needed).
 //!
-//! Candidates come in the fragment's assumption forms: the race assumptions and `GF b`
-//! the planner proposes, plus `GF l` for every literal of a relevant environment
-//! proposition. The game decides: a set is kept only if the agent wins under it, every
-//! conjunct is needed (dropping it loses), and the environment can keep the whole set
-//! whatever the agent does ([`crate::game::keep`]).
+//! The candidates are the fragment's forms read off the task and the world
+//! ([`super::candidates`]). The game decides every step: the whole pool must win; each
+//! conjunct is dropped while the rest still wins (safety ones first, as the stronger
+//! demands); each one left is weakened by one literal at a time while the agent still
+//! wins ([`super::weaken`]); and the environment must be able to keep the result
+//! together with the declared assumptions ([`super::exact::keepable_under`]).
 
-use super::exact::{keepable_under, winning, wins_under, wins_with, Won};
-use super::{every_race_assumption, heuristic, with_derived, Derived};
-use crate::error::{ErrorKind, Result};
-use crate::ltl::{AssumptionPart, BoolExpr, Prop, TaskPart};
+use super::candidates;
+use super::exact::{keepable_under, start_cost, winning, wins_under, wins_with, Won};
+use super::{with_derived, Derived};
+use crate::error::Result;
+use crate::ltl::{AssumptionPart, Prop, TaskPart};
 use crate::spec::Spec;
+
+/// Most swaps tried to find the alternatives to a derived `GF b`, and to prefer the one
+/// with the cheaper start.
+const MAX_SWAPS: usize = 8;
 
 /// What derive mode found: the assumptions to add and the alternatives.
 pub struct Mined {
-    /// Each needed, and keepable together with the declared ones.
+    /// Each needed, no one weaker by a literal, keepable with the declared ones.
     pub derived: Vec<Derived>,
-    /// Other conjuncts that would have served instead.
+    /// `GF b` that would have served instead of a derived one.
     pub alternatives: Vec<String>,
     /// The game solved under the declared and the derived assumptions.
     pub solution: Won,
@@ -26,97 +32,33 @@ pub struct Mined {
 
 /// The assumptions to add to `declared` so that the agent wins, or `None`.
 pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
-    let proposed = heuristic(spec);
-    // Beyond what the planner's analysis takes, every race's assumption is a candidate.
-    let beyond = matches!(&proposed, Err(e) if matches!(e.kind, ErrorKind::NotImplemented | ErrorKind::Limit));
-    let proposed = proposed.ok();
-    let mut pool: Vec<Derived> = match &proposed {
-        Some(h) => h.derived.clone(),
-        None if beyond => every_race_assumption(spec),
-        None => Vec::new(),
-    };
-    let alternatives = proposed
-        .as_ref()
-        .map(|h| h.alternatives.clone())
-        .unwrap_or_default();
-    let mut solution = winning_under(spec, declared, &pool)?;
-    if solution.is_none() {
-        for d in literal_fairness(spec, declared)? {
+    let mut pool = candidates::safety(spec);
+    pool.extend(candidates::waits(spec));
+    let mut wins = wins_under(spec, &with_derived(declared, &pool))?;
+    if !wins {
+        for d in candidates::literal_waits(spec, declared) {
             if !pool.iter().any(|p| p.kind == d.kind) {
                 pool.push(d);
             }
         }
-        solution = winning_under(spec, declared, &pool)?;
+        wins = wins_under(spec, &with_derived(declared, &pool))?;
     }
-    let Some(mut solution) = solution else {
+    if !wins {
         return Ok(None);
-    };
-    // Safety assumptions are the stronger demands: try dropping them first, then
-    // fairness, each while the agent still wins. A drop test asks only who wins; the
-    // strategy is solved for once, for the set that remains.
-    let mut order: Vec<usize> = (0..pool.len()).collect();
-    order.sort_by_key(|&i| !is_safety(&pool[i].kind));
-    let mut keep = vec![true; pool.len()];
-    let mut dropped = false;
-    for i in order {
-        keep[i] = false;
-        let rest: Vec<Derived> = pool
-            .iter()
-            .zip(&keep)
-            .filter(|(_, &k)| k)
-            .map(|(d, _)| d.clone())
-            .collect();
-        if part_loses(spec, declared, &rest, &pool[i].kind)? {
-            keep[i] = true;
-            continue;
-        }
-        if wins_under(spec, &with_derived(declared, &rest))? {
-            dropped = true;
-        } else {
-            keep[i] = true;
-        }
     }
-    let derived: Vec<Derived> = pool
+    let (mut derived, dropped) = prune(spec, declared, pool)?;
+    let alternatives = prefer_cheaper(spec, declared, &mut derived, &dropped)?;
+    weaken_all(spec, declared, &mut derived)?;
+    if !keepable(spec, declared, &derived)? {
+        return Ok(None);
+    }
+    let solution = winning(spec, &with_derived(declared, &derived))?.ok_or_else(|| {
+        super::internal(spec, "the derived assumptions won every test but not the game")
+    })?;
+    let alternatives = alternatives
         .into_iter()
-        .zip(&keep)
-        .filter(|(_, &k)| k)
-        .map(|(d, _)| d)
+        .filter(|a| !derived.iter().any(|d| &d.formula == a))
         .collect();
-    if dropped {
-        // The set the last successful drop test won under.
-        solution = winning_under(spec, declared, &derived)?.ok_or_else(|| {
-            super::internal(
-                spec,
-                "the derived assumptions won the drop test but not the game",
-            )
-        })?;
-    }
-    let all = with_derived(declared, &derived);
-    // The derived set must be keepable with the declared assumptions. Where the declared
-    // liveness assumptions cannot be kept against every agent on their own, that is not
-    // the derived set's doing: it is judged with the declared safety assumptions alone.
-    if !keepable_under(spec, &all)? {
-        let base: Vec<AssumptionPart> = if keepable_under(spec, declared)? {
-            declared.to_vec()
-        } else {
-            declared.iter().filter(|a| is_safety(a)).cloned().collect()
-        };
-        if base.len() == declared.len() {
-            return Ok(None);
-        }
-        let with = with_derived(&base, &derived);
-        if !keepable_under(spec, &with)? {
-            return Ok(None);
-        }
-    }
-    let alternatives = if derived.is_empty() {
-        Vec::new()
-    } else {
-        alternatives
-            .into_iter()
-            .filter(|a| !derived.iter().any(|d| &d.formula == a))
-            .collect()
-    };
     Ok(Some(Mined {
         derived,
         alternatives,
@@ -124,20 +66,124 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
     }))
 }
 
-fn is_safety(kind: &AssumptionPart) -> bool {
-    matches!(
-        kind,
-        AssumptionPart::Always { .. } | AssumptionPart::Transition { .. }
-    )
-}
-
-/// The solved game under `declared` and `extra`, when the agent wins it.
-fn winning_under(
+/// Drop each conjunct of `pool` while the rest still wins, safety ones first: the kept
+/// conjuncts, and the dropped `GF b` (candidates for alternatives).
+fn prune(
     spec: &Spec,
     declared: &[AssumptionPart],
-    extra: &[Derived],
-) -> Result<Option<Won>> {
-    winning(spec, &with_derived(declared, extra))
+    pool: Vec<Derived>,
+) -> Result<(Vec<Derived>, Vec<Derived>)> {
+    let mut order: Vec<usize> = (0..pool.len()).collect();
+    order.sort_by_key(|&i| !pool[i].kind.is_safety());
+    let mut keep = vec![true; pool.len()];
+    for i in order {
+        keep[i] = false;
+        let rest = kept(&pool, &keep);
+        if part_loses(spec, declared, &rest, &pool[i].kind)?
+            || !wins_under(spec, &with_derived(declared, &rest))?
+        {
+            keep[i] = true;
+        }
+    }
+    let (mut derived, mut dropped) = (Vec::new(), Vec::new());
+    for (d, k) in pool.into_iter().zip(keep) {
+        if k {
+            derived.push(d);
+        } else if matches!(d.kind, AssumptionPart::Recurrent { .. }) {
+            dropped.push(d);
+        }
+    }
+    Ok((derived, dropped))
+}
+
+fn kept(pool: &[Derived], keep: &[bool]) -> Vec<Derived> {
+    pool.iter()
+        .zip(keep)
+        .filter(|(_, &k)| k)
+        .map(|(d, _)| d.clone())
+        .collect()
+}
+
+/// For each derived `GF b`, the dropped ones that serve in its place: they are the
+/// alternatives, and where one gives the agent a cheaper start (fewer guaranteed moves
+/// to its goals), it replaces the derived one.
+fn prefer_cheaper(
+    spec: &Spec,
+    declared: &[AssumptionPart],
+    derived: &mut [Derived],
+    dropped: &[Derived],
+) -> Result<Vec<String>> {
+    let mut alternatives = Vec::new();
+    let mut tries = 0;
+    for k in 0..derived.len() {
+        if !matches!(derived[k].kind, AssumptionPart::Recurrent { .. }) {
+            continue;
+        }
+        let mut current: Option<u64> = None;
+        for d in dropped {
+            if tries == MAX_SWAPS {
+                return Ok(alternatives);
+            }
+            tries += 1;
+            let mut swapped = derived.to_vec();
+            swapped[k] = d.clone();
+            let Some(cost) = start_cost(spec, &with_derived(declared, &swapped))? else {
+                continue;
+            };
+            let now = match current {
+                Some(c) => c,
+                None => start_cost(spec, &with_derived(declared, derived))?.unwrap_or(u64::MAX),
+            };
+            if cost < now {
+                alternatives.push(derived[k].formula.clone());
+                derived[k] = d.clone();
+                current = Some(cost);
+            } else {
+                alternatives.push(d.formula.clone());
+                current = Some(now);
+            }
+        }
+    }
+    Ok(alternatives)
+}
+
+/// Replace each derived conjunct by a one-literal weakening while the agent still wins,
+/// until none of its weakenings does.
+fn weaken_all(spec: &Spec, declared: &[AssumptionPart], derived: &mut [Derived]) -> Result<()> {
+    let env = crate::game::monitors::mentioned_env(&spec.task, declared);
+    for k in 0..derived.len() {
+        'again: loop {
+            let atoms = super::weaken::atoms(&derived[k].kind, &env);
+            for w in super::weaken::weakenings(spec, &derived[k].kind, &atoms) {
+                let mut tried = derived.to_vec();
+                tried[k].kind = w;
+                if wins_under(spec, &with_derived(declared, &tried))? {
+                    derived[k].formula = candidates::formula(spec, &tried[k].kind);
+                    derived[k].kind = tried[k].kind.clone();
+                    continue 'again;
+                }
+            }
+            break;
+        }
+    }
+    Ok(())
+}
+
+/// Whether the environment can keep `derived` with `declared`. Where the declared
+/// liveness assumptions cannot be kept against every agent on their own, that is not
+/// the derived set's doing: it is judged with the declared safety assumptions alone.
+fn keepable(spec: &Spec, declared: &[AssumptionPart], derived: &[Derived]) -> Result<bool> {
+    if keepable_under(spec, &with_derived(declared, derived))? {
+        return Ok(true);
+    }
+    if keepable_under(spec, declared)? {
+        return Ok(false);
+    }
+    let base: Vec<AssumptionPart> = declared.iter().filter(|a| a.is_safety()).cloned().collect();
+    if base.len() == declared.len() {
+        return Ok(false);
+    }
+    keepable_under(spec, &with_derived(&base, derived))
 }
 
 /// Whether the agent loses, under `declared` and `rest`, the part of the task that
@@ -167,7 +213,7 @@ fn part_loses(
     let mut keep = Vec::new();
     let (mut kept, mut left) = (0, 0);
     for (i, c) in spec.task.iter().enumerate() {
-        if super::core::is_safety(&c.kind) {
+        if c.kind.is_safety() {
             keep.push(i);
         } else if touches(&c.kind) {
             keep.push(i);
@@ -180,22 +226,4 @@ fn part_loses(
         return Ok(false);
     }
     Ok(!wins_with(spec, &keep, &with_derived(declared, rest))?)
-}
-
-/// `GF e` and `GF !e` for every environment proposition the formulas mention.
-fn literal_fairness(spec: &Spec, declared: &[AssumptionPart]) -> Result<Vec<Derived>> {
-    let mut out = Vec::new();
-    for i in crate::game::monitors::mentioned_env(&spec.task, declared) {
-        for positive in [false, true] {
-            let lit = BoolExpr::Prop(Prop::Env(i));
-            let b = if positive { lit } else { lit.not() };
-            out.push(Derived {
-                formula: format!("GF {}", b.display(&spec.symbols)),
-                reason: "the agent may have to wait for it before it can move on toward a goal"
-                    .to_string(),
-                kind: AssumptionPart::Recurrent { b },
-            });
-        }
-    }
-    Ok(out)
 }

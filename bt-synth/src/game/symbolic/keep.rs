@@ -12,8 +12,8 @@ pub fn env_wins(g: &mut SymArena<'_>) -> Set {
     env_wins_against(g, false)
 }
 
-/// Whether the assumptions can be kept by the environment from every position the agent
-/// can lead the play to, by any move of the world (the symbolic form of
+/// Whether the environment can keep the assumptions from some initial valuation against
+/// every move of the world the agent makes (the symbolic form of
 /// [`crate::game::keep::keepable`]).
 pub fn keepable(g: &mut SymArena<'_>) -> bool {
     if g.initial.is_false() {
@@ -23,39 +23,8 @@ pub fn keepable(g: &mut SymArena<'_>) -> bool {
         return true;
     }
     let win = env_wins_against(g, true);
-    let ns = g.ns;
-    let mut reached = vec![Bdd::FALSE; ns];
-    let s0 = g.world.initial();
-    reached[s0 as usize] = g.initial;
-    let mut stack = vec![s0];
-    while let Some(s) = stack.pop() {
-        let here = reached[s as usize];
-        if !g.bdd.and_not(here, win[s as usize]).is_false() {
-            return false;
-        }
-        let splits = g.splits(s).to_vec();
-        for split in splits {
-            let part = g.bdd.and(here, split.fires);
-            if part.is_false() {
-                continue;
-            }
-            let bits = g.bdd.exists(part, g.env_vars);
-            for mv in split.moves {
-                let t = mv.t;
-                // Any move, even one the task forbids, must leave the environment an answer.
-                if g.node(mv.kind).allowed.is_false() {
-                    return false;
-                }
-                let after = g.image(bits, mv.kind);
-                let grown = g.bdd.or(reached[t as usize], after);
-                if grown != reached[t as usize] {
-                    reached[t as usize] = grown;
-                    stack.push(t);
-                }
-            }
-        }
-    }
-    true
+    let s0 = g.world.initial() as usize;
+    !g.bdd.and(g.initial, win[s0]).is_false()
 }
 
 /// Whether the environment keeps every assumption by holding one valuation for ever,
