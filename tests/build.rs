@@ -68,7 +68,16 @@ fn main() {
         let Ok(spec) = Spec::parse(Source::new("random.toml", text.clone())) else {
             continue;
         };
-        if bt_synth::synthesize(&spec).is_err() {
+        let Ok(syn) = bt_synth::synthesize(&spec) else {
+            continue;
+        };
+        // A tree that never steps compares little: keep the ones that act.
+        let steps = syn
+            .tree
+            .nodes
+            .iter()
+            .any(|n| matches!(n, bt_synth::Node::Action(bt_synth::Action::Step { .. })));
+        if !steps {
             continue;
         }
         let module = format!("random_{kept}");

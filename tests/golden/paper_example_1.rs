@@ -25,8 +25,8 @@
 ///
 /// Derived by synthesis (needed beyond the declared ones):
 ///
-/// - `G(!alarm -> X(B -> !alarm))`: `G(alarm -> !B)` is a race: the agent enters `B` only while `alarm` does not hold, and the environment must not raise it while the agent is there
-/// - `G(!alarm -> X(C -> !alarm))`: `G(alarm -> !C)` is a race: the agent enters `C` only while `alarm` does not hold, and the environment must not raise it while the agent is there
+/// - `G(!alarm & !B -> X(B -> !alarm))`: `G(alarm -> !B)` is a race the agent cannot win alone: it enters `B` only while `alarm` does not hold, and the environment must not raise `alarm` before the agent can leave
+/// - `G(!alarm & !C -> X(C -> !alarm))`: `G(alarm -> !C)` is a race the agent cannot win alone: it enters `C` only while `alarm` does not hold, and the environment must not raise `alarm` before the agent can leave
 /// - `GF !alarm`: the agent may have to wait for it before it can move on toward a goal
 ///
 /// All of them, declared first, are `ASSUMPTIONS`.
@@ -102,13 +102,13 @@ pub mod paper_example_1 {
             line: Some(9),
         },
         Conjunct {
-            text: "G(!alarm -> X(B -> !alarm))",
+            text: "G(!alarm & !B -> X(B -> !alarm))",
             kind: ConjunctKind::Transition,
             origin: Origin::Derived,
             line: None,
         },
         Conjunct {
-            text: "G(!alarm -> X(C -> !alarm))",
+            text: "G(!alarm & !C -> X(C -> !alarm))",
             kind: ConjunctKind::Transition,
             origin: Origin::Derived,
             line: None,
@@ -124,16 +124,16 @@ pub mod paper_example_1 {
     /// ([`DECLARED_ASSUMPTIONS`]), then those synthesis derived
     /// ([`DERIVED_ASSUMPTIONS`]).
     pub const ASSUMPTIONS: &[&str] = &[
-        "G(!alarm -> X(B -> !alarm))",
-        "G(!alarm -> X(C -> !alarm))",
+        "G(!alarm & !B -> X(B -> !alarm))",
+        "G(!alarm & !C -> X(C -> !alarm))",
         "GF !alarm",
     ];
     /// The assumptions the spec declares.
     pub const DECLARED_ASSUMPTIONS: &[&str] = &[];
     /// The assumptions synthesis derived: what the environment must also do.
     pub const DERIVED_ASSUMPTIONS: &[&str] = &[
-        "G(!alarm -> X(B -> !alarm))",
-        "G(!alarm -> X(C -> !alarm))",
+        "G(!alarm & !B -> X(B -> !alarm))",
+        "G(!alarm & !C -> X(C -> !alarm))",
         "GF !alarm",
     ];
     /// A state of the world: one of [`State::COUNT`], numbered densely from 0.

@@ -23,7 +23,7 @@
 ///
 /// Derived by synthesis (needed beyond the declared ones):
 ///
-/// - `G(!alarm -> X(lab -> !alarm))`: `G(alarm -> !lab)` is a race: the agent enters `lab` only while `alarm` does not hold, and the environment must not raise it while the agent is there
+/// - `G(!alarm -> X(lab -> !alarm))`: `G(alarm -> !lab)` is a race the agent cannot win alone: it enters `lab` only while `alarm` does not hold, and the environment must not raise `alarm` before the agent can leave
 ///
 /// All of them, declared first, are `ASSUMPTIONS`.
 ///

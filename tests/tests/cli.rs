@@ -151,10 +151,8 @@ error: no behavior tree satisfies `F hot`: `F hot` contradicts `G !hot`: every s
 2 | task = \"G !obstacle & G !hot & F hot\"
   |                                ^^^^^
   |                       ------ every state satisfying `hot` violates this
-  = note: 1 states satisfy `hot`
-  = note: each of them is forbidden by `G !hot`
   = note: the smallest set of task conjuncts that still has no solution: `G !hot`, `F hot`
-  = help: drop or weaken `F hot` or `G !hot`
+  = help: without `F hot` the task has a solution
 ";
     assert_eq!(stderr, expected);
     assert!(!stderr.contains(dir), "{stderr}");
@@ -175,5 +173,8 @@ error: no behavior tree satisfies `F hot`: `F hot` contradicts `G !hot`: every s
         labels[0]["message"],
         "every state satisfying `hot` violates this"
     );
-    assert_eq!(doc["error"]["help"], "drop or weaken `F hot` or `G !hot`");
+    assert_eq!(
+        doc["error"]["help"],
+        "without `F hot` the task has a solution"
+    );
 }

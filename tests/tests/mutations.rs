@@ -107,7 +107,9 @@ fn a_move_that_always_waits_never_reaches_c() {
     let (spec, syn) = synthesized(&example("paper-example-1.toml"));
     let mut t = syn.tree.clone();
     always_wait(&mut t, "Move to C");
-    assert_violates(&spec, &syn, &t, "GF C");
+    // Stuck in B after `F B`, the agent is there when the alarm rises (the derived race
+    // assumption covers only the tick it enters B) before `GF C` is seen to fail.
+    assert_violates(&spec, &syn, &t, "G(alarm -> !B)");
 }
 
 #[test]

@@ -12,7 +12,11 @@ fn example_1_reaches_a_and_b_then_cycles_c_e_f_never_in_b_or_c_under_alarm() {
     let syn = solve(&spec);
     let derived = syn.derived_formula();
     assert!(derived.contains("GF !alarm"), "{derived}");
-    assert!(derived.contains("G(!alarm -> X(C -> !alarm))"), "{derived}");
+    // Needed only at the tick the agent enters C: the entry-only form.
+    assert!(
+        derived.contains("G(!alarm & !C -> X(C -> !alarm))"),
+        "{derived}"
+    );
     assert!(
         !derived.contains("G !alarm"),
         "must not assume the alarm is never on: {derived}"

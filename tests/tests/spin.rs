@@ -156,7 +156,7 @@ fn cases() -> Vec<Case> {
     });
 
     // The alarm is free to rise while the agent stands in B or C once the race
-    // assumptions (the derived `G(!alarm -> X(B -> !alarm))` and its C twin) are gone:
+    // assumptions (the derived `G(!alarm & !B -> X(B -> !alarm))` and its C twin) are gone:
     // the agent must enter B (F B) and C (GF C) and takes at least one tick to leave.
     let (spec, tree, mut assumptions) = synthesized("paper-example-1.toml");
     let before = assumptions.len();

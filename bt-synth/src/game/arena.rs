@@ -9,9 +9,9 @@
 use std::collections::HashMap;
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::game::envspace::{EnvSpace, MAX_ENV};
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, TaskPart};
 use crate::spec::Spec;
-use crate::game::envspace::{EnvSpace, MAX_ENV};
 use crate::world::{prefetch, InMove, LabelClasses, World};
 
 /// Most monitor bits a game may need (positions grow as `2^bits`).

@@ -30,11 +30,7 @@ pub fn safety(spec: &Spec) -> Vec<Derived> {
             TaskPart::NextResponse { q, p } if q.mentions_env() => {
                 // Where some state with the label has no move into `p`.
                 let stuck: Vec<u64> = (0..spec.world.num_states() as u32)
-                    .filter(|&s| {
-                        spec.world
-                            .post(s)
-                            .all(|t| !p.eval(spec.world.label(t), 0))
-                    })
+                    .filter(|&s| spec.world.post(s).all(|t| !p.eval(spec.world.label(t), 0)))
                     .map(|s| spec.world.label(s))
                     .collect();
                 out.extend(cornered(spec, i, q, stuck.into_iter()));
@@ -45,6 +41,42 @@ pub fn safety(spec: &Spec) -> Vec<Derived> {
     dedup(out)
 }
 
+/// That the environment never raises a trigger at all (weakened by literals, where a
+/// part of it is needed). Apart from [`safety`]: two of them may contradict each other.
+pub fn never(spec: &Spec) -> Vec<Derived> {
+    let mut out = Vec::new();
+    for c in &spec.task {
+        if let Some(q) = trigger(&c.kind) {
+            if q.mentions_env() {
+                let kind = AssumptionPart::Always { b: q.clone().not() };
+                out.push(Derived {
+                    formula: formula(spec, &kind),
+                    reason: format!(
+                        "the agent cannot meet `{}` against every environment that raises `{}`",
+                        c.text,
+                        q.display(&spec.symbols)
+                    ),
+                    kind,
+                });
+            }
+        }
+    }
+    dedup(out)
+}
+
+/// The condition of a conjunct that the environment may raise (`q`, not `true`).
+fn trigger(kind: &TaskPart) -> Option<&BoolExpr> {
+    match kind {
+        TaskPart::Response { q, .. }
+        | TaskPart::Recurrence { q, .. }
+        | TaskPart::Persistence { q, .. }
+        | TaskPart::Invariance { q, .. }
+        | TaskPart::NextResponse { q, .. }
+        | TaskPart::ConditionalSafety { q, .. } => (*q != BoolExpr::Const(true)).then_some(q),
+        _ => None,
+    }
+}
+
 /// The fairness candidates tried first: per class of labels where some race fails, that
 /// every trigger racing there is low infinitely often, and the negation of every
 /// environment-only trigger of a goal.
@@ -53,8 +85,7 @@ pub fn waits(spec: &Spec) -> Vec<Derived> {
     for label in world_labels(spec) {
         let mut clear = BoolExpr::Const(true);
         for c in &spec.task {
-            if let TaskPart::ConditionalSafety { q, p } | TaskPart::Invariance { q, p } = &c.kind
-            {
+            if let TaskPart::ConditionalSafety { q, p } | TaskPart::Invariance { q, p } = &c.kind {
                 if q.mentions_env() && !p.eval(label, 0) {
                     clear = clear.and(restrict(q, label, agent_props(q)).not());
                 }
@@ -164,9 +195,10 @@ fn race(
         out.push(Derived {
             formula: formula(spec, &kind),
             reason: format!(
-                "`{}` is a race: the agent enters `{}` only while `{}` does not hold, and the environment must not raise it too soon after",
+                "`{}` is a race the agent cannot win alone: it enters `{}` only while `{}` does not hold, and the environment must not raise `{}` before the agent can leave",
                 spec.task[i].text,
                 here.display(sym),
+                q_here.display(sym),
                 q_here.display(sym)
             ),
             kind,
@@ -177,12 +209,7 @@ fn race(
 
 /// For `G(q -> X p)` (conjunct `i`): per class of the labels `stuck` (states with no
 /// move into `p`), `G(here -> !q)`.
-fn cornered(
-    spec: &Spec,
-    i: usize,
-    q: &BoolExpr,
-    stuck: impl Iterator<Item = u64>,
-) -> Vec<Derived> {
+fn cornered(spec: &Spec, i: usize, q: &BoolExpr, stuck: impl Iterator<Item = u64>) -> Vec<Derived> {
     let bits = agent_props(q) | used_agent_props(spec);
     let mut classes: Vec<u64> = stuck.map(|l| l & bits).collect();
     classes.sort_unstable();

@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use crate::error::{Error, ErrorKind, Explanation, PlayStep, Result};
 use crate::game::{arena::Arena, solve::winning_region};
 use crate::ltl::Prop;
-use crate::ltl::{AssumptionPart, TaskPart};
+use crate::ltl::{AssumptionPart, BoolExpr, TaskPart};
 use crate::spec::{Mode, Spec};
 use crate::tree::{Machine, Memory, Tree};
 
@@ -164,14 +164,20 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
         ", even with the assumptions derive mode may add"
     };
     let mut chain = Vec::new();
+    let mut fence = None;
     let s0_label = world.label(world.initial());
-    let violated_at_start = core.iter().copied().find(|&i| {
-        matches!(&spec.task[i].kind, TaskPart::Safety { p } if !p.eval(s0_label, 0))
-    });
+    let violated_at_start = core
+        .iter()
+        .copied()
+        .find(|&i| matches!(&spec.task[i].kind, TaskPart::Safety { p } if !p.eval(s0_label, 0)));
     let reason = if let Some(i) = violated_at_start {
         format!("the start state {start} violates `{}`", spec.task[i].text)
     } else if core.is_empty() {
         format!("under the declared assumptions the agent cannot win from the start {start} even with no task conjunct")
+    } else if let Some((j, why)) = named.and_then(|i| contradicted_goal(spec, core, i)) {
+        chain.push(why.clone());
+        fence = Some(j);
+        why
     } else if let Some(why) = named.and_then(|i| unreachable_goal(spec, core, i)) {
         chain.push(why.clone());
         why
@@ -189,6 +195,13 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
     } else {
         err = err.at(spec.source.location(spec.task_span.clone()));
     }
+    if let Some(j) = fence {
+        let what = format!(
+            "every state satisfying `{}` violates this",
+            goal_text(spec, named)
+        );
+        err = labels::label(err, spec, spec.task[j].span.clone(), &what);
+    }
     err.explanation = Some(Box::new(Explanation {
         conjunct: text,
         state: start,
@@ -199,15 +212,54 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
     err
 }
 
+/// The condition goal conjunct `i` asks for (`p` of `F p`, `GF p`, `FG p`).
+fn goal_condition(spec: &Spec, i: usize) -> Option<&BoolExpr> {
+    match &spec.task[i].kind {
+        TaskPart::Reach { p }
+        | TaskPart::Recurrence { p, .. }
+        | TaskPart::Persistence { p, .. } => Some(p),
+        _ => None,
+    }
+}
+
+fn goal_text(spec: &Spec, i: Option<usize>) -> String {
+    i.and_then(|i| goal_condition(spec, i))
+        .map_or_else(String::new, |p| p.display(&spec.symbols))
+}
+
+/// Where some `G q` of `core` fails at every state of the world that meets goal
+/// conjunct `goal`'s condition (and there is one): that conjunct and the fact in words.
+fn contradicted_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<(usize, String)> {
+    let p = goal_condition(spec, goal)?;
+    let world = &spec.world;
+    let meets: Vec<u32> = (0..world.num_states() as u32)
+        .filter(|&s| p.eval(world.label(s), 0))
+        .collect();
+    if meets.is_empty() {
+        return None;
+    }
+    core.iter().copied().find_map(|j| {
+        let TaskPart::Safety { p: q } = &spec.task[j].kind else {
+            return None;
+        };
+        meets.iter().all(|&s| !q.eval(world.label(s), 0)).then(|| {
+            (
+                j,
+                format!(
+                    "`{}` contradicts `{}`: every state satisfying `{}` violates it",
+                    spec.task[goal].text,
+                    spec.task[j].text,
+                    p.display(&spec.symbols)
+                ),
+            )
+        })
+    })
+}
+
 /// Where goal conjunct `goal` of `core` asks for states that no path from the start
 /// reaches through the states its `G p` conjuncts allow: that fact, in words.
 fn unreachable_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<String> {
-    let p = match &spec.task[goal].kind {
-        TaskPart::Reach { p }
-        | TaskPart::Recurrence { p, .. }
-        | TaskPart::Persistence { p, .. } => p,
-        _ => return None,
-    };
+    let p = goal_condition(spec, goal)?;
     let world = &spec.world;
     let fences: Vec<usize> = core
         .iter()
@@ -245,7 +297,7 @@ fn unreachable_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<String> 
         format!(" through states allowed by `{}`", names.join("` and `"))
     };
     Some(format!(
-        "no state where `{}` holds can be reached from the start {}{through}",
+        "no state satisfying `{}` is reachable from the start {}{through}",
         p.display(&spec.symbols),
         world.state_name(s0)
     ))

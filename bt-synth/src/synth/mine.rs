@@ -20,6 +20,9 @@ use crate::spec::Spec;
 /// with the cheaper start.
 const MAX_SWAPS: usize = 8;
 
+/// Most `GF l` candidates whose pairs are tried (28 pairs for eight).
+const MAX_PAIRED_LITERALS: usize = 8;
+
 /// What derive mode found: the assumptions to add and the alternatives.
 pub struct Mined {
     /// Each needed, no one weaker by a literal, keepable with the declared ones.
@@ -32,28 +35,55 @@ pub struct Mined {
 
 /// The assumptions to add to `declared` so that the agent wins, or `None`.
 pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
-    let mut pool = candidates::safety(spec);
-    pool.extend(candidates::waits(spec));
-    let mut wins = wins_under(spec, &with_derived(declared, &pool))?;
-    if !wins {
-        for d in candidates::literal_waits(spec, declared) {
-            if !pool.iter().any(|p| p.kind == d.kind) {
-                pool.push(d);
+    let (races, never, waits) = (
+        candidates::safety(spec),
+        candidates::never(spec),
+        candidates::waits(spec),
+    );
+    let all: Vec<Derived> = races.iter().chain(&never).chain(&waits).cloned().collect();
+    let mut found = winning_pool(spec, declared, all)?;
+    if found.is_none() {
+        // Candidates may contradict one another (the triggers' `G !q` in particular),
+        // and the agent may not win by dooming the environment: from each choice of
+        // `G !q` (all, none, one), add the others only while the environment can
+        // still keep the pool.
+        let mut bases: Vec<Vec<Derived>> = vec![never.clone(), Vec::new()];
+        if never.len() > 1 {
+            bases.extend(never.iter().map(|n| vec![n.clone()]));
+        }
+        for mut pool in bases {
+            for c in races.iter().chain(&waits) {
+                pool.push(c.clone());
+                if !keepable(spec, declared, &pool)? {
+                    pool.pop();
+                }
+            }
+            found = winning_pool(spec, declared, pool)?;
+            if found.is_some() {
+                break;
             }
         }
-        wins = wins_under(spec, &with_derived(declared, &pool))?;
     }
-    if !wins {
+    let Some(pool) = found else {
         return Ok(None);
+    };
+    let (mut derived, mut dropped) = prune(spec, declared, pool)?;
+    // A `GF l` the pool never needed may still serve in a derived one's place.
+    for d in candidates::literal_waits(spec, declared) {
+        if !derived.iter().chain(&dropped).any(|o| o.kind == d.kind) {
+            dropped.push(d);
+        }
     }
-    let (mut derived, dropped) = prune(spec, declared, pool)?;
     let alternatives = prefer_cheaper(spec, declared, &mut derived, &dropped)?;
     weaken_all(spec, declared, &mut derived)?;
     if !keepable(spec, declared, &derived)? {
         return Ok(None);
     }
     let solution = winning(spec, &with_derived(declared, &derived))?.ok_or_else(|| {
-        super::internal(spec, "the derived assumptions won every test but not the game")
+        super::internal(
+            spec,
+            "the derived assumptions won every test but not the game",
+        )
     })?;
     let alternatives = alternatives
         .into_iter()
@@ -64,6 +94,45 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         alternatives,
         solution,
     }))
+}
+
+/// `pool`, with the fewest `GF l` over environment literals added that make the agent
+/// win (one, then two, then all), or `None`. Not all at once first: `GF e` with `GF !e`
+/// can leave the environment no way to keep them where the agent must stay, and the
+/// agent may not win by dooming the environment.
+fn winning_pool(
+    spec: &Spec,
+    declared: &[AssumptionPart],
+    pool: Vec<Derived>,
+) -> Result<Option<Vec<Derived>>> {
+    let wins = |extra: &[&Derived]| {
+        let mut all = pool.clone();
+        all.extend(extra.iter().map(|&d| d.clone()));
+        wins_under(spec, &with_derived(declared, &all)).map(|w| w.then_some(all))
+    };
+    if let Some(all) = wins(&[])? {
+        return Ok(Some(all));
+    }
+    let lits: Vec<Derived> = candidates::literal_waits(spec, declared)
+        .into_iter()
+        .filter(|d| !pool.iter().any(|p| p.kind == d.kind))
+        .collect();
+    for l in &lits {
+        if let Some(all) = wins(&[l])? {
+            return Ok(Some(all));
+        }
+    }
+    if lits.len() <= MAX_PAIRED_LITERALS {
+        for (i, a) in lits.iter().enumerate() {
+            for b in &lits[i + 1..] {
+                if let Some(all) = wins(&[a, b])? {
+                    return Ok(Some(all));
+                }
+            }
+        }
+    }
+    let every: Vec<&Derived> = lits.iter().collect();
+    wins(&every)
 }
 
 /// Drop each conjunct of `pool` while the rest still wins, safety ones first: the kept

@@ -13,6 +13,8 @@ mod core;
 pub mod exact;
 mod labels;
 mod mine;
+#[cfg(test)]
+mod tests;
 mod weaken;
 
 use std::time::Instant;

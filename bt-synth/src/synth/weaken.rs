@@ -48,8 +48,12 @@ pub fn weakenings(spec: &Spec, kind: &AssumptionPart, atoms: &[Prop]) -> Vec<Ass
         let weaker = match kind {
             AssumptionPart::Transition { b, c } => {
                 let guard = b.clone().and(l.clone());
-                (somewhere(&labels, &guard) && somewhere(&labels, &b.clone().and(l.not())))
-                    .then(|| AssumptionPart::Transition { b: guard, c: c.clone() })
+                (somewhere(&labels, &guard) && somewhere(&labels, &b.clone().and(l.not()))).then(
+                    || AssumptionPart::Transition {
+                        b: guard,
+                        c: c.clone(),
+                    },
+                )
             }
             AssumptionPart::Always { b } => {
                 let b2 = BoolExpr::Implies(Box::new(l.clone()), Box::new(b.clone()));

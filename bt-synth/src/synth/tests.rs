@@ -1,0 +1,328 @@
+//! Derive mode's promises, on the random specs of the property tests (`tests/gen.rs`),
+//! checked by code of their own rather than derive mode's: no derived conjunct can be
+//! weakened by one literal over its own agent propositions and the environment's; declaring an assumption the
+//! environment can keep together with a derived set never loses the solution; and a
+//! bounded search over one- and two-conjunct sets finds no keepable set under which the
+//! agent wins where derive mode says there is no solution.
+//!
+//! `BT_MINING_CASES` sets the number of seeds (default 300; the search takes the first
+//! tenth of them that have no solution).
+
+#[allow(dead_code)]
+#[path = "../../../tests/gen.rs"]
+mod gen;
+
+use super::exact::{keepable_under, wins_under};
+use super::{synthesize, with_derived, Synthesis};
+use crate::error::ErrorKind;
+use crate::ltl::{AssumptionPart, BoolExpr, Prop};
+use crate::source::Source;
+use crate::spec::{Mode, Spec};
+
+fn seeds() -> u64 {
+    std::env::var("BT_MINING_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(300)
+}
+
+fn load(seed: u64) -> Spec {
+    Spec::parse(Source::new("case.toml", gen::case(seed).text)).expect("the case loads")
+}
+
+fn declared(spec: &Spec) -> Vec<AssumptionPart> {
+    spec.assumptions.iter().map(|a| a.kind.clone()).collect()
+}
+
+/// The agent and environment propositions the task and the declared assumptions name.
+fn atoms(spec: &Spec) -> Vec<Prop> {
+    let mut out: Vec<Prop> = Vec::new();
+    let formulas = spec
+        .task
+        .iter()
+        .flat_map(|c| c.kind.formulas())
+        .chain(spec.assumptions.iter().flat_map(|a| a.kind.formulas()));
+    for f in formulas {
+        f.any_prop(&mut |p| {
+            if !out.contains(&p) {
+                out.push(p);
+            }
+            false
+        });
+    }
+    out.sort_by_key(|p| match p {
+        Prop::Agent(i) => (0, *i),
+        Prop::Env(i) => (1, *i),
+    });
+    out
+}
+
+fn literals(atoms: &[Prop]) -> Vec<BoolExpr> {
+    atoms
+        .iter()
+        .flat_map(|&a| [BoolExpr::Prop(a), BoolExpr::Prop(a).not()])
+        .collect()
+}
+
+/// Whether `f` and `g` differ at some label of the world and valuation of `env`.
+fn differ(spec: &Spec, env: &[u16], f: &BoolExpr, g: &BoolExpr) -> bool {
+    (0..spec.world.num_states() as u32).any(|s| {
+        let l = spec.world.label(s);
+        (0u64..1 << env.len()).any(|v| {
+            let e = env
+                .iter()
+                .enumerate()
+                .filter(|&(k, _)| v >> k & 1 == 1)
+                .fold(0u64, |acc, (_, &i)| acc | 1 << i);
+            f.eval(l, e) != g.eval(l, e)
+        })
+    })
+}
+
+fn env_of(atoms: &[Prop]) -> Vec<u16> {
+    atoms
+        .iter()
+        .filter_map(|p| match p {
+            Prop::Env(i) => Some(*i),
+            Prop::Agent(_) => None,
+        })
+        .collect()
+}
+
+/// The strictly weaker forms of `kind` by one literal of `lits` (a stronger guard for
+/// `G(b -> X c)`, `G(l -> b)` for `G b`, `GF(b | l)` over environment literals).
+fn weaker(
+    spec: &Spec,
+    env: &[u16],
+    kind: &AssumptionPart,
+    lits: &[BoolExpr],
+) -> Vec<AssumptionPart> {
+    let f = BoolExpr::Const(false);
+    lits.iter()
+        .filter_map(|l| match kind {
+            AssumptionPart::Transition { b, c } => {
+                let g = b.clone().and(l.clone());
+                (differ(spec, env, &g, b) && differ(spec, env, &g, &f))
+                    .then(|| AssumptionPart::Transition { b: g, c: c.clone() })
+            }
+            AssumptionPart::Always { b } => {
+                let g = BoolExpr::Implies(Box::new(l.clone()), Box::new(b.clone()));
+                (differ(spec, env, &g, b) && differ(spec, env, &g, &BoolExpr::Const(true)))
+                    .then_some(AssumptionPart::Always { b: g })
+            }
+            AssumptionPart::Recurrent { b } if !l.mentions_agent() => {
+                let g = b.clone().or(l.clone());
+                (differ(spec, env, &g, b) && differ(spec, env, &g, &BoolExpr::Const(true)))
+                    .then_some(AssumptionPart::Recurrent { b: g })
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn no_derived_conjunct_can_be_weakened_by_a_literal() {
+    let mut checked = 0;
+    let mut failures = Vec::new();
+    for seed in 0..seeds() {
+        let spec = load(seed);
+        let Ok(syn) = synthesize(&spec) else { continue };
+        let declared = declared(&spec);
+        let env = env_of(&atoms(&spec));
+        for (k, d) in syn.derived.iter().enumerate() {
+            // Over its own agent propositions and the environment's.
+            let mut own: Vec<Prop> = Vec::new();
+            for f in d.kind.formulas() {
+                f.any_prop(&mut |p| {
+                    if matches!(p, Prop::Agent(_)) && !own.contains(&p) {
+                        own.push(p);
+                    }
+                    false
+                });
+            }
+            own.extend(env.iter().map(|&i| Prop::Env(i)));
+            for w in weaker(&spec, &env, &d.kind, &literals(&own)) {
+                let mut set = syn.derived.clone();
+                set[k].kind = w.clone();
+                checked += 1;
+                if wins_under(&spec, &with_derived(&declared, &set)).expect("solves") {
+                    failures.push(format!("seed {seed}: `{}` weakens to {w:?}", d.formula));
+                }
+            }
+        }
+    }
+    assert!(checked >= 20, "only {checked} weakenings were checked");
+    assert!(
+        failures.is_empty(),
+        "{} of {checked}:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// The spec with `extra` declared after its own assumptions.
+fn declaring(spec: &Spec, extra: &[AssumptionPart]) -> Spec {
+    let mut text = spec.source.text.clone();
+    let mut all: Vec<String> = spec.assumptions.iter().map(|a| a.text.clone()).collect();
+    all.extend(extra.iter().map(|a| super::candidates::formula(spec, a)));
+    let line = format!(
+        "assumptions = [{}]\n",
+        all.iter()
+            .map(|a| format!("\"{a}\""))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let kept: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.starts_with("assumptions"))
+        .collect();
+    text = format!("{line}{}\n", kept.join("\n"));
+    Spec::parse(Source::new("case.toml", text)).expect("the declaring spec loads")
+}
+
+/// Assumptions to declare: each derived conjunct, and `GF l` for each environment literal.
+fn to_declare(spec: &Spec, syn: &Synthesis) -> Vec<AssumptionPart> {
+    let env = env_of(&atoms(spec));
+    let mut out: Vec<AssumptionPart> = syn.derived.iter().map(|d| d.kind.clone()).collect();
+    for i in env {
+        for b in [
+            BoolExpr::Prop(Prop::Env(i)),
+            BoolExpr::Prop(Prop::Env(i)).not(),
+        ] {
+            out.push(AssumptionPart::Recurrent { b });
+        }
+    }
+    out
+}
+
+#[test]
+fn declaring_an_assumption_never_makes_a_solvable_spec_unsolvable() {
+    let mut checked = 0;
+    let mut failures = Vec::new();
+    for seed in 0..seeds() {
+        let spec = load(seed);
+        let Ok(syn) = synthesize(&spec) else { continue };
+        let declared = declared(&spec);
+        for a in to_declare(&spec, &syn) {
+            let mut all = with_derived(&declared, &syn.derived);
+            all.push(a.clone());
+            // Only where the derived set still serves and the environment can keep it.
+            if !wins_under(&spec, &all).expect("solves")
+                || !keepable_under(&spec, &all).expect("solves")
+            {
+                continue;
+            }
+            checked += 1;
+            let spec2 = declaring(&spec, std::slice::from_ref(&a));
+            if let Err(e) = synthesize(&spec2) {
+                failures.push(format!(
+                    "seed {seed}: declaring {a:?} loses the solution: {e}\n{}",
+                    spec2.source.text
+                ));
+            }
+        }
+    }
+    assert!(checked > 50, "only {checked} declarations were checked");
+    assert!(
+        failures.is_empty(),
+        "{} of {checked}:\n{}",
+        failures.len(),
+        failures.join("\n\n")
+    );
+}
+
+/// The one-conjunct assumption sets of the bounded search over `atoms`: `G(a -> e)`,
+/// `G(b -> X(a -> e))` and `GF e`, with `a`, `b` a literal or `true` and `e` an
+/// environment literal.
+fn one_conjunct_sets(atoms: &[Prop]) -> (Vec<AssumptionPart>, Vec<AssumptionPart>) {
+    let all = literals(atoms);
+    let agent: Vec<BoolExpr> = all.iter().filter(|l| !l.mentions_env()).cloned().collect();
+    let env: Vec<BoolExpr> = all.iter().filter(|l| l.mentions_env()).cloned().collect();
+    let guards: Vec<BoolExpr> = std::iter::once(BoolExpr::Const(true))
+        .chain(all.clone())
+        .collect();
+    let heres: Vec<BoolExpr> = std::iter::once(BoolExpr::Const(true))
+        .chain(agent)
+        .collect();
+    let imp = |a: &BoolExpr, e: &BoolExpr| match a {
+        BoolExpr::Const(true) => e.clone(),
+        _ => BoolExpr::Implies(Box::new(a.clone()), Box::new(e.clone())),
+    };
+    let mut safety = Vec::new();
+    for e in &env {
+        for a in &guards {
+            safety.push(AssumptionPart::Always { b: imp(a, e) });
+        }
+        for b in &guards {
+            for a in &heres {
+                safety.push(AssumptionPart::Transition {
+                    b: b.clone(),
+                    c: imp(a, e),
+                });
+            }
+        }
+    }
+    let fair = env
+        .iter()
+        .map(|e| AssumptionPart::Recurrent { b: e.clone() })
+        .collect();
+    (safety, fair)
+}
+
+#[test]
+fn no_small_keepable_assumption_set_wins_where_derive_mode_finds_none() {
+    let mut searched = 0;
+    let mut failures = Vec::new();
+    for seed in 0..seeds() {
+        if searched * 10 >= seeds() {
+            break;
+        }
+        let spec = load(seed);
+        let atoms = atoms(&spec);
+        if env_of(&atoms).is_empty() {
+            continue;
+        }
+        match synthesize(&spec) {
+            Err(e) if e.kind == ErrorKind::Unsatisfiable => {}
+            _ => continue,
+        }
+        searched += 1;
+        let declared = declared(&spec);
+        let (safety, fair) = one_conjunct_sets(&atoms);
+        let mut sets: Vec<Vec<AssumptionPart>> = safety
+            .iter()
+            .chain(&fair)
+            .map(|a| vec![a.clone()])
+            .collect();
+        for s in &safety {
+            for f in &fair {
+                sets.push(vec![s.clone(), f.clone()]);
+            }
+        }
+        for set in sets {
+            let mut all = declared.clone();
+            all.extend(set.iter().cloned());
+            if !wins_under(&spec, &all).expect("solves")
+                || !keepable_under(&spec, &all).expect("solves")
+            {
+                continue;
+            }
+            let mut strict = declaring(&spec, &set);
+            strict.mode = Mode::Strict;
+            if synthesize(&strict).is_ok() {
+                failures.push(format!(
+                    "seed {seed}: {set:?} serves\n{}",
+                    strict.source.text
+                ));
+                break;
+            }
+        }
+    }
+    assert!(searched >= 3, "only {searched} specs were searched");
+    assert!(
+        failures.is_empty(),
+        "{} of {searched}:\n{}",
+        failures.len(),
+        failures.join("\n\n")
+    );
+}
