@@ -120,3 +120,52 @@ fn both_games_give_a_verified_tree_when_no_step_has_triggered_yet() {
         );
     }
 }
+
+/// Derive mode's answer for `name`: the derived formula, after checking the tree.
+fn derived(name: &str) -> String {
+    let spec = load(name);
+    let syn = synthesize(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let verdict = bt_synth::verify_synthesis(&spec, &syn).expect("verifiable");
+    assert!(verdict.is_verified(), "{name}: {verdict:?}");
+    syn.derived_formula()
+}
+
+#[test]
+fn a_declared_fairness_leaves_room_for_a_race_qualified_by_where_the_agent_waits() {
+    assert_eq!(
+        derived("declared-fairness-needs-a-state-qualified-race.toml"),
+        "G(!e1 & r1 -> X(!(r1 | r2) -> !e1)) & GF !e1"
+    );
+}
+
+#[test]
+fn a_declared_fairness_leaves_room_for_a_race_needed_on_entry() {
+    assert_eq!(
+        derived("declared-fairness-needs-an-entry-race.toml"),
+        "G(!e1 & !r1 -> X(r1 -> !e1)) & GF !e1"
+    );
+}
+
+#[test]
+fn a_race_needed_only_on_entry_is_derived_in_its_entry_form() {
+    assert_eq!(
+        derived("race-needed-on-entry-only.toml"),
+        "G(!alarm & !C -> X(C -> !alarm)) & GF !alarm"
+    );
+}
+
+#[test]
+fn an_environment_dooming_itself_by_its_start_does_not_make_a_set_unkeepable() {
+    assert_eq!(
+        derived("doomed-by-its-own-initial-valuation.toml"),
+        "G(!r -> !e1)"
+    );
+}
+
+#[test]
+fn a_state_the_agent_cannot_leave_gets_an_always_assumption() {
+    assert_eq!(
+        derived("cornered-next-response.toml"),
+        "G(rb -> e0) & GF e0"
+    );
+}

@@ -181,6 +181,9 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
     } else if let Some(why) = named.and_then(|i| unreachable_goal(spec, core, i)) {
         chain.push(why.clone());
         why
+    } else if let Some(why) = apart_goals(spec, core) {
+        chain.push(why.clone());
+        why
     } else if !env_has_say {
         format!("no run of the world from the start {start} meets {with_others}")
     } else {
@@ -256,33 +259,15 @@ fn contradicted_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<(usize,
     })
 }
 
-/// Where goal conjunct `goal` of `core` asks for states that no path from the start
-/// reaches through the states its `G p` conjuncts allow: that fact, in words.
-fn unreachable_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<String> {
-    let p = goal_condition(spec, goal)?;
+/// The states reachable from `from` through states `allowed` admits (`from` included).
+fn reach_within(spec: &Spec, from: &[u32], allowed: &dyn Fn(u32) -> bool) -> Vec<bool> {
     let world = &spec.world;
-    let fences: Vec<usize> = core
-        .iter()
-        .copied()
-        .filter(|&i| matches!(spec.task[i].kind, TaskPart::Safety { .. }))
-        .collect();
-    let allowed = |s: u32| {
-        fences.iter().all(|&i| match &spec.task[i].kind {
-            TaskPart::Safety { p } => p.eval(world.label(s), 0),
-            _ => true,
-        })
-    };
-    let s0 = world.initial();
-    if !allowed(s0) {
-        return None;
-    }
     let mut seen = vec![false; world.num_states()];
-    let mut stack = vec![s0];
-    seen[s0 as usize] = true;
+    let mut stack: Vec<u32> = from.to_vec();
+    for &s in from {
+        seen[s as usize] = true;
+    }
     while let Some(s) = stack.pop() {
-        if p.eval(world.label(s), 0) {
-            return None;
-        }
         for t in world.post(s) {
             if allowed(t) && !seen[t as usize] {
                 seen[t as usize] = true;
@@ -290,16 +275,102 @@ fn unreachable_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<String> 
             }
         }
     }
-    let through = if fences.is_empty() {
+    seen
+}
+
+/// The `G p` conjuncts of `core`, and whether a state is allowed by all of them.
+fn fences<'s>(spec: &'s Spec, core: &[usize]) -> (Vec<usize>, impl Fn(u32) -> bool + 's) {
+    let ids: Vec<usize> = core
+        .iter()
+        .copied()
+        .filter(|&i| matches!(spec.task[i].kind, TaskPart::Safety { .. }))
+        .collect();
+    let ps: Vec<&BoolExpr> = ids
+        .iter()
+        .filter_map(|&i| match &spec.task[i].kind {
+            TaskPart::Safety { p } => Some(p),
+            _ => None,
+        })
+        .collect();
+    let allowed = move |s: u32| ps.iter().all(|p| p.eval(spec.world.label(s), 0));
+    (ids, allowed)
+}
+
+fn through(spec: &Spec, ids: &[usize]) -> String {
+    if ids.is_empty() {
         String::new()
     } else {
-        let names: Vec<&str> = fences.iter().map(|&i| spec.task[i].text.as_str()).collect();
+        let names: Vec<&str> = ids.iter().map(|&i| spec.task[i].text.as_str()).collect();
         format!(" through states allowed by `{}`", names.join("` and `"))
-    };
+    }
+}
+
+/// Where two `GF` goals of `core` are apart: from every state meeting the first that the
+/// agent can reach, no state meeting the second is reachable through the allowed states.
+fn apart_goals(spec: &Spec, core: &[usize]) -> Option<String> {
+    let world = &spec.world;
+    let (ids, allowed) = fences(spec, core);
+    let s0 = world.initial();
+    if !allowed(s0) {
+        return None;
+    }
+    let from_start = reach_within(spec, &[s0], &allowed);
+    let goals: Vec<(usize, &BoolExpr)> = core
+        .iter()
+        .filter_map(|&i| match &spec.task[i].kind {
+            TaskPart::Recurrence { q, p } if *q == BoolExpr::Const(true) => Some((i, p)),
+            _ => None,
+        })
+        .collect();
+    for &(i, a) in &goals {
+        for &(j, b) in &goals {
+            if i == j {
+                continue;
+            }
+            let at_a: Vec<u32> = (0..world.num_states() as u32)
+                .filter(|&s| from_start[s as usize] && a.eval(world.label(s), 0))
+                .collect();
+            if at_a.is_empty() {
+                continue;
+            }
+            let after = reach_within(spec, &at_a, &allowed);
+            let meets_b = (0..world.num_states() as u32)
+                .any(|s| after[s as usize] && b.eval(world.label(s), 0));
+            if !meets_b {
+                let sym = &spec.symbols;
+                return Some(format!(
+                    "`{}` and `{}` cannot both hold: no state satisfying `{}` is reachable from a state satisfying `{}`{}",
+                    spec.task[i].text,
+                    spec.task[j].text,
+                    b.display(sym),
+                    a.display(sym),
+                    through(spec, &ids)
+                ));
+            }
+        }
+    }
+    None
+}
+
+/// Where goal conjunct `goal` of `core` asks for states that no path from the start
+/// reaches through the states its `G p` conjuncts allow: that fact, in words.
+fn unreachable_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<String> {
+    let p = goal_condition(spec, goal)?;
+    let world = &spec.world;
+    let (ids, allowed) = fences(spec, core);
+    let s0 = world.initial();
+    if !allowed(s0) {
+        return None;
+    }
+    let seen = reach_within(spec, &[s0], &allowed);
+    if (0..world.num_states() as u32).any(|s| seen[s as usize] && p.eval(world.label(s), 0)) {
+        return None;
+    }
     Some(format!(
-        "no state satisfying `{}` is reachable from the start {}{through}",
+        "no state satisfying `{}` is reachable from the start {}{}",
         p.display(&spec.symbols),
-        world.state_name(s0)
+        world.state_name(s0),
+        through(spec, &ids)
     ))
 }
 

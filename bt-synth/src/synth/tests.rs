@@ -326,3 +326,228 @@ fn no_small_keepable_assumption_set_wins_where_derive_mode_finds_none() {
         failures.join("\n\n")
     );
 }
+
+/// `spec` with its task replaced by the conjuncts `keep` (by text), in strict mode.
+fn with_task(spec: &Spec, keep: &[&str]) -> Spec {
+    let task = format!("task = \"{}\"", keep.join(" & "));
+    let text: Vec<String> = spec
+        .source
+        .text
+        .lines()
+        .map(|l| {
+            if l.starts_with("task") {
+                task.clone()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    let mut s = Spec::parse(Source::new("case.toml", text.join("\n") + "\n")).expect("loads");
+    s.mode = Mode::Strict;
+    s
+}
+
+/// Whether strict mode gives a tree for `spec` that the verifier accepts.
+fn solvable(spec: &Spec) -> bool {
+    synthesize(spec)
+        .is_ok_and(|syn| crate::verify::verify_synthesis(spec, &syn).is_ok_and(|v| v.is_verified()))
+}
+
+/// The backticked names in `s`, in order.
+fn quoted(s: &str) -> Vec<&str> {
+    s.split('`').skip(1).step_by(2).collect()
+}
+
+/// Every fact a no-solution message states, checked on the spec: the smallest set is
+/// unsolvable and each of its conjuncts needed, a start that violates, a goal that
+/// contradicts a `G p`, a goal state unreachable through the allowed states (by a
+/// search of its own), "no run" only without environment propositions and "the
+/// environment can keep" only with them, and the help's drop really solves the task.
+#[test]
+fn every_fact_a_no_solution_message_states_is_true() {
+    let mut explained = 0;
+    let mut failures: Vec<String> = Vec::new();
+    for seed in 0..seeds() {
+        let spec = load(seed);
+        let Err(err) = synthesize(&spec) else {
+            continue;
+        };
+        if err.kind != ErrorKind::Unsatisfiable {
+            continue;
+        }
+        explained += 1;
+        let mut fail = |what: String| {
+            failures.push(format!("seed {seed}: {what}\n{err}\n{}", spec.source.text))
+        };
+        let ex = err.explanation.as_deref().expect("explained");
+        let texts: Vec<&str> = spec.task.iter().map(|c| c.text.as_str()).collect();
+        let world = &spec.world;
+        let s0 = world.initial();
+        let env_say =
+            !crate::game::monitors::mentioned_env(&spec.task, &declared(&spec)).is_empty();
+        // The smallest set, and each of its conjuncts needed.
+        if let Some(line) = ex
+            .chain
+            .iter()
+            .find(|l| l.starts_with("the smallest set of task conjuncts"))
+        {
+            let core: Vec<&str> = quoted(line);
+            if solvable(&with_task(&spec, &core)) {
+                fail(format!("the set {core:?} has a solution"));
+            }
+            for i in 0..core.len() {
+                let rest: Vec<&str> = core
+                    .iter()
+                    .enumerate()
+                    .filter(|&(j, _)| j != i)
+                    .map(|(_, c)| *c)
+                    .collect();
+                if !rest.is_empty() && !solvable(&with_task(&spec, &rest)) {
+                    fail(format!("`{}` is not needed in {core:?}", core[i]));
+                }
+            }
+        }
+        let reason = ex.reason.as_str();
+        let conjunct = |text: &str| spec.task.iter().find(|c| c.text == text).map(|c| &c.kind);
+        if reason.starts_with("the start state") {
+            let named = quoted(reason);
+            match named.first().and_then(|t| conjunct(t)) {
+                Some(crate::ltl::TaskPart::Safety { p }) if !p.eval(world.label(s0), 0) => {}
+                _ => fail(format!("the start does not violate {named:?}")),
+            }
+        } else if reason.contains("contradicts") {
+            let named = quoted(reason);
+            let (Some(goal), Some(crate::ltl::TaskPart::Safety { p: q })) = (
+                named.first().and_then(|t| conjunct(t)),
+                named.get(1).and_then(|t| conjunct(t)),
+            ) else {
+                fail(format!("no goal and `G p` in {named:?}"));
+                continue;
+            };
+            let p = goal
+                .formulas()
+                .last()
+                .copied()
+                .cloned()
+                .expect("a goal condition");
+            let meets: Vec<u32> = (0..world.num_states() as u32)
+                .filter(|&s| p.eval(world.label(s), 0))
+                .collect();
+            if meets.is_empty() || meets.iter().any(|&s| q.eval(world.label(s), 0)) {
+                fail("the goal does not contradict the `G p`".into());
+            }
+        } else if reason.starts_with("no state satisfying") {
+            let named = quoted(reason);
+            let p = conjunct(&ex.conjunct)
+                .and_then(|k| k.formulas().last().copied().cloned())
+                .expect("a goal");
+            let fences: Vec<BoolExpr> = named[1..]
+                .iter()
+                .filter_map(|t| match conjunct(t) {
+                    Some(crate::ltl::TaskPart::Safety { p }) => Some(p.clone()),
+                    _ => None,
+                })
+                .collect();
+            if fences.len() + 1 != named.len() {
+                fail(format!("not every name of {named:?} is a `G p`"));
+            }
+            let ok = |s: u32| fences.iter().all(|f| f.eval(world.label(s), 0));
+            let mut seen = vec![false; world.num_states()];
+            let mut stack = vec![s0];
+            seen[s0 as usize] = true;
+            while let Some(s) = stack.pop() {
+                if p.eval(world.label(s), 0) {
+                    fail(format!(
+                        "state {} satisfies the goal and is reachable",
+                        world.state_name(s)
+                    ));
+                    break;
+                }
+                for t in 0..world.num_states() as u32 {
+                    let edge = (0..world.actions().len() as u8).any(|a| world.tau(s, a) == Some(t));
+                    if edge && ok(t) && !seen[t as usize] {
+                        seen[t as usize] = true;
+                        stack.push(t);
+                    }
+                }
+            }
+        } else if reason.contains("cannot both hold") {
+            // `GF a` and `GF b`: from the reachable `a` states no `b` state is reachable.
+            let named = quoted(reason);
+            let goal = |t: &str| conjunct(t).and_then(|k| k.formulas().last().copied().cloned());
+            let (Some(a), Some(b)) = (goal(named[0]), goal(named[1])) else {
+                fail(format!("no goals in {named:?}"));
+                continue;
+            };
+            let fences: Vec<BoolExpr> = named[4..]
+                .iter()
+                .filter_map(|t| match conjunct(t) {
+                    Some(crate::ltl::TaskPart::Safety { p }) => Some(p.clone()),
+                    _ => None,
+                })
+                .collect();
+            let ok = |s: u32| fences.iter().all(|f| f.eval(world.label(s), 0));
+            let succ = |s: u32| -> Vec<u32> {
+                (0..world.actions().len() as u8)
+                    .filter_map(|a| world.tau(s, a))
+                    .filter(|&t| ok(t))
+                    .collect()
+            };
+            let closure = |from: Vec<u32>| {
+                let mut seen = vec![false; world.num_states()];
+                let mut stack = from;
+                for &s in &stack {
+                    seen[s as usize] = true;
+                }
+                while let Some(s) = stack.pop() {
+                    for t in succ(s) {
+                        if !seen[t as usize] {
+                            seen[t as usize] = true;
+                            stack.push(t);
+                        }
+                    }
+                }
+                seen
+            };
+            let start = closure(vec![s0]);
+            let at_a: Vec<u32> = (0..world.num_states() as u32)
+                .filter(|&s| start[s as usize] && a.eval(world.label(s), 0))
+                .collect();
+            let after = closure(at_a);
+            if (0..world.num_states() as u32)
+                .any(|s| after[s as usize] && b.eval(world.label(s), 0))
+            {
+                fail("a `b` state is reachable from an `a` state".into());
+            }
+        } else if reason.starts_with("no run of the world") {
+            if env_say {
+                fail("\"no run\" where the environment has propositions".into());
+            }
+        } else if reason.starts_with("the environment can keep") {
+            if !env_say {
+                fail("\"the environment can keep\" with no environment propositions".into());
+            }
+        } else if !reason.starts_with("under the declared assumptions the agent cannot win") {
+            fail(format!("a reason this test does not know: {reason}"));
+        }
+        if let Some(help) = &err.help {
+            if let Some(rest) = help.strip_prefix("without `") {
+                let dropped = rest.split('`').next().unwrap_or_default();
+                let keep: Vec<&str> = texts.iter().copied().filter(|t| *t != dropped).collect();
+                if !keep.is_empty() && !solvable(&with_task(&spec, &keep)) {
+                    fail(format!("without `{dropped}` the task has no solution"));
+                }
+            }
+        }
+    }
+    assert!(
+        explained >= seeds() / 10,
+        "only {explained} no-solution verdicts"
+    );
+    assert!(
+        failures.is_empty(),
+        "{} of {explained}:\n{}",
+        failures.len(),
+        failures.join("\n\n")
+    );
+}
