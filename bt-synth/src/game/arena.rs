@@ -995,12 +995,7 @@ impl<'a> Arena<'a> {
     }
 }
 
-/// The environment valuations that matter: those the task and the assumptions mention.
-pub fn env_space(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<EnvSpace> {
-    task_env_space(spec, &spec.task, assumptions)
-}
-
-/// [`env_space`] with `task` in place of the spec's task.
+/// The environment valuations that matter: those `task` and the assumptions mention.
 fn task_env_space(
     spec: &Spec,
     task: &[Conjunct<TaskPart>],

@@ -40,8 +40,17 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         candidates::never(spec),
         candidates::waits(spec),
     );
-    let all: Vec<Derived> = races.iter().chain(&never).chain(&waits).cloned().collect();
-    let mut found = winning_pool(spec, declared, all)?;
+    // `G !q` only where the races' forms and fairness do not serve: it is the strongest
+    // demand, and kept, it would spare a weaker `GF b`.
+    let mut found = winning_pool(
+        spec,
+        declared,
+        races.iter().chain(&waits).cloned().collect(),
+    )?;
+    if found.is_none() && !never.is_empty() {
+        let all = races.iter().chain(&never).chain(&waits).cloned().collect();
+        found = winning_pool(spec, declared, all)?;
+    }
     if found.is_none() {
         // Candidates may contradict one another (the triggers' `G !q` in particular),
         // and the agent may not win by dooming the environment: from each choice of
@@ -67,7 +76,7 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
     let Some(pool) = found else {
         return Ok(None);
     };
-    let (mut derived, mut dropped) = prune(spec, declared, pool)?;
+    let (mut derived, mut dropped) = prune(spec, declared, pool, &never)?;
     // A `GF l` the pool never needed may still serve in a derived one's place.
     for d in candidates::literal_waits(spec, declared) {
         if !derived.iter().chain(&dropped).any(|o| o.kind == d.kind) {
@@ -135,15 +144,20 @@ fn winning_pool(
     wins(&every)
 }
 
-/// Drop each conjunct of `pool` while the rest still wins, safety ones first: the kept
-/// conjuncts, and the dropped `GF b` (candidates for alternatives).
+/// Drop each conjunct of `pool` while the rest still wins, the strongest demands first
+/// (the `never` ones, then the other safety ones, then fairness): the kept conjuncts,
+/// and the dropped `GF b` (candidates for alternatives).
 fn prune(
     spec: &Spec,
     declared: &[AssumptionPart],
     pool: Vec<Derived>,
+    never: &[Derived],
 ) -> Result<(Vec<Derived>, Vec<Derived>)> {
     let mut order: Vec<usize> = (0..pool.len()).collect();
-    order.sort_by_key(|&i| !pool[i].kind.is_safety());
+    order.sort_by_key(|&i| {
+        let strongest = never.iter().any(|n| n.kind == pool[i].kind);
+        (!strongest, !pool[i].kind.is_safety())
+    });
     let mut keep = vec![true; pool.len()];
     for i in order {
         keep[i] = false;

@@ -72,6 +72,7 @@ impl LabelClasses {
     }
 
     /// Number of states.
+    #[cfg(test)]
     pub(crate) fn num_states(&self) -> usize {
         match &self.of {
             Ids::Byte(v) => v.len(),

@@ -230,19 +230,6 @@ impl World {
         (start, moves)
     }
 
-    /// Ask the cache for the index of [`World::moves_into`]`(t)`.
-    #[inline]
-    pub(crate) fn prefetch_index(&self, t: u32) {
-        prefetch(self.in_start.get(t as usize));
-    }
-
-    /// Ask the cache for [`World::moves_into`]`(t)`, whose index
-    /// [`World::prefetch_index`] asked for earlier.
-    #[inline]
-    pub(crate) fn prefetch_moves_into(&self, t: u32) {
-        prefetch(self.in_moves.get(self.in_start[t as usize] as usize));
-    }
-
     /// Every move `(s, a)` into `t` from another state.
     #[must_use]
     pub fn moves_into(&self, t: u32) -> &[(u32, u8)] {
