@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-r"""bt-synth against slugs on the formula benchmark's instances (issue 22, point 6).
+r"""bt-synth against slugs on the formula benchmark's instances.
 
 Usage:
     slugs.py run --slugs SLUGS [--bt-synth BIN] [--rounds N] [--with-derived] DIR

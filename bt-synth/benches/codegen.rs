@@ -1,6 +1,6 @@
-//! How long code generation takes on large grids (issue 9: it once needed 36 s and
-//! 7.7 GB at 1024 x 1024): synthesis is done once, the bench times `generate` plus
-//! `format`, what `bt-synth codegen` and the build script run per spec.
+//! How long code generation takes on large grids: synthesis is done once, the bench
+//! times `generate` plus `format`, what `bt-synth codegen` and the build script run per
+//! spec.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 

@@ -1,10 +1,10 @@
-//! Synthesis time as the formula grows (issue 22, point 6): reach goals, environment
+//! Synthesis time as the formula grows: reach goals, environment
 //! propositions (strict and derive mode) and a 40 x 40 warehouse, the instances of
 //! `common/families.rs`.
 //!
 //! Before timing an instance the bench prints, once, the world's and the game's size and
-//! the verifier's share, or why synthesis refused. Today's exact game grows about x4
-//! per goal and per proposition, so by default each instance's first run happens in a
+//! the verifier's share, or why synthesis refused. An instance can cost about x4 the
+//! previous size per goal and per proposition, so by default each instance's first run happens in a
 //! child process: an instance whose first run takes over the budget (2 s,
 //! `BT_FORMULA_BUDGET=SECONDS`) is reported and not timed, and a first run still going
 //! after 15 budgets is stopped. `BT_FORMULA_SIZES=all` runs and times every instance

@@ -24,8 +24,8 @@ fn load(c: &mut Criterion) {
     group.finish();
 }
 
-/// Issue 9: conjunct locations and "did you mean" were quadratic (30,000 conjuncts took
-/// 9-19 s, 60 long unknown names 471 s). Both must stay linear.
+/// Conjunct locations and "did you mean" must stay linear in the number of conjuncts
+/// and names (a quadratic pass takes seconds at these sizes).
 fn many_conjuncts(c: &mut Criterion) {
     let mut group = c.benchmark_group("load");
     group.sample_size(10);

@@ -1,6 +1,6 @@
 //! Large and adversarial input, run through the `bt-synth` command as a user would:
 //! every case is a clear error (exit 2, located) or a correct result, never a panic,
-//! a hang, a wrapped id or a lost file. Each test is one reproduction of issue 9.
+//! a hang, a wrapped id or a lost file. Each test is one such case.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -71,8 +71,8 @@ fn repeat(item: &str, n: usize, sep: &str) -> String {
 
 #[test]
 fn a_goal_repeated_thousands_of_times_is_one_goal_not_wrapped_node_ids() {
-    // 5,462 copies of `F dock` once pushed the tree past 65,536 nodes and the 16-bit ids
-    // wrapped. A conjunct written twice is one obligation: the tree has one goal for it
+    // 5,462 copies of `F dock`, one goal each, would push the tree past 65,536 nodes and
+    // wrap the 16-bit ids. A conjunct written twice is one obligation: the tree has one goal for it
     // (a tree too large for its ids is refused by `Tree::check_size`, tested there).
     let dir = scratch("nodes");
     spec(&dir, &repeat("F dock", 5462, " & "));

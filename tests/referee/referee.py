@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-r"""Independent referee for bt-synth verdicts (issue 8, point 8).
+r"""Independent referee for bt-synth verdicts.
 
 Reads a bt-synth spec (TOML) itself, builds the world's transition system itself,
 and decides realizability with omega's exact GR(1) solver (omega 0.4.0, dd 0.6.0 with
@@ -139,19 +139,18 @@ rooms labelled `ra`, `rb`, ..., or explicit worlds of 2-5 states with random
 GR(1)-expressible fragment (optionally `G !obstacle`), with small Boolean `p` over
 labels and `q` over labels and environment; declared `G b`, `GF b` or `G(b -> X c)`
 when there are environment propositions. Two profiles:
-  * `classic` (issue 8, seed for seed the first generator): 0-3 environment
+  * `classic`: 0-3 environment
     propositions, 1-3 rooms, 1-3 conjuncts of the eight forms, 0-2 assumptions.
-  * `wide` (issue 22, the default): 3-8 environment propositions, 2-5 room labels on
+  * `wide` (the default): 3-8 environment propositions, 2-5 room labels on
     more room cells (45% instead of 30%), 0-3 conjuncts of the eight forms and 0-8
     distinct reach goals `F p` (`p` a room the world has, mostly), shuffled; `q`, `b`,
     `c` of 1-3 distinct propositions, each atom even odds an environment proposition
     not drawn yet (so that the formulas mention most of them); 0-4 assumptions. The
     world is redrawn (seeded) until some state carries a room. The
     reach goals are drawn last, as many as keep the weight (environment propositions
-    the formulas mention plus distinct monitor conjuncts) at most 10: bt-synth's game
-    today is exponential in that sum (its synth and check took 10-20 ms per spec up to
-    8, 40-90 ms at 9-10, 0.3 s at 11, 1.4 s at 12, 5 s at 13, 19 s at 14, on 300
-    uncapped specs), and CI judges 300 specs. `--max-weight 0` lifts the cap.
+    the formulas mention plus distinct monitor conjuncts) at most 10: bt-synth's
+    explicit game is exponential in that sum, and CI judges 300 specs.
+    `--max-weight 0` lifts the cap.
 `--env-props`, `--reach-goals` and `--max-weight` override a profile's settings.
 Deterministic in the seed and the profile; a spec's first line is the `gen` command
 that writes it.
@@ -1093,10 +1092,10 @@ class Profile:
 
 
 PROFILES = {
-    # The first generator (issue 8), seed for seed: 0-3 environment propositions, 1-3
+    # Small specs: 0-3 environment propositions, 1-3
     # conjuncts of the eight forms, 0-2 assumptions.
     "classic": Profile("classic", env=(0, 1, 1, 2, 2, 3), other=(1, 2, 3)),
-    # Issue 22, point 7: 3-8 environment propositions, 0-8 reach goals mixed with 0-3
+    # 3-8 environment propositions, 0-8 reach goals mixed with 0-3
     # conjuncts of the eight forms, 0-4 assumptions, on the same small worlds.
     "wide": Profile("wide", env=tuple(range(3, 9)), other=(0, 1, 1, 2, 2, 3),
                     reach=tuple(range(0, 9)), assumptions=(0, 1, 1, 2, 2, 3, 4),
@@ -1369,7 +1368,7 @@ a.
 
 # (name, spec text, extra assumptions, expected realizable, why)
 SELFTEST = [
-    ("issue: F ra & G(rb -> G !ra), corridor rb . ra", 'task = "F ra & G(rb -> G !ra)"\n' + CORRIDOR,
+    ("F ra & G(rb -> G !ra), corridor rb . ra", 'task = "F ra & G(rb -> G !ra)"\n' + CORRIDOR,
      [], True, "step east and stay: rb never holds"),
     ("reach the far room", 'task = "F ra"\n' + CORRIDOR, [], True, "one step east"),
     ("G(rb -> G !ra) with F rb & F ra", 'task = "F ra & F rb & G(rb -> G !ra)"\n' + CORRIDOR,
@@ -1379,7 +1378,7 @@ SELFTEST = [
     ("both ends forever", 'task = "GF ra & GF rb"\n' + CORRIDOR, [], True, "shuttle"),
     ("race without assumption", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
      [], False, "e0 may rise whenever the agent is in ra"),
-    ("issue: race with GF e0 & G(e0 -> X !e0)",
+    ("race with GF e0 & G(e0 -> X !e0)",
      'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\nassumptions = "GF e0 & G(e0 -> X !e0)"\n'
      + CORRIDOR, [], True, "wait next to ra for e0, step in (e0 is off next), step out"),
     ("race with GF e0 only", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\nassumptions = "GF e0"\n'
@@ -1408,7 +1407,7 @@ SELFTEST = [
     ("conditional recurrence never triggered", 'task = "G(rb -> GF ra) & G !rb"\n' + CORRIDOR,
      [], True, "never enter rb"),
     ("one-way cell", 'task = "F ra"\n' + ONEWAY, [], False, "the middle cell can only be entered westwards"),
-    ("issue 2x2: race guard on the target cell", 'task = "G(e1 -> !ra) & G(e0 -> F ra)"\n'
+    ("2x2: race guard on the target cell", 'task = "G(e1 -> !ra) & G(e0 -> F ra)"\n'
      'environment = ["e0", "e1"]\nassumptions = "G(ra -> !e0)"\n' + GRID2, [], False,
      "e0 and e1 both on while outside ra: ra must be reached, and e1 may rise there"),
     ("start violates G !rb, GF !rb: no win by parking", 'task = "G !rb"\nenvironment = ["e0"]\n'

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Soak: random specs, bt-synth's verdicts against the omega referee (issue 8, point 8).
+"""Soak: random specs, bt-synth's verdicts against the omega referee.
 
     soak.py --seeds N [--start S] [--bin target/debug/bt-synth] [--jobs 2] [--out DIR]
             [--fatal CAT,CAT|all] [--json FILE] [--refusals count|disagree] [--timeout SECS]
@@ -7,14 +7,14 @@
 
 For each generated spec (referee.py's own generator, its profile `wide` by default:
 3-8 environment propositions, 0-8 reach goals, the mentioned environment propositions
-plus the monitor conjuncts at most 10; `classic` is the first generator, seed for seed;
+plus the monitor conjuncts at most 10; `classic` has fewer propositions and goals;
 referee.py's docstring has the rest) the referee decides strict realizability under the
 declared assumptions, and the binary is run twice:
 
   strict  `bt-synth synth SPEC --mode strict --format json`: exit 0 (a tree) must meet
-          "realizable", exit 1 (no solution) "unrealizable". While strict mode is not
-          implemented (exit 2 with error kind `not_implemented`) this category is
-          reported as not run.
+          "realizable", exit 1 (no solution) "unrealizable". A binary without strict
+          mode (exit 2 with error kind `not_implemented`) has this category reported
+          as not run.
   derive  `bt-synth synth SPEC --format json`:
           derive-tree-bare     a tree with no derived assumptions: must be realizable;
           derive-no-solution   exit 1: no assumption helps, so strict must be
@@ -31,8 +31,7 @@ declared assumptions, and the binary is run twice:
   Exit 2 on a spec the referee accepts is counted under `rejected`; a derived formula
   the referee cannot read is counted under `derived-unreadable`. Both are disagreements.
   refused-limit  exit 2 at one of the binary's documented size limits (error kind
-          `not_implemented` or `limit`, "... supports at most N", such as more than 6
-          environment propositions in the formulas): with `--refusals count` (the
+          `not_implemented` or `limit`, "... supports at most N"): with `--refusals count` (the
           default, `REFUSALS` below) counted apart, neither agreement nor disagreement,
           and that mode's run is not compared; with `--refusals disagree` a
           disagreement in the category `refused-limit`.

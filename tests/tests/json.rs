@@ -179,7 +179,7 @@ fn every_document_validates_against_the_schema() {
         .err()
         .unwrap();
     docs.push(("error", missing.stdout.expect("the JSON error")));
-    // The old sentinel form must not validate: the schema says null.
+    // The unversioned sentinel form must not validate: the schema says null.
     let mut old = doc.clone();
     let slot = &mut old["tree"]["moves"][0]["entries"][0];
     assert!(slot.is_null(), "the example's first slot is empty");

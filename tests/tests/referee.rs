@@ -1,38 +1,31 @@
-//! The omega referee (issue 8, point 8): `tests/referee/soak.py` generates random small
-//! specs with its own generator, decides each with an exact GR(1) solver (omega, in
+//! The omega referee: `tests/referee/soak.py` generates random small specs with its own
+//! generator, decides each with an exact GR(1) solver (omega, in
 //! `tests/referee/referee.py`, which reads the spec and builds the world itself), and
-//! compares with what the `bt-synth` command answers. Independence is the point: our
-//! own soak shares its generator and checker with the code under test.
+//! compares with what the `bt-synth` command answers in strict mode (`--mode strict`)
+//! and in derive mode. Independence is the point: our own soak shares its generator and
+//! checker with the code under test.
 //!
 //! Needs a Python with `omega==0.4.0` and `dd==0.6.0`: `BT_REFEREE_PYTHON`, or the venv
 //! `target/referee-venv` that `.ci/run` creates. Skipped with a notice without one,
 //! unless `CI` is set: then a missing referee fails the test.
 //!
-//! While `--mode strict` is not implemented, strict verdicts cannot be compared; the
-//! derive-mode categories the current synthesis already promises to meet are then the
-//! fatal ones (a tree: realizable under its assumptions), and the rest are reported.
-//! Once strict mode exists, every category is fatal.
-//!
-//! The specs come from the generator's default profile, `wide` (issue 22, point 7: 3-8
-//! environment propositions, up to 8 reach goals). A spec the binary refuses at one of
-//! its documented size limits (today: more than 6 environment propositions in the
-//! formulas) is neither an agreement nor a disagreement: the soak counts it apart as
-//! `refused-limit` and this test prints the count. To make such refusals fatal, set
-//! `REFUSALS = "disagree"` in `tests/referee/soak.py`. A disagreement on one of the
-//! exact specs in that file's `KNOWN` (a bt-synth bug, minimized and explained under
-//! `tests/referee/disagreements/`) is printed and counted apart, not fatal.
+//! Every category of disagreement is fatal. The specs come from the generator's default
+//! profile, `wide` (3-8 environment propositions, up to 8 reach goals). A spec the binary
+//! refuses at one of its documented size limits is neither an agreement nor a
+//! disagreement: the soak counts it apart as `refused-limit` and this test prints the
+//! count. To make such refusals fatal, set `REFUSALS = "disagree"` in
+//! `tests/referee/soak.py`. A disagreement on one of the exact specs in that file's
+//! `KNOWN` (a bt-synth bug, minimized and explained under `tests/referee/disagreements/`)
+//! is printed and counted apart, not fatal.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Seeds of the CI soak (issue 8 asks for at least 300).
+/// Seeds of the CI soak.
 const SEEDS: &str = "300";
 /// Worker processes (the CI machine has 2 cores).
 const JOBS: &str = "2";
-/// Fatal while strict mode is missing: the categories today's derive mode promises.
-const FATAL_WITHOUT_STRICT: &str =
-    "derive-tree-bare,derived-realizable,check-verified,rejected,derived-unreadable";
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -52,18 +45,6 @@ fn referee_python() -> Option<PathBuf> {
         .output()
         .is_ok_and(|o| o.status.success());
     ok.then_some(candidate)
-}
-
-/// Whether the binary implements `--mode strict` (today it exits 2, `not_implemented`).
-fn strict_available(bin: &str) -> bool {
-    let spec = root().join("tests/specs/explicit.toml");
-    let out = Command::new(bin)
-        .args(["synth", spec.to_str().unwrap(), "--mode", "strict"])
-        .args(["--format", "json"])
-        .output()
-        .expect("run bt-synth");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    !(out.status.code() == Some(2) && stdout.contains("not_implemented"))
 }
 
 fn run(python: &Path, args: &[&str]) -> (bool, String) {
@@ -119,9 +100,7 @@ fn referee_agrees_with_synthesis_on_random_specs() {
     assert!(ok, "the referee fails its cross-checks:\n{text}");
 
     let bin = env!("CARGO_BIN_EXE_bt-synth-cli");
-    let strict = strict_available(bin);
     let out_dir = root().join("target/referee-soak");
-    let fatal = if strict { "all" } else { FATAL_WITHOUT_STRICT };
     let args = [
         "tests/referee/soak.py",
         "--seeds",
@@ -133,18 +112,12 @@ fn referee_agrees_with_synthesis_on_random_specs() {
         "--out",
         out_dir.to_str().unwrap(),
         "--fatal",
-        fatal,
+        "all",
     ];
     let (ok, text) = run(&python, &args);
     let _ = writeln!(
         std::io::stderr(),
-        "referee soak ({}):\n{text}",
-        if strict {
-            "strict and derive mode compared, every category fatal"
-        } else {
-            "strict mode not implemented: derive mode compared, fatal: derive-tree-bare, \
-             derived-realizable, check-verified, rejected, derived-unreadable"
-        }
+        "referee soak (strict and derive mode compared, every category fatal):\n{text}"
     );
     assert!(ok, "the referee disagrees with bt-synth:\n{text}");
     // The soak must have judged specs and compared verdicts, or it proved nothing.
@@ -170,10 +143,8 @@ fn referee_agrees_with_synthesis_on_random_specs() {
         count(" known")
     );
     assert!(agreed >= 300, "only {agreed} comparisons:\n{text}");
-    if strict {
-        assert!(
-            text.contains("strict mode: ran on"),
-            "strict verdicts were not compared:\n{text}"
-        );
-    }
+    assert!(
+        text.contains("strict mode: ran on"),
+        "strict verdicts were not compared:\n{text}"
+    );
 }

@@ -1,4 +1,5 @@
-//! Specs that property tests once found wrong, kept with what must hold for them now.
+//! Specs that property tests, soaks, fuzzing or the referee found answered wrongly, each
+//! with what must hold for it.
 
 use std::path::Path;
 
@@ -23,8 +24,8 @@ fn a_race_at_the_start_is_not_assumed_away_against_a_declared_promise() {
 fn a_race_is_not_assumed_away_against_a_declared_eventual_transition() {
     // Meeting `G(!e0 -> false)` needs `e0` at every tick; with the declared
     // `FG(r3 -> X !e0)` no such assumption can be kept against an agent that keeps
-    // visiting r3, so nothing keepable can be derived (issue 8: derived assumptions must
-    // be keepable whatever the agent does). The old planner derived `G e0`.
+    // visiting r3, so nothing keepable can be derived (derived assumptions must be
+    // keepable whatever the agent does): `G e0` is not an answer.
     let err = synthesize(&load("race-against-eventual-transition.toml")).expect_err("no solution");
     assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
 }
@@ -52,7 +53,8 @@ fn a_response_the_steady_region_cannot_serve_is_served_on_the_way_in() {
     assert_eq!(syn.derived_formula(), "true");
 }
 
-/// The smallest wrong answers of the old planner (issue 8), and what the game answers.
+/// Small specs where a reach, an invariance and a race guard interact, and what the
+/// game answers.
 #[test]
 fn an_invariance_whose_trigger_is_never_met_does_not_block_a_reach() {
     let spec = load("invariance-never-triggered.toml");

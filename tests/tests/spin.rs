@@ -1,4 +1,4 @@
-//! The SPIN cross-check (issue 4, point 6): each paper example's closed loop, exported
+//! The SPIN cross-check: each paper example's closed loop, exported
 //! as Promela, is model-checked by SPIN (`spin -a`, `gcc`, `./pan -a`), and SPIN's
 //! verdict must be the one expected: no error on the synthesized trees, a violation of
 //! the named conjuncts on deliberately broken trees and on trees checked without an
@@ -350,7 +350,7 @@ fn go_when(guard: BoolExpr) -> Tree {
     }
 }
 
-/// Eight environment propositions, past the six the export once enumerated: the tree
+/// Eight environment propositions (the export makes one choice per proposition): the tree
 /// always goes, so from `q` the next state is P, and `e0 & ... & e7` raised in `q` breaks
 /// [`EIGHT`], unless the environment raises them only in P.
 fn many_propositions_cases() -> Vec<Case> {

@@ -92,14 +92,14 @@ fn example_2_derives_true() {
 
 #[test]
 fn a_race_assumption_is_not_leaned_on_by_parking_in_c() {
-    // Issue 8: with `G(!alarm -> X(C -> !alarm))` derived, a tree that parks in C forever
+    // With `G(!alarm -> X(C -> !alarm))` derived, a tree that parks in C forever
     // turns it into "the alarm never rises again". The tree steps out and back instead.
     let text = example("paper-example-1").source.text.replace(
         "task = \"G !obstacle & F A & F B & GF C & GF E & GF F & G(alarm -> !B) & G(alarm -> !C)\"",
         "task = \"G !obstacle & GF C & G(alarm -> !C)\"",
     );
     let spec = inline("lean.toml", &text);
-    assert_eq!(spec.task.len(), 3, "the task is the issue's");
+    assert_eq!(spec.task.len(), 3, "the task is the replaced one");
     let syn = solve(&spec);
     assert!(
         syn.derived_formula().contains("X(C -> !alarm)"),

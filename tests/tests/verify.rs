@@ -147,7 +147,7 @@ fn a_hand_built_solution_verifies_and_synthesis_finds_one_too() {
     let tree = bt_tests::memoryless_tree(entries);
     let v = bt_synth::verify(&spec, &tree, &[]).unwrap();
     assert!(v.is_verified(), "{}", v.summary());
-    // Synthesis once missed it (it planned `G(K -> G R)` as `G R`); now it must solve it.
+    // Synthesis must solve it too: `G(K -> G R)` is not `G R`.
     let syn = bt_synth::synthesize(&spec).expect("synthesis solves reach-then-invariance.toml");
     assert!(bt_synth::verify_synthesis(&spec, &syn)
         .unwrap()

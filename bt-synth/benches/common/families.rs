@@ -1,4 +1,4 @@
-//! The formula benchmark's instances (issue 22, point 6): three families of specs whose
+//! The formula benchmark's instances: three families of specs whose
 //! cost grows with the formula (reach goals, environment propositions) rather than with
 //! the world. `benches/formula.rs` times them and dumps them (`BT_FORMULA_DUMP`) for
 //! `bench/slugs.py`, so both tools read exactly these texts.
@@ -22,12 +22,12 @@ impl Instance {
     }
 }
 
-/// Reach goals `k` (issue 22's table, to the issue's target of 32).
+/// Reach goals `k`, up to 32.
 pub const REACH_GOALS: [usize; 6] = [4, 8, 12, 16, 24, 32];
-/// Environment propositions `m` (to the issue's target of 32).
+/// Environment propositions `m`, up to 32.
 pub const ENV_PROPS: [usize; 8] = [2, 4, 6, 8, 12, 16, 24, 32];
-/// Warehouse sizes, pickups x humans (to the issue's 12 x 8 target and beyond; 6 x 3
-/// shows today's growth between 4 x 2 and 8 x 4).
+/// Warehouse sizes, pickups x humans, up to 16 x 12 (6 x 3 shows the growth between
+/// 4 x 2 and 8 x 4).
 pub const WAREHOUSE: [(usize, usize); 6] = [(2, 1), (4, 2), (6, 3), (8, 4), (12, 8), (16, 12)];
 
 /// Every instance, family by family, sizes ascending: the order the bench runs them in.
@@ -55,7 +55,7 @@ pub fn all() -> Vec<Instance> {
     }
     // Nothing is declared, so strict mode has no solution (a human may step into an
     // aisle holding a pickup at any time); it is there for the verdict slugs can check.
-    // Derive mode is the instance the issue's targets are about.
+    // Derive mode is the instance that answers the task; strict mode checks the verdict.
     for mode in ["derive", "strict"] {
         for (pickups, humans) in WAREHOUSE {
             out.push(Instance {
@@ -113,7 +113,7 @@ fn corridor(rooms: usize) -> String {
 pub fn reach_spec(k: usize) -> String {
     let goals: Vec<String> = (0..k).map(|i| format!("F R{i}")).collect();
     format!(
-        "# issue 22 formula bench: {k} reach goals\ntask = \"G !obstacle & {}\"\n{}",
+        "# formula bench: {k} reach goals\ntask = \"G !obstacle & {}\"\n{}",
         goals.join(" & "),
         corridor(k)
     )
@@ -130,7 +130,7 @@ pub fn env_spec(m: usize, strict: bool) -> String {
     let assumptions: Vec<String> = (0..m).map(|j| format!("\"GF !e{j}\"")).collect();
     let mode = if strict { "mode = \"strict\"\n" } else { "" };
     format!(
-        "# issue 22 formula bench: {m} environment propositions\ntask = \"G !obstacle & {}\"\n\
+        "# formula bench: {m} environment propositions\ntask = \"G !obstacle & {}\"\n\
          environment = [{}]\nassumptions = [{}]\n{mode}{}",
         task.join(" & "),
         env.join(", "),
@@ -201,7 +201,7 @@ pub fn warehouse_spec(pickups: usize, humans: usize, strict: bool) -> String {
     let env: Vec<String> = (0..humans).map(|j| format!("\"human_{j}\"")).collect();
     let mode = if strict { "mode = \"strict\"\n" } else { "" };
     format!(
-        "# issue 22 formula bench: warehouse, pickups x humans = {pickups} x {humans}\n\
+        "# formula bench: warehouse, pickups x humans = {pickups} x {humans}\n\
          task = \"{}\"\nenvironment = [{}]\n{mode}[world]\nkind = \"grid\"\nstart = \"S\"\n\
          map = \"\"\"\n{map}\"\"\"\n[world.legend]\n{legend}",
         task.join(" & "),
