@@ -260,6 +260,7 @@ pub mod explicit {
             self.busy as u8
         }
     }
+    use ::bt_synth_runtime::{resume_index, start_index, Control};
     /// The synthesized behavior tree and its memory (memory nodes' positions and the auxiliary flags, private: their layout follows synthesis, not the spec).
     ///
     /// Tick it once per step with the current state and environment; apply the action it returns with [`tau`]. `Tree::new()` is the initial memory, [`Tree::reset`] returns to it. It is `Copy`, `Eq` and `Hash`, so its memory can be snapshot, compared and explored. With the runtime's `trace` feature, `Tree::tick_traced` also reports which node returned what.
@@ -344,15 +345,16 @@ pub mod explicit {
             _action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_goal()), 0, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(Status::from_bool(state.is_goal()), 0, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(set_flag(&mut self.goal_star, true), 1, obs) {
-                Status::Success => {}
-                status => return status,
+            let child = O::ticked(set_flag(&mut self.goal_star, true), 1, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? monitor F goal` (node 4). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -369,15 +371,16 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(Status::from_bool(true), 3, obs) {
-                Status::Failure => {}
-                status => return status,
+            let child = O::ticked(Status::from_bool(true), 3, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ monitors` (node 5). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -389,15 +392,16 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_4_monitor_f_goal(state, env, action, obs),
                 4,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 9). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -409,7 +413,8 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_GOAL[table_entry(MOVE_TO_GOAL_ROW, state.index(), 1)
@@ -420,11 +425,11 @@ pub mod explicit {
                 ),
                 7,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_GOAL[table_entry(MOVE_TO_GOAL_ROW, state.index(), 1)
                         as usize][0],
@@ -432,11 +437,11 @@ pub mod explicit {
                 ),
                 8,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 12). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -448,7 +453,8 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_GOAL[table_entry(MOVE_TO_GOAL_ROW, state.index(), 1)
@@ -459,11 +465,11 @@ pub mod explicit {
                 ),
                 10,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_GOAL[table_entry(MOVE_TO_GOAL_ROW, state.index(), 1)
                         as usize][1],
@@ -471,11 +477,11 @@ pub mod explicit {
                 ),
                 11,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to goal` (node 13). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -487,23 +493,24 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_9_guarded_action(state, env, action, obs),
                 9,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_12_guarded_action(state, env, action, obs),
                 12,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT2: F goal` (node 14). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -515,19 +522,20 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(self.goal_star), 6, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(self.goal_star), 6, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_13_move_to_goal(state, env, action, obs),
                 13,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ BT2: reach` (node 15). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -539,15 +547,16 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_14_bt2_f_goal(state, env, action, obs),
                 14,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 19). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -559,7 +568,8 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_HOME[table_entry(MOVE_TO_HOME_ROW, state.index(), 1)
@@ -570,11 +580,11 @@ pub mod explicit {
                 ),
                 17,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_HOME[table_entry(MOVE_TO_HOME_ROW, state.index(), 1)
                         as usize][0],
@@ -582,11 +592,11 @@ pub mod explicit {
                 ),
                 18,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to home` (node 20). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -598,15 +608,16 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_19_guarded_action(state, env, action, obs),
                 19,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT4: GF home` (node 21). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -623,19 +634,20 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_home()), 16, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(state.is_home()), 16, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_20_move_to_home(state, env, action, obs),
                 20,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→* BT4: steady cycle` (node 22). A sequence with memory: like a sequence, but it starts at the child that was running when it last returned, kept in its slot (0 after it returns `Success` or `Failure`).
         ///
@@ -647,19 +659,21 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
-                self.fallback_21_bt4_gf_home(state, env, action, obs),
-                21,
-                obs,
-            ) {
-                Status::Success => {}
-                status => {
-                    self.mem_bt4_steady_cycle = 0;
+            const NODE: Control = Control::Sequence;
+            let from = start_index(u16::from(self.mem_bt4_steady_cycle), 1);
+            if from == 0 {
+                let child = O::ticked(
+                    self.fallback_21_bt4_gf_home(state, env, action, obs),
+                    21,
+                    obs,
+                );
+                if let Some(status) = NODE.step(child) {
+                    self.mem_bt4_steady_cycle = resume_index(0, status) as u8;
                     return status;
                 }
             }
             self.mem_bt4_steady_cycle = 0;
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 25). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -671,7 +685,8 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
@@ -682,22 +697,22 @@ pub mod explicit {
                 ),
                 23,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 24,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? BT6: Hold safe` (node 26). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -709,15 +724,16 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_25_guarded_action(state, env, action, obs),
                 25,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ root` (node 27). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -729,35 +745,40 @@ pub mod explicit {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_5_monitors(state, env, action, obs), 5, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
+                self.sequence_5_monitors(state, env, action, obs),
+                5,
+                obs,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_15_bt2_reach(state, env, action, obs),
                 15,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_22_bt4_steady_cycle(state, env, action, obs),
                 22,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_26_bt6_hold_safe(state, env, action, obs),
                 26,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
     }
     /// Where a tick reports each node's status: nowhere (`()`, for [`Tree::tick`]),

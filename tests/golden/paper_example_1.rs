@@ -406,6 +406,7 @@ pub mod paper_example_1 {
             self.alarm as u8
         }
     }
+    use ::bt_synth_runtime::{resume_index, start_index, Control};
     /// The synthesized behavior tree and its memory (memory nodes' positions and the auxiliary flags, private: their layout follows synthesis, not the spec).
     ///
     /// Tick it once per step with the current state and environment; apply the action it returns with [`tau`]. `Tree::new()` is the initial memory, [`Tree::reset`] returns to it. It is `Copy`, `Eq` and `Hash`, so its memory can be snapshot, compared and explored. With the runtime's `trace` feature, `Tree::tick_traced` also reports which node returned what.
@@ -507,15 +508,16 @@ pub mod paper_example_1 {
             _action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_a()), 0, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(Status::from_bool(state.is_a()), 0, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(set_flag(&mut self.a_star, true), 1, obs) {
-                Status::Success => {}
-                status => return status,
+            let child = O::ticked(set_flag(&mut self.a_star, true), 1, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? monitor F A` (node 4). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -532,15 +534,16 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(Status::from_bool(true), 3, obs) {
-                Status::Failure => {}
-                status => return status,
+            let child = O::ticked(Status::from_bool(true), 3, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ met` (node 7). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -557,15 +560,16 @@ pub mod paper_example_1 {
             _action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_b()), 5, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(Status::from_bool(state.is_b()), 5, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(set_flag(&mut self.b_star, true), 6, obs) {
-                Status::Success => {}
-                status => return status,
+            let child = O::ticked(set_flag(&mut self.b_star, true), 6, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? monitor F B` (node 9). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -582,15 +586,16 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_7_met(state, env, action, obs), 7, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(self.sequence_7_met(state, env, action, obs), 7, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(Status::from_bool(true), 8, obs) {
-                Status::Failure => {}
-                status => return status,
+            let child = O::ticked(Status::from_bool(true), 8, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ monitors` (node 10). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -602,23 +607,24 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_4_monitor_f_a(state, env, action, obs),
                 4,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_9_monitor_f_b(state, env, action, obs),
                 9,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 14). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -630,7 +636,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_A[table_entry(MOVE_TO_A_ROW, state.index(), 1)
@@ -641,22 +648,22 @@ pub mod paper_example_1 {
                 ),
                 12,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_A[table_entry(MOVE_TO_A_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 13,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to A` (node 15). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -668,15 +675,16 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_14_guarded_action(state, env, action, obs),
                 14,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT2: F A` (node 16). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -688,19 +696,20 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(self.a_star), 11, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(self.a_star), 11, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_15_move_to_a(state, env, action, obs),
                 15,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 20). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -712,7 +721,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_B[table_entry(MOVE_TO_B_ROW, state.index(), 1)
@@ -723,22 +733,22 @@ pub mod paper_example_1 {
                 ),
                 18,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_B[table_entry(MOVE_TO_B_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 19,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 23). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -750,7 +760,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_B[table_entry(MOVE_TO_B_ROW, state.index(), 1)
@@ -761,22 +772,22 @@ pub mod paper_example_1 {
                 ),
                 21,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_B[table_entry(MOVE_TO_B_ROW, state.index(), 1) as usize][1],
                     action,
                 ),
                 22,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to B` (node 24). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -788,23 +799,24 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_20_guarded_action(state, env, action, obs),
                 20,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_23_guarded_action(state, env, action, obs),
                 23,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT2: F B` (node 25). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -816,19 +828,20 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(self.b_star), 17, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(self.b_star), 17, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_24_move_to_b(state, env, action, obs),
                 24,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ BT2: reach` (node 26). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -840,15 +853,24 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.fallback_16_bt2_f_a(state, env, action, obs), 16, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
+                self.fallback_16_bt2_f_a(state, env, action, obs),
+                16,
+                obs,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(self.fallback_25_bt2_f_b(state, env, action, obs), 25, obs) {
-                Status::Success => {}
-                status => return status,
+            let child = O::ticked(
+                self.fallback_25_bt2_f_b(state, env, action, obs),
+                25,
+                obs,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 30). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -860,7 +882,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_C[table_entry(MOVE_TO_C_ROW, state.index(), 1)
@@ -871,22 +894,22 @@ pub mod paper_example_1 {
                 ),
                 28,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_C[table_entry(MOVE_TO_C_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 29,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 33). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -898,7 +921,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_C[table_entry(MOVE_TO_C_ROW, state.index(), 1)
@@ -909,22 +933,22 @@ pub mod paper_example_1 {
                 ),
                 31,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_C[table_entry(MOVE_TO_C_ROW, state.index(), 1) as usize][1],
                     action,
                 ),
                 32,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to C` (node 34). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -936,23 +960,24 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_30_guarded_action(state, env, action, obs),
                 30,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_33_guarded_action(state, env, action, obs),
                 33,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT4: GF C` (node 35). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -969,19 +994,20 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_c()), 27, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(state.is_c()), 27, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_34_move_to_c(state, env, action, obs),
                 34,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 39). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -993,7 +1019,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_E[table_entry(MOVE_TO_E_ROW, state.index(), 1)
@@ -1004,22 +1031,22 @@ pub mod paper_example_1 {
                 ),
                 37,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_E[table_entry(MOVE_TO_E_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 38,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to E` (node 40). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -1031,15 +1058,16 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_39_guarded_action(state, env, action, obs),
                 39,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT4: GF E` (node 41). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -1056,19 +1084,20 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_e()), 36, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(state.is_e()), 36, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_40_move_to_e(state, env, action, obs),
                 40,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 45). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -1080,7 +1109,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_F[table_entry(MOVE_TO_F_ROW, state.index(), 1)
@@ -1091,22 +1121,22 @@ pub mod paper_example_1 {
                 ),
                 43,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_F[table_entry(MOVE_TO_F_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 44,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to F` (node 46). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -1118,15 +1148,16 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_45_guarded_action(state, env, action, obs),
                 45,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT4: GF F` (node 47). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -1143,19 +1174,20 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_f()), 42, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(state.is_f()), 42, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_46_move_to_f(state, env, action, obs),
                 46,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→* BT4: steady cycle` (node 48). A sequence with memory: like a sequence, but it starts at the child that was running when it last returned, kept in its slot (0 after it returns `Success` or `Failure`).
         ///
@@ -1167,60 +1199,43 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            let from = if self.mem_bt4_steady_cycle < 3 {
-                self.mem_bt4_steady_cycle
-            } else {
-                0
-            };
+            const NODE: Control = Control::Sequence;
+            let from = start_index(u16::from(self.mem_bt4_steady_cycle), 3);
             if from == 0 {
-                match O::ticked(
+                let child = O::ticked(
                     self.fallback_35_bt4_gf_c(state, env, action, obs),
                     35,
                     obs,
-                ) {
-                    Status::Success => {}
-                    status => {
-                        self.mem_bt4_steady_cycle = 0;
-                        return status;
-                    }
+                );
+                if let Some(status) = NODE.step(child) {
+                    self.mem_bt4_steady_cycle = resume_index(0, status) as u8;
+                    return status;
                 }
             }
             if from <= 1 {
-                match O::ticked(
+                let child = O::ticked(
                     self.fallback_41_bt4_gf_e(state, env, action, obs),
                     41,
                     obs,
-                ) {
-                    Status::Success => {}
-                    Status::Running => {
-                        self.mem_bt4_steady_cycle = 1;
-                        return Status::Running;
-                    }
-                    status => {
-                        self.mem_bt4_steady_cycle = 0;
-                        return status;
-                    }
+                );
+                if let Some(status) = NODE.step(child) {
+                    self.mem_bt4_steady_cycle = resume_index(1, status) as u8;
+                    return status;
                 }
             }
             if from <= 2 {
-                match O::ticked(
+                let child = O::ticked(
                     self.fallback_47_bt4_gf_f(state, env, action, obs),
                     47,
                     obs,
-                ) {
-                    Status::Success => {}
-                    Status::Running => {
-                        self.mem_bt4_steady_cycle = 2;
-                        return Status::Running;
-                    }
-                    status => {
-                        self.mem_bt4_steady_cycle = 0;
-                        return status;
-                    }
+                );
+                if let Some(status) = NODE.step(child) {
+                    self.mem_bt4_steady_cycle = resume_index(2, status) as u8;
+                    return status;
                 }
             }
             self.mem_bt4_steady_cycle = 0;
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 51). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -1232,7 +1247,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
@@ -1243,22 +1259,22 @@ pub mod paper_example_1 {
                 ),
                 49,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 50,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 54). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -1270,7 +1286,8 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
@@ -1281,22 +1298,22 @@ pub mod paper_example_1 {
                 ),
                 52,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][1],
                     action,
                 ),
                 53,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? BT6: Hold safe` (node 55). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -1308,23 +1325,24 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_51_guarded_action(state, env, action, obs),
                 51,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_54_guarded_action(state, env, action, obs),
                 54,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ root` (node 56). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -1336,39 +1354,40 @@ pub mod paper_example_1 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.sequence_10_monitors(state, env, action, obs),
                 10,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_26_bt2_reach(state, env, action, obs),
                 26,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_48_bt4_steady_cycle(state, env, action, obs),
                 48,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_55_bt6_hold_safe(state, env, action, obs),
                 55,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
     }
     /// Where a tick reports each node's status: nowhere (`()`, for [`Tree::tick`]),

@@ -320,6 +320,7 @@ pub mod paper_example_2 {
             0
         }
     }
+    use ::bt_synth_runtime::{resume_index, start_index, Control};
     /// The synthesized behavior tree and its memory (memory nodes' positions and the auxiliary flags, private: their layout follows synthesis, not the spec).
     ///
     /// Tick it once per step with the current state and environment; apply the action it returns with [`tau`]. `Tree::new()` is the initial memory, [`Tree::reset`] returns to it. It is `Copy`, `Eq` and `Hash`, so its memory can be snapshot, compared and explored. With the runtime's `trace` feature, `Tree::tick_traced` also reports which node returned what.
@@ -407,15 +408,16 @@ pub mod paper_example_2 {
             _action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_p1()), 0, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(Status::from_bool(state.is_p1()), 0, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(set_flag(&mut self.p1_star, true), 1, obs) {
-                Status::Success => {}
-                status => return status,
+            let child = O::ticked(set_flag(&mut self.p1_star, true), 1, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? monitor F p1` (node 4). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -432,15 +434,16 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(Status::from_bool(true), 3, obs) {
-                Status::Failure => {}
-                status => return status,
+            let child = O::ticked(Status::from_bool(true), 3, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ monitors` (node 5). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -452,15 +455,16 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_4_monitor_f_p1(state, env, action, obs),
                 4,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 9). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -472,7 +476,8 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_P1[table_entry(MOVE_TO_P1_ROW, state.index(), 1)
@@ -483,11 +488,11 @@ pub mod paper_example_2 {
                 ),
                 7,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_P1[table_entry(MOVE_TO_P1_ROW, state.index(), 1)
                         as usize][0],
@@ -495,11 +500,11 @@ pub mod paper_example_2 {
                 ),
                 8,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to p1` (node 10). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -511,15 +516,16 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_9_guarded_action(state, env, action, obs),
                 9,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT2: F p1` (node 11). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -531,19 +537,20 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(self.p1_star), 6, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(self.p1_star), 6, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_10_move_to_p1(state, env, action, obs),
                 10,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ BT2: reach` (node 12). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -555,15 +562,16 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_11_bt2_f_p1(state, env, action, obs),
                 11,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 16). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -575,7 +583,8 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_P3[table_entry(MOVE_TO_P3_ROW, state.index(), 1)
@@ -586,11 +595,11 @@ pub mod paper_example_2 {
                 ),
                 14,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_P3[table_entry(MOVE_TO_P3_ROW, state.index(), 1)
                         as usize][0],
@@ -598,11 +607,11 @@ pub mod paper_example_2 {
                 ),
                 15,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to p3` (node 17). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -614,15 +623,16 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_16_guarded_action(state, env, action, obs),
                 16,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT4: GF p3` (node 18). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -639,19 +649,20 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_p3()), 13, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(state.is_p3()), 13, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_17_move_to_p3(state, env, action, obs),
                 17,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 22). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -663,7 +674,8 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_P4[table_entry(MOVE_TO_P4_ROW, state.index(), 1)
@@ -674,11 +686,11 @@ pub mod paper_example_2 {
                 ),
                 20,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_P4[table_entry(MOVE_TO_P4_ROW, state.index(), 1)
                         as usize][0],
@@ -686,11 +698,11 @@ pub mod paper_example_2 {
                 ),
                 21,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to p4` (node 23). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -702,15 +714,16 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_22_guarded_action(state, env, action, obs),
                 22,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT4: GF p4` (node 24). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -727,19 +740,20 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_p4()), 19, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(state.is_p4()), 19, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_23_move_to_p4(state, env, action, obs),
                 23,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→* BT4: steady cycle` (node 25). A sequence with memory: like a sequence, but it starts at the child that was running when it last returned, kept in its slot (0 after it returns `Success` or `Failure`).
         ///
@@ -751,43 +765,32 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            let from = if self.mem_bt4_steady_cycle < 2 {
-                self.mem_bt4_steady_cycle
-            } else {
-                0
-            };
+            const NODE: Control = Control::Sequence;
+            let from = start_index(u16::from(self.mem_bt4_steady_cycle), 2);
             if from == 0 {
-                match O::ticked(
+                let child = O::ticked(
                     self.fallback_18_bt4_gf_p3(state, env, action, obs),
                     18,
                     obs,
-                ) {
-                    Status::Success => {}
-                    status => {
-                        self.mem_bt4_steady_cycle = 0;
-                        return status;
-                    }
+                );
+                if let Some(status) = NODE.step(child) {
+                    self.mem_bt4_steady_cycle = resume_index(0, status) as u8;
+                    return status;
                 }
             }
             if from <= 1 {
-                match O::ticked(
+                let child = O::ticked(
                     self.fallback_24_bt4_gf_p4(state, env, action, obs),
                     24,
                     obs,
-                ) {
-                    Status::Success => {}
-                    Status::Running => {
-                        self.mem_bt4_steady_cycle = 1;
-                        return Status::Running;
-                    }
-                    status => {
-                        self.mem_bt4_steady_cycle = 0;
-                        return status;
-                    }
+                );
+                if let Some(status) = NODE.step(child) {
+                    self.mem_bt4_steady_cycle = resume_index(1, status) as u8;
+                    return status;
                 }
             }
             self.mem_bt4_steady_cycle = 0;
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 28). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -799,7 +802,8 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
@@ -810,22 +814,22 @@ pub mod paper_example_2 {
                 ),
                 26,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 27,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? BT6: Hold safe` (node 29). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -837,15 +841,16 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_28_guarded_action(state, env, action, obs),
                 28,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ root` (node 30). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -857,35 +862,40 @@ pub mod paper_example_2 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_5_monitors(state, env, action, obs), 5, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
+                self.sequence_5_monitors(state, env, action, obs),
+                5,
+                obs,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_12_bt2_reach(state, env, action, obs),
                 12,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_25_bt4_steady_cycle(state, env, action, obs),
                 25,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_29_bt6_hold_safe(state, env, action, obs),
                 29,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
     }
     /// Where a tick reports each node's status: nowhere (`()`, for [`Tree::tick`]),

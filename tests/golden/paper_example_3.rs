@@ -337,6 +337,7 @@ pub mod paper_example_3 {
             self.warning1 as u8 | (self.warning2 as u8) << 1
         }
     }
+    use ::bt_synth_runtime::Control;
     /// The synthesized behavior tree and its memory (memory nodes' positions and the auxiliary flags, private: their layout follows synthesis, not the spec).
     ///
     /// Tick it once per step with the current state and environment; apply the action it returns with [`tau`]. `Tree::new()` is the initial memory, [`Tree::reset`] returns to it. It is `Copy`, `Eq` and `Hash`, so its memory can be snapshot, compared and explored. With the runtime's `trace` feature, `Tree::tick_traced` also reports which node returned what.
@@ -412,15 +413,16 @@ pub mod paper_example_3 {
             _action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_p3()), 0, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(Status::from_bool(state.is_p3()), 0, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(set_flag(&mut self.p3_star, true), 1, obs) {
-                Status::Success => {}
-                status => return status,
+            let child = O::ticked(set_flag(&mut self.p3_star, true), 1, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? monitor F p3` (node 4). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -437,15 +439,16 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(Status::from_bool(true), 3, obs) {
-                Status::Failure => {}
-                status => return status,
+            let child = O::ticked(Status::from_bool(true), 3, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ monitors` (node 5). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -457,15 +460,16 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_4_monitor_f_p3(state, env, action, obs),
                 4,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 9). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -477,7 +481,8 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_P3[table_entry(MOVE_TO_P3_ROW, state.index(), 1)
@@ -488,11 +493,11 @@ pub mod paper_example_3 {
                 ),
                 7,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_P3[table_entry(MOVE_TO_P3_ROW, state.index(), 1)
                         as usize][0],
@@ -500,11 +505,11 @@ pub mod paper_example_3 {
                 ),
                 8,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 12). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -516,7 +521,8 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_P3[table_entry(MOVE_TO_P3_ROW, state.index(), 1)
@@ -527,11 +533,11 @@ pub mod paper_example_3 {
                 ),
                 10,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_P3[table_entry(MOVE_TO_P3_ROW, state.index(), 1)
                         as usize][1],
@@ -539,11 +545,11 @@ pub mod paper_example_3 {
                 ),
                 11,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to p3` (node 13). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -555,23 +561,24 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_9_guarded_action(state, env, action, obs),
                 9,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_12_guarded_action(state, env, action, obs),
                 12,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT2: F p3` (node 14). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -583,19 +590,20 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(self.p3_star), 6, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(self.p3_star), 6, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_13_move_to_p3(state, env, action, obs),
                 13,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ BT2: reach` (node 15). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -607,15 +615,16 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_14_bt2_f_p3(state, env, action, obs),
                 14,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 18). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -627,7 +636,8 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
@@ -638,22 +648,22 @@ pub mod paper_example_3 {
                 ),
                 16,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 17,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? BT6: Hold safe` (node 19). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -665,15 +675,16 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_18_guarded_action(state, env, action, obs),
                 18,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ root` (node 20). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -685,27 +696,32 @@ pub mod paper_example_3 {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_5_monitors(state, env, action, obs), 5, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
+                self.sequence_5_monitors(state, env, action, obs),
+                5,
+                obs,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_15_bt2_reach(state, env, action, obs),
                 15,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_19_bt6_hold_safe(state, env, action, obs),
                 19,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
     }
     /// Where a tick reports each node's status: nowhere (`()`, for [`Tree::tick`]),

@@ -312,6 +312,7 @@ pub mod readme {
             self.alarm as u8
         }
     }
+    use ::bt_synth_runtime::{resume_index, start_index, Control};
     /// The synthesized behavior tree and its memory (memory nodes' positions and the auxiliary flags, private: their layout follows synthesis, not the spec).
     ///
     /// Tick it once per step with the current state and environment; apply the action it returns with [`tau`]. `Tree::new()` is the initial memory, [`Tree::reset`] returns to it. It is `Copy`, `Eq` and `Hash`, so its memory can be snapshot, compared and explored. With the runtime's `trace` feature, `Tree::tick_traced` also reports which node returned what.
@@ -396,15 +397,16 @@ pub mod readme {
             _action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_dock()), 0, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(Status::from_bool(state.is_dock()), 0, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(set_flag(&mut self.dock_star, true), 1, obs) {
-                Status::Success => {}
-                status => return status,
+            let child = O::ticked(set_flag(&mut self.dock_star, true), 1, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? monitor F dock` (node 4). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -421,15 +423,16 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(self.sequence_2_met(state, env, action, obs), 2, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(Status::from_bool(true), 3, obs) {
-                Status::Failure => {}
-                status => return status,
+            let child = O::ticked(Status::from_bool(true), 3, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ monitors` (node 5). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -441,15 +444,16 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_4_monitor_f_dock(state, env, action, obs),
                 4,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 9). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -461,7 +465,8 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_DOCK[table_entry(MOVE_TO_DOCK_ROW, state.index(), 1)
@@ -472,11 +477,11 @@ pub mod readme {
                 ),
                 7,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_DOCK[table_entry(MOVE_TO_DOCK_ROW, state.index(), 1)
                         as usize][0],
@@ -484,11 +489,11 @@ pub mod readme {
                 ),
                 8,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to dock` (node 10). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -500,15 +505,16 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_9_guarded_action(state, env, action, obs),
                 9,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT2: F dock` (node 11). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -520,19 +526,20 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(self.dock_star), 6, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(self.dock_star), 6, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_10_move_to_dock(state, env, action, obs),
                 10,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ BT2: reach` (node 12). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -544,15 +551,16 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 self.fallback_11_bt2_f_dock(state, env, action, obs),
                 11,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 16). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -564,7 +572,8 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_LAB[table_entry(MOVE_TO_LAB_ROW, state.index(), 1)
@@ -575,11 +584,11 @@ pub mod readme {
                 ),
                 14,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_LAB[table_entry(MOVE_TO_LAB_ROW, state.index(), 1)
                         as usize][0],
@@ -587,11 +596,11 @@ pub mod readme {
                 ),
                 15,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 19). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -603,7 +612,8 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         MOVE_TO_LAB[table_entry(MOVE_TO_LAB_ROW, state.index(), 1)
@@ -614,11 +624,11 @@ pub mod readme {
                 ),
                 17,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     MOVE_TO_LAB[table_entry(MOVE_TO_LAB_ROW, state.index(), 1)
                         as usize][1],
@@ -626,11 +636,11 @@ pub mod readme {
                 ),
                 18,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? Move to lab` (node 20). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -642,23 +652,24 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_16_guarded_action(state, env, action, obs),
                 16,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_19_guarded_action(state, env, action, obs),
                 19,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `? BT4: GF lab` (node 21). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -675,19 +686,20 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(Status::from_bool(state.is_lab()), 13, obs) {
-                Status::Failure => {}
-                status => return status,
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(Status::from_bool(state.is_lab()), 13, obs);
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_20_move_to_lab(state, env, action, obs),
                 20,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→* BT4: steady cycle` (node 22). A sequence with memory: like a sequence, but it starts at the child that was running when it last returned, kept in its slot (0 after it returns `Success` or `Failure`).
         ///
@@ -699,19 +711,21 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
-                self.fallback_21_bt4_gf_lab(state, env, action, obs),
-                21,
-                obs,
-            ) {
-                Status::Success => {}
-                status => {
-                    self.mem_bt4_steady_cycle = 0;
+            const NODE: Control = Control::Sequence;
+            let from = start_index(u16::from(self.mem_bt4_steady_cycle), 1);
+            if from == 0 {
+                let child = O::ticked(
+                    self.fallback_21_bt4_gf_lab(state, env, action, obs),
+                    21,
+                    obs,
+                );
+                if let Some(status) = NODE.step(child) {
+                    self.mem_bt4_steady_cycle = resume_index(0, status) as u8;
                     return status;
                 }
             }
             self.mem_bt4_steady_cycle = 0;
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 25). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -723,7 +737,8 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
@@ -734,22 +749,22 @@ pub mod readme {
                 ),
                 23,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][0],
                     action,
                 ),
                 24,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `→ guarded action` (node 28). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -761,7 +776,8 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
                 Status::from_bool(
                     guard(
                         HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1)
@@ -772,22 +788,22 @@ pub mod readme {
                 ),
                 26,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 step(
                     HOLD_SAFE[table_entry(HOLD_SAFE_ROW, state.index(), 1) as usize][1],
                     action,
                 ),
                 27,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
         /// `? BT6: Hold safe` (node 29). A fallback: ticks its children in order while they fail and returns the first `Success` or `Running`, else `Failure`.
         ///
@@ -799,23 +815,24 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(
+            const NODE: Control = Control::Fallback;
+            let child = O::ticked(
                 self.sequence_25_guarded_action(state, env, action, obs),
                 25,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_28_guarded_action(state, env, action, obs),
                 28,
                 obs,
-            ) {
-                Status::Failure => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Failure
+            NODE.exhausted()
         }
         /// `→ root` (node 30). A sequence: ticks its children in order while they succeed and returns the first `Failure` or `Running`, else `Success`.
         ///
@@ -827,35 +844,40 @@ pub mod readme {
             action: &mut Action,
             obs: &mut O,
         ) -> Status {
-            match O::ticked(self.sequence_5_monitors(state, env, action, obs), 5, obs) {
-                Status::Success => {}
-                status => return status,
+            const NODE: Control = Control::Sequence;
+            let child = O::ticked(
+                self.sequence_5_monitors(state, env, action, obs),
+                5,
+                obs,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_12_bt2_reach(state, env, action, obs),
                 12,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.sequence_22_bt4_steady_cycle(state, env, action, obs),
                 22,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            match O::ticked(
+            let child = O::ticked(
                 self.fallback_29_bt6_hold_safe(state, env, action, obs),
                 29,
                 obs,
-            ) {
-                Status::Success => {}
-                status => return status,
+            );
+            if let Some(status) = NODE.step(child) {
+                return status;
             }
-            Status::Success
+            NODE.exhausted()
         }
     }
     /// Where a tick reports each node's status: nowhere (`()`, for [`Tree::tick`]),

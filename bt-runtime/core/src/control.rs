@@ -1,7 +1,8 @@
 //! The semantics of sequence and fallback nodes as small pure helpers.
 //!
-//! The interpreter uses these, and generated code can too, so both share one
-//! definition (see the crate docs, "Node semantics").
+//! The interpreter and generated code both call these, so the two share one
+//! definition (see the crate docs, "Node semantics"). They are `#[inline]`: generated
+//! code calls them once per child, in another crate.
 
 use core::convert::Infallible;
 
@@ -20,6 +21,7 @@ impl Control {
     /// What the node does after a child returned `child`: `None` means "tick the next
     /// child" (`Success` for a sequence, `Failure` for a fallback); `Some(status)` means
     /// "stop and return `status`" (which is `child`).
+    #[inline]
     pub const fn step(self, child: Status) -> Option<Status> {
         match (self, child) {
             (Control::Sequence, Status::Success) | (Control::Fallback, Status::Failure) => None,
@@ -29,6 +31,7 @@ impl Control {
 
     /// What the node returns when every ticked child moved it on, or it has no
     /// children: `Success` for a sequence, `Failure` for a fallback.
+    #[inline]
     pub const fn exhausted(self) -> Status {
         match self {
             Control::Sequence => Status::Success,
@@ -40,6 +43,7 @@ impl Control {
 /// The child a memory node starts at, given its memory slot and its number of
 /// children: `slot`, or 0 when `slot` is out of range (a corrupt slot restarts the
 /// node rather than skipping everything).
+#[inline]
 pub const fn start_index(slot: u16, len: usize) -> usize {
     // `u16 as usize` is lossless on every target with at least 16-bit pointers.
     let slot = slot as usize;
@@ -53,6 +57,7 @@ pub const fn start_index(slot: u16, len: usize) -> usize {
 /// The value a memory node stores in its slot after returning `result` from child
 /// `child`: `child` when `result` is `Running` (resume there next tick), 0 otherwise
 /// (start over next tick).
+#[inline]
 pub const fn resume_index(child: u16, result: Status) -> u16 {
     match result {
         Status::Running => child,

@@ -10,8 +10,9 @@
 //! public items) holds `State` (with `StateName` and `Display`), `Label`, `Action`,
 //! `Env`, `tau`, the spec's conjuncts as text and as `CONJUNCTS`, and `Tree`, whose
 //! memory is private and whose `tick` is one private function per control node of the
-//! IR, each a `match` over its children's statuses with exactly `bt-runtime`'s node
-//! semantics (so it ticks the same as [`Machine`](crate::tree::Machine)). Every public
+//! IR, each ticking its children in turn and calling `bt-runtime`'s node semantics
+//! (`Control`, `start_index`, `resume_index`) on their statuses, as the interpreter and
+//! [`Machine`](crate::tree::Machine) do. Every public
 //! name comes from the spec, none from the tree's internal labels. The node functions
 //! are generic over an observer: `()` for `tick`, a runtime `Trace` for `tick_traced`,
 //! which exists only with the runtime's `trace` feature (the runtime's `__if_trace!`

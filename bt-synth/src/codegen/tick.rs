@@ -1,10 +1,14 @@
 //! `Tree` in the generated module: its memory as fields, `tick`, and one private
-//! function per control node, each a `match` over its children's statuses.
+//! function per control node, which ticks its children in turn.
 //!
-//! The semantics are `bt-runtime`'s exactly (see its crate docs): a sequence moves on
-//! while children succeed and returns the first `Failure` or `Running`; a fallback is
-//! the dual; a node with memory starts at its slot (0 if out of range), stores the
-//! running child's index when it returns `Running` and 0 when it returns anything else.
+//! The semantics are `bt-runtime`'s (see its crate docs), and the generated code
+//! calls its helpers for them: [`Control::step`](bt_runtime::Control::step) after each
+//! child, [`Control::exhausted`](bt_runtime::Control::exhausted) after the last, and
+//! for a node with memory [`start_index`](bt_runtime::start_index) and
+//! [`resume_index`](bt_runtime::resume_index). Only the order is unrolled: one call per
+//! child, each behind `if from <= i` in a node with memory, so no loop or closure
+//! stands between a node and its children. They are `const fn`s with `#[inline]`, and
+//! the tick is as fast as the same semantics written out.
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -247,63 +251,54 @@ fn control(m: &Model, id: NodeId) -> TokenStream {
         _ => unreachable!("not a control node"),
     };
     let name = m.node_fns[id as usize].as_ref().expect("control node");
-    // The status that moves a node on to its next child, and that it returns when every
-    // child did so.
-    let next = if is_seq {
-        quote!(Status::Success)
+    // The runtime's helpers decide, so the semantics have one definition: `step` whether
+    // to move on, `exhausted` the status when every child did, and for a node with
+    // memory `start_index` where to start and `resume_index` what to keep.
+    let kind = if is_seq {
+        quote!(Sequence)
     } else {
-        quote!(Status::Failure)
+        quote!(Fallback)
     };
     let len = children.len();
     let mut uses = Uses::default();
-    let mut body = TokenStream::new();
+    let mut body = quote!(const NODE: Control = Control::#kind;);
     let slot = m.memory[id as usize].as_ref();
-    if let (Some(slot), true) = (slot, len >= 2) {
+    // The slot is a `u8` or a `u16` (a tree has at most `MAX_NODES` nodes), the
+    // helpers' indices `u16`.
+    let wide = len > 256;
+    if let (Some(slot), true) = (slot, len > 0) {
         let n = ulit(len);
-        body.extend(quote! {
-            let from = if self.#slot < #n { self.#slot } else { 0 };
-        });
+        let read = if wide {
+            quote!(self.#slot)
+        } else {
+            quote!(u16::from(self.#slot))
+        };
+        body.extend(quote!(let from = start_index(#read, #n);));
     }
     for (i, &c) in children.iter().enumerate() {
         let (scrutinee, u) = child(m, c);
         uses = uses.or(u);
-        let block = match slot {
-            None => quote! {
-                match #scrutinee {
-                    #next => {}
-                    status => return status,
-                }
-            },
-            Some(slot) if i == 0 => quote! {
-                match #scrutinee {
-                    #next => {}
-                    status => {
-                        self.#slot = 0;
-                        return status;
-                    }
-                }
-            },
-            Some(slot) => {
-                let i = ulit(i);
-                quote! {
-                    match #scrutinee {
-                        #next => {}
-                        Status::Running => {
-                            self.#slot = #i;
-                            return Status::Running;
-                        }
-                        status => {
-                            self.#slot = 0;
-                            return status;
-                        }
-                    }
-                }
+        let keep = slot.map(|slot| {
+            let i = lit(i as u64);
+            let index = if wide {
+                quote!(resume_index(#i, status))
+            } else {
+                // Lossless: the index is below `len`, at most 256.
+                quote!(resume_index(#i, status) as u8)
+            };
+            quote!(self.#slot = #index;)
+        });
+        let block = quote! {
+            let child = #scrutinee;
+            if let Some(status) = NODE.step(child) {
+                #keep
+                return status;
             }
         };
-        body.extend(match (slot, len >= 2, i) {
-            (None, _, _) | (Some(_), false, _) => block,
-            (Some(_), true, 0) => quote!(if from == 0 { #block }),
-            (Some(_), true, i) => {
+        body.extend(match (slot, i) {
+            (None, _) => block,
+            (Some(_), 0) => quote!(if from == 0 { #block }),
+            (Some(_), i) => {
                 let i = ulit(i);
                 quote!(if from <= #i { #block })
             }
@@ -312,7 +307,7 @@ fn control(m: &Model, id: NodeId) -> TokenStream {
     if let Some(slot) = slot {
         body.extend(quote!(self.#slot = 0;));
     }
-    body.extend(next.clone());
+    body.extend(quote!(NODE.exhausted()));
 
     let arg = |used: bool, name: &str| {
         let id = quote::format_ident!("{}{}", if used { "" } else { "_" }, name);
@@ -443,9 +438,23 @@ pub fn tree(m: &Model) -> TokenStream {
          ```text\n{text}```"
     ));
     let rt = &m.rt;
+    // Only what the node functions call, or the import is unused.
+    let controls = m.node_fns.iter().any(Option::is_some);
+    let memory = m
+        .memory
+        .iter()
+        .enumerate()
+        .any(|(id, slot)| slot.is_some() && !tree.children(id as NodeId).is_empty());
+    let imports = match (controls, memory) {
+        (_, true) => quote!(use #rt::{resume_index, start_index, Control};),
+        (true, false) => quote!(use #rt::Control;),
+        (false, false) => TokenStream::new(),
+    };
     let names = (0..tree.nodes.len() as NodeId).map(|id| tree.describe(id, symbols));
     let count = ulit(tree.nodes.len());
     quote! {
+        #imports
+
         #d
         #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
         pub struct Tree {
