@@ -189,13 +189,13 @@ pub fn machine_trace(spec: &Spec, tree: &Tree, envs: &[u64]) -> Trace {
     let mut state = world.initial();
     envs.iter()
         .map(|&env| {
-            let out = machine.tick(world, &mut memory, state, env);
+            let (out, next) = machine.step(world, &mut memory, state, env);
             let step = Step {
                 state,
                 status: out.status,
                 action: out.action,
             };
-            state = world.tau(state, out.action).unwrap_or(state);
+            state = next;
             step
         })
         .collect()

@@ -278,7 +278,7 @@ impl Iterator for Run<'_> {
                 since[k] = if b.eval(label, env) { 0 } else { since[k] + 1 };
             }
         }
-        let out = machine.tick(world, memory, state_now, env);
+        let (out, next) = machine.step(world, memory, state_now, env);
         let step = Step {
             tick: tick_now,
             state: state_now,
@@ -298,7 +298,7 @@ impl Iterator for Run<'_> {
             .to_string(),
         };
         *prev = Some((state_now, env));
-        *state = world.tau(state_now, out.action).unwrap_or(state_now);
+        *state = next;
         *tick += 1;
         Some(step)
     }
@@ -517,10 +517,9 @@ mod tests {
                     since[k] = if b.eval(label, env) { 0 } else { since[k] + 1 };
                 }
             }
-            let action = machine.tick(world, &mut memory, state, env).action;
             out.push(env);
             prev = Some((state, env));
-            state = world.tau(state, action).unwrap_or(state);
+            state = machine.step(world, &mut memory, state, env).1;
         }
         out
     }

@@ -56,8 +56,9 @@ fn ticks(c: &mut Criterion) {
         let mut state = world.initial();
         let mut i = 0;
         b.iter(|| {
-            let out = machine.tick(world, &mut memory, black_box(state), envs[i % envs.len()]);
-            state = world.tau(state, out.action).unwrap_or(state);
+            let (out, next) =
+                machine.step(world, &mut memory, black_box(state), envs[i % envs.len()]);
+            state = next;
             i += 1;
             black_box(out.status)
         })

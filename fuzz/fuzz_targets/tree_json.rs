@@ -52,8 +52,7 @@ fuzz_target!(|data: &[u8]| {
     let mut memory = machine.initial_memory();
     let mut state = spec.world.initial();
     for env in [0, 1, 1, 0, 0, 1, 0, 0] {
-        let out = machine.tick(&spec.world, &mut memory, state, env);
-        state = spec.world.tau(state, out.action).unwrap_or(state);
+        state = machine.step(&spec.world, &mut memory, state, env).1;
     }
     let mut assumptions: Vec<_> = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
     assumptions.extend(derived);

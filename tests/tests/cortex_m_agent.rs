@@ -37,7 +37,7 @@ fn host_replay_matches_the_expected_output() {
     for t in 0..200 {
         let label = world.label(state);
         on = alarm(&mut seed, on, label & (bit("B") | bit("C")) != 0);
-        let tick = machine.tick(world, &mut memory, state, u64::from(on));
+        let (tick, next) = machine.step(world, &mut memory, state, u64::from(on));
         let _ = writeln!(
             out,
             // The agent prints `State`'s `Display`: `(row, col)`.
@@ -48,7 +48,7 @@ fn host_replay_matches_the_expected_output() {
             tick.status,
             world.actions()[tick.action as usize]
         );
-        state = world.tau(state, tick.action).unwrap_or(state);
+        state = next;
     }
     let file = dir.join("cortex-m-agent/expected-output.txt");
     // `BT_BLESS=1` rewrites the expected output after a deliberate change of the tree.

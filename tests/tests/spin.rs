@@ -704,7 +704,7 @@ fn replay(case: &Case, out: &str) -> Result<usize, String> {
                 world.state_name(state)
             ));
         }
-        let ours = machine.tick(world, &mut memory, state, env);
+        let (ours, next) = machine.step(world, &mut memory, state, env);
         if ours.action != act {
             return Err(format!(
                 "tick {ticks} in {}: SPIN's tree chose {}, bt-synth-runtime's {}",
@@ -713,7 +713,7 @@ fn replay(case: &Case, out: &str) -> Result<usize, String> {
                 world.actions()[ours.action as usize]
             ));
         }
-        state = world.tau(state, act).unwrap_or(state);
+        state = next;
         ticks += 1;
     }
     if ticks == 0 {

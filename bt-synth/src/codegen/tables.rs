@@ -76,7 +76,7 @@ pub fn grid_steps(world: &World) -> Option<Vec<i64>> {
         .collect::<Option<_>>()?;
     let fits = (0..world.num_states() as u32).all(|s| {
         steps.iter().enumerate().all(|(a, d)| {
-            let t = world.tau(s, a as u8).unwrap_or(s);
+            let t = world.after(s, a as u8);
             t == s || i64::from(t) == i64::from(s) + d
         })
     });
@@ -190,8 +190,8 @@ fn next(m: &Model) -> TokenStream {
     }
     let width = m.state_width();
     let a = world.num_actions();
-    let targets = (0..n as u32)
-        .flat_map(|s| (0..a as u8).map(move |act| u64::from(world.tau(s, act).unwrap_or(s))));
+    let targets =
+        (0..n as u32).flat_map(|s| (0..a as u8).map(move |act| u64::from(world.after(s, act))));
     let table = byte_table(targets, width);
     let len = ulit(n * a * width);
     let d = doc(&format!(

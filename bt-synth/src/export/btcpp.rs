@@ -17,6 +17,11 @@
 //! Flags live on the blackboard too (`flag_N`, set and tested by BT.CPP's own `Script`
 //! and `ScriptCondition`); a `RunOnce` script initialises every key on the first tick.
 //!
+//! The closed loop around BT.CPP (`examples/btcpp/bt_synth_btcpp.py`: the leaves, and
+//! the world's move by the sidecar's `next`) is a second writing of
+//! [`Machine::step`](crate::tree::Machine::step) on purpose, in Python, where BT.CPP's
+//! leaves run; `tests/tests/btcpp.rs` compares the two tick for tick.
+//!
 //! # Leaves a user implements
 //!
 //! | ID | kind | what it does |

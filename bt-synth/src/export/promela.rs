@@ -20,6 +20,11 @@
 //! vector holds only the world state, the environment and its next valuation, the
 //! flags, the memory nodes' slots and the `was_*` bits. Each tick prints `tick s=.. act=.. <env>=..`, which
 //! SPIN shows in simulations and in a counterexample's replay (`spin -t model.pml`).
+//!
+//! The model writes the node semantics and the closed loop's step a second time, in
+//! Promela, on purpose: SPIN checks only what it reads. `tests/tests/spin.rs` keeps the
+//! two writings together, replaying SPIN's runs tick by tick against
+//! [`Machine::step`](crate::tree::Machine::step).
 
 use std::fmt::Write;
 

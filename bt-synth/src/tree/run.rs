@@ -80,6 +80,21 @@ impl<'t> Machine<'t> {
         self.tick_with(world, memory, state, env, None)
     }
 
+    /// One step of the closed loop: [`Machine::tick`] in `state` with `env`, then the
+    /// world's move by the chosen action ([`World::after`]). Returns the tick's outcome
+    /// and the next state. The simulator, the verifier and the tests' reference runs all
+    /// step through here, so they agree on the loop as well as on the node semantics.
+    pub fn step(
+        &self,
+        world: &World,
+        memory: &mut Memory,
+        state: u32,
+        env: u64,
+    ) -> (TickOutcome, u32) {
+        let out = self.tick(world, memory, state, env);
+        (out, world.after(state, out.action))
+    }
+
     /// [`Machine::tick`], also recording in `read` each formula a condition evaluated
     /// (its own, or its slot's guard) and its value: any valuation giving those
     /// formulas the same values ticks the same way from the same memory.

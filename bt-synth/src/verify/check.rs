@@ -513,7 +513,7 @@ fn dead_end_reason(
     let (l, e) = prod.letter(world, classes, v);
     let s = prod.state[v as usize];
     let a = prod.action[v as usize];
-    let s2 = world.tau(s, a).unwrap_or(s);
+    let s2 = world.after(s, a);
     let l2 = world.label(s2);
     let mut broken: Vec<String> = Vec::new();
     // The cells of `s2` are its atoms' classes, the `G b` and the `c` of `G(b -> X c)`

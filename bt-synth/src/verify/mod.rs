@@ -4,8 +4,12 @@
 //! [`verify`] explores every reachable combination of world state, tree memory (the
 //! runtime's slots and the flags), class of environment valuations (those that the
 //! formulas read at the state cannot tell apart) and task monitor bits, ticking the tree
-//! through `bt-runtime`'s interpreter ([`Machine`](crate::tree::Machine)) with the timing
-//! of `DESIGN.md` (sense, act, the world answers, the environment chooses `e_{t+1}`).
+//! through `bt-runtime`'s interpreter ([`Machine::step`](crate::tree::Machine::step), the
+//! closed loop's step the simulator takes too) with the timing of `DESIGN.md` (sense,
+//! act, the world answers, the environment chooses `e_{t+1}`). It is independent of
+//! synthesis, not of the node semantics, which it shares with the simulator and
+//! generated code; the SPIN export (`export::promela`) is their independent second
+//! writing.
 //! Safety parts are checked by reachability of a bad state or step (the shortest
 //! counterexample); `F`, `GF`, `FG` and responses by a search for a fair cycle that
 //! violates them, with `GF b` assumptions as Büchi fairness and `FG` assumptions

@@ -4,10 +4,10 @@
 //! A product state is tick t before the tree is ticked: the agent in `s_t`, the tree's
 //! memory from the earlier ticks, the class of the environment's `e_t` (a cell of the
 //! valuations that `s_t`'s atoms tell apart, `classes`), and the task monitors over
-//! `w_0 .. w_t`. Its successors: tick the tree once through `bt-runtime`'s interpreter
-//! with the cell's representative (action `a_t`, new memory; every valuation of the
-//! cell gives the same), move to `s_{t+1} = tau(s_t, a_t)` (an unavailable action
-//! leaves the agent in place), and let the environment choose any cell of `s_{t+1}`
+//! `w_0 .. w_t`. Its successors: one [`Machine::step`] with the cell's representative
+//! (tick the tree through `bt-runtime`'s interpreter: action `a_t`, new memory, every
+//! valuation of the cell giving the same; then move to `s_{t+1} = tau(s_t, a_t)`, an
+//! unavailable action leaving the agent in place), and let the environment choose any cell of `s_{t+1}`
 //! that the `G b` and `G(b -> X c)` assumptions allow. Ids are given in discovery order,
 //! so the queue is the id range and the first bad state met is one nearest to the start.
 
@@ -248,9 +248,8 @@ impl Product {
                 }
             }
             let mut memory = p.memories[m as usize].clone();
-            let out = l.machine.tick(l.world, &mut memory, s, e);
+            let (out, s2) = l.machine.step(l.world, &mut memory, s, e);
             p.action.push(out.action);
-            let s2 = l.world.tau(s, out.action).unwrap_or(s);
             let m2 = intern_mem(memory, &mut p.memories);
             let label2 = l.world.label(s2);
             let before = p.succ.len();

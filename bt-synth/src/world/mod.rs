@@ -296,6 +296,14 @@ impl World {
         (t != NO_STATE).then_some(t)
     }
 
+    /// Where the closed loop moves the agent from `s` by action `a`: `tau(s, a)`, or `s`
+    /// where `a` is unavailable (a tree's action the world does not allow leaves the
+    /// agent in place).
+    #[must_use]
+    pub fn after(&self, s: u32, a: u8) -> u32 {
+        self.tau(s, a).unwrap_or(s)
+    }
+
     /// The available actions of `s` with their targets, `stay` first.
     pub fn moves(&self, s: u32) -> impl Iterator<Item = (u8, u32)> + '_ {
         let na = self.actions.len();
