@@ -7,8 +7,9 @@
 //! for a node with memory [`start_index`](bt_runtime::start_index) and
 //! [`resume_index`](bt_runtime::resume_index). Only the order is unrolled: one call per
 //! child, each behind `if from <= i` in a node with memory, so no loop or closure
-//! stands between a node and its children. They are `const fn`s with `#[inline]`, and
-//! the tick is as fast as the same semantics written out.
+//! stands between a node and its children. The helpers are `#[inline]` `const fn`s and
+//! compile away: Example 1's optimised `tick` is the same machine code as with the
+//! semantics written out in `match`es.
 
 use proc_macro2::TokenStream;
 use quote::quote;
