@@ -171,3 +171,9 @@ fn a_state_the_agent_cannot_leave_gets_an_always_assumption() {
         "G(rb -> e0) & GF e0"
     );
 }
+
+#[test]
+fn the_agent_may_not_win_by_dooming_the_environment() {
+    let err = synthesize(&load("agent-may-not-win-by-dooming.toml")).expect_err("no solution");
+    assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
+}
