@@ -71,12 +71,13 @@ fn main() {
         let Ok(syn) = bt_synth::synthesize(&spec) else {
             continue;
         };
-        // A tree that never steps compares little: keep the ones that act.
-        let steps = syn
-            .tree
-            .nodes
-            .iter()
-            .any(|n| matches!(n, bt_synth::Node::Action(bt_synth::Action::Step { .. })));
+        // A tree that never moves compares little: keep the ones with some action other
+        // than `stay` (action 0) in a move table.
+        let steps = syn.tree.moves.iter().any(|m| {
+            m.entries
+                .iter()
+                .any(|e| e.action != 0 && e.action != bt_synth::Entry::NONE)
+        });
         if !steps {
             continue;
         }

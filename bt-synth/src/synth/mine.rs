@@ -41,42 +41,62 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         candidates::waits(spec),
     );
     // `G !q` only where the races' forms and fairness do not serve: it is the strongest
-    // demand, and kept, it would spare a weaker `GF b`.
-    let mut found = winning_pool(
-        spec,
-        declared,
-        races.iter().chain(&waits).cloned().collect(),
-    )?;
-    if found.is_none() && !never.is_empty() {
-        let all = races.iter().chain(&never).chain(&waits).cloned().collect();
-        found = winning_pool(spec, declared, all)?;
+    // demand, and kept, it would spare a weaker `GF b`. Candidates may contradict one
+    // another (the triggers' `G !q` in particular), and the agent may not win by dooming
+    // the environment: where those pools lose, or give no keepable set, pools are built
+    // from each choice of the `G !q` (all, none, one), adding the others only while
+    // the environment can still keep the pool.
+    let mut pools: Vec<Vec<Derived>> = vec![races.iter().chain(&waits).cloned().collect()];
+    if !never.is_empty() {
+        pools.push(races.iter().chain(&never).chain(&waits).cloned().collect());
     }
-    if found.is_none() {
-        // Candidates may contradict one another (the triggers' `G !q` in particular),
-        // and the agent may not win by dooming the environment: from each choice of
-        // `G !q` (all, none, one), add the others only while the environment can
-        // still keep the pool.
-        let mut bases: Vec<Vec<Derived>> = vec![never.clone(), Vec::new()];
-        if never.len() > 1 {
-            bases.extend(never.iter().map(|n| vec![n.clone()]));
-        }
-        for mut pool in bases {
-            for c in races.iter().chain(&waits) {
-                pool.push(c.clone());
-                if !keepable(spec, declared, &pool)? {
-                    pool.pop();
-                }
-            }
-            found = winning_pool(spec, declared, pool)?;
-            if found.is_some() {
-                break;
+    let mut bases: Vec<Vec<Derived>> = vec![never.clone(), Vec::new()];
+    if never.len() > 1 {
+        bases.extend(never.iter().map(|n| vec![n.clone()]));
+    }
+    let mut consistent = bases.into_iter().map(|mut pool| {
+        for c in races.iter().chain(&waits) {
+            pool.push(c.clone());
+            if !keepable(spec, declared, &pool)? {
+                pool.pop();
             }
         }
+        Ok(pool)
+    });
+    let mut tried: Vec<Vec<Derived>> = Vec::new();
+    let mut next = 0;
+    loop {
+        let pool = if next < pools.len() {
+            next += 1;
+            pools[next - 1].clone()
+        } else {
+            match consistent.next() {
+                Some(pool) => pool?,
+                None => return Ok(None),
+            }
+        };
+        if tried.contains(&pool) {
+            continue;
+        }
+        tried.push(pool.clone());
+        if let Some(m) = settle(spec, declared, pool, &never)? {
+            return Ok(Some(m));
+        }
     }
-    let Some(pool) = found else {
+}
+
+/// From `pool`, when the agent wins under it (with `GF l` added as needed): pruned,
+/// alternatives chosen, weakened and keepable, or `None`.
+fn settle(
+    spec: &Spec,
+    declared: &[AssumptionPart],
+    pool: Vec<Derived>,
+    never: &[Derived],
+) -> Result<Option<Mined>> {
+    let Some(pool) = winning_pool(spec, declared, pool)? else {
         return Ok(None);
     };
-    let (mut derived, mut dropped) = prune(spec, declared, pool, &never)?;
+    let (mut derived, mut dropped) = prune(spec, declared, pool, never)?;
     // A `GF l` the pool never needed may still serve in a derived one's place.
     for d in candidates::literal_waits(spec, declared) {
         if !derived.iter().chain(&dropped).any(|o| o.kind == d.kind) {
