@@ -116,10 +116,10 @@ fn persistence_with_no_region_where_the_recurrences_can_be_visited() {
     )
     .replace("\".\" = []\n", ""));
     assert_eq!(e.conjunct, "FG p");
+    // No environment: the world alone decides it, and the reason says so.
     assert!(
-        e.reason.contains(
-            "no region of states satisfying `p` lets the agent visit `GF A` and `GF B` forever"
-        ),
+        e.reason
+            .contains("no run of the world from the start (1,1) meets `FG p` together with"),
         "{msg}"
     );
 }
@@ -195,18 +195,15 @@ fn a_contradiction_labels_the_conjunct_it_contradicts_and_says_what_to_drop() {
         ["1:9 every state satisfying `!A` violates this"],
         "{err}"
     );
-    assert_eq!(err.help.as_deref(), Some("drop or weaken `F !A` or `G A`"));
-    let chain = &err.explanation.as_ref().expect("an explanation").chain;
-    assert!(
-        chain.contains(&"each of them is forbidden by `G A`".to_string()),
-        "{chain:?}"
+    assert_eq!(
+        err.help.as_deref(),
+        Some("without `F !A` the task has a solution")
     );
-    // The rendering shows all three, rustc's way.
+    // The rendering shows both, rustc's way.
     let shown = err.to_string();
     for line in [
         "  |         --- every state satisfying `!A` violates this",
-        "  = note: each of them is forbidden by `G A`",
-        "  = help: drop or weaken `F !A` or `G A`",
+        "  = help: without `F !A` the task has a solution",
     ] {
         assert!(shown.contains(line), "`{line}` missing from:\n{shown}");
     }
@@ -222,7 +219,7 @@ fn an_unreachable_goal_labels_the_safety_conjuncts_that_bound_the_way() {
     );
     assert_eq!(
         err.help.as_deref(),
-        Some("open a way in the world from the start to a state satisfying `D`, or drop `F D`")
+        Some("without `F D` the task has a solution")
     );
 }
 

@@ -165,6 +165,7 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
     };
     let mut chain = Vec::new();
     let mut fence = None;
+    let mut bounds: Vec<usize> = Vec::new();
     let s0_label = world.label(world.initial());
     let violated_at_start = core
         .iter()
@@ -172,6 +173,8 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
         .find(|&i| matches!(&spec.task[i].kind, TaskPart::Safety { p } if !p.eval(s0_label, 0)));
     let reason = if let Some(i) = violated_at_start {
         format!("the start state {start} violates `{}`", spec.task[i].text)
+    } else if core.is_empty() && no_start_valuation(spec, declared) {
+        format!("no environment valuation satisfies the declared assumptions in the start state {start}")
     } else if core.is_empty() {
         format!("under the declared assumptions the agent cannot win from the start {start} even with no task conjunct")
     } else if let Some((j, why)) = named.and_then(|i| contradicted_goal(spec, core, i)) {
@@ -180,6 +183,7 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
         why
     } else if let Some(why) = named.and_then(|i| unreachable_goal(spec, core, i)) {
         chain.push(why.clone());
+        bounds = fences(spec, core).0;
         why
     } else if let Some(why) = apart_goals(spec, core) {
         chain.push(why.clone());
@@ -198,6 +202,10 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
     } else {
         err = err.at(spec.source.location(spec.task_span.clone()));
     }
+    for &j in &bounds {
+        let what = "the agent moves only through states allowed by this";
+        err = labels::label(err, spec, spec.task[j].span.clone(), what);
+    }
     if let Some(j) = fence {
         let what = format!(
             "every state satisfying `{}` violates this",
@@ -213,6 +221,27 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
         ..Default::default()
     }));
     err
+}
+
+/// Whether no valuation of the environment propositions the assumptions name satisfies
+/// every declared `G b` at the start (`false` when there are too many to enumerate).
+pub(super) fn no_start_valuation(spec: &Spec, declared: &[AssumptionPart]) -> bool {
+    let env = crate::game::monitors::mentioned_env(&[], declared);
+    if env.len() > 16 {
+        return false;
+    }
+    let label = spec.world.label(spec.world.initial());
+    !(0u64..1 << env.len()).any(|v| {
+        let e = env
+            .iter()
+            .enumerate()
+            .filter(|&(k, _)| v >> k & 1 == 1)
+            .fold(0u64, |acc, (_, &i)| acc | 1 << i);
+        declared.iter().all(|a| match a {
+            AssumptionPart::Always { b } => b.eval(label, e),
+            _ => true,
+        })
+    })
 }
 
 /// The condition goal conjunct `i` asks for (`p` of `F p`, `GF p`, `FG p`).

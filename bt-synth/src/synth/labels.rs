@@ -51,10 +51,14 @@ pub(super) fn blockers(
     // `declared` is the spec's own list, in its order, for the labels to point into.
     if core.is_empty() && declared.len() == spec.assumptions.len() {
         let blocking = unkeepable(spec, declared)?;
-        let message = if blocking.len() == 1 {
-            "under this the agent cannot win even with no task conjunct"
-        } else {
-            "under this and the other labelled assumptions the agent cannot win even with no task conjunct"
+        let parts: Vec<AssumptionPart> = blocking.iter().map(|&j| declared[j].clone()).collect();
+        let message = match (super::core::no_start_valuation(spec, &parts), blocking.len()) {
+            (true, 1) => "no valuation at the start keeps this",
+            (true, _) => "no valuation at the start keeps this and the other labelled assumptions",
+            (false, 1) => "under this the agent cannot win even with no task conjunct",
+            (false, _) => {
+                "under this and the other labelled assumptions the agent cannot win even with no task conjunct"
+            }
         };
         for j in blocking {
             err = label(err, spec, spec.assumptions[j].span.clone(), message);
