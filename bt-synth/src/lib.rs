@@ -151,7 +151,13 @@ pub mod internals {
 // The command's module (`src/bin/bt-synth/cli.rs`) names the library `bt_synth::`; it is
 // compiled here too for the unit tests of the export and render commands.
 extern crate self as bt_synth;
+
+// The property tests' random specs, for the unit tests that compare on them.
 #[cfg(test)]
 #[allow(dead_code)]
 #[path = "bin/bt-synth/cli.rs"]
 mod cli;
+#[cfg(test)]
+#[allow(dead_code)]
+#[path = "../../tests/gen.rs"]
+mod gen;

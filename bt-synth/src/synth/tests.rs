@@ -8,9 +8,7 @@
 //! `BT_MINING_CASES` sets the number of seeds (default 300; the search takes the first
 //! tenth of them that have no solution).
 
-#[allow(dead_code)]
-#[path = "../../../tests/gen.rs"]
-mod gen;
+use crate::gen;
 
 use super::exact::{keepable_under, wins_under};
 use super::{synthesize, with_derived, Synthesis};

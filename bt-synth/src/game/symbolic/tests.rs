@@ -2,9 +2,7 @@
 //! of the property tests (`tests/gen.rs`): the same doomed positions, initial positions,
 //! winning region, environment region and keepability.
 
-#[allow(dead_code)]
-#[path = "../../../../tests/gen.rs"]
-mod gen;
+use crate::gen;
 
 use super::arena::SymArena;
 use crate::game::arena::Arena;
