@@ -26,5 +26,3 @@ pub mod keep;
 pub mod monitors;
 pub mod solve;
 pub mod symbolic;
-
-pub use solve::Solution;

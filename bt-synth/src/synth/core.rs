@@ -60,9 +60,7 @@ pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Re
             err = err.with_help(format!(
                 "declare the missing assumption, or use mode = \"derive\" ({line})"
             ));
-            let all = super::with_derived(declared, &m.derived);
-            // Mining solved the game under exactly these assumptions.
-            guide = super::exact::solve_spec_from(spec, &all, Some(m.solution))?.tree;
+            guide = Some(m.tree);
         }
     }
     // The play shows derive mode's tree facing an environment that does not keep the

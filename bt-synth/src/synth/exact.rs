@@ -9,7 +9,7 @@ use crate::game::keep::{env_wins, keepable};
 use crate::game::solve::{solve_within, wins};
 use crate::game::symbolic;
 use crate::game::symbolic::arena::SymArena;
-use crate::game::{arena::Arena, extract::extract, solve::solve, Solution};
+use crate::game::{arena::Arena, extract::extract, solve::solve};
 use crate::ltl::{AssumptionPart, Conjunct, TaskPart};
 use crate::spec::Spec;
 use crate::tree::Tree;
@@ -87,25 +87,12 @@ pub struct Solved {
 /// replaced by one that keeps to where the environment can keep them whatever the
 /// agent does. A tree that fails verification otherwise is an internal error.
 pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved> {
-    solve_spec_from(spec, assumptions, None)
-}
-
-/// [`solve_spec`], starting from `known`, the game already solved under exactly these
-/// assumptions (derive mode's last winning check), when there is one.
-pub fn solve_spec_from(
-    spec: &Spec,
-    assumptions: &[AssumptionPart],
-    known: Option<Won>,
-) -> Result<Solved> {
     if Engine::for_task(spec, &spec.task, assumptions) == Engine::Symbolic {
         return solve_symbolic(spec, assumptions);
     }
     let arena = Arena::new(spec, assumptions)?;
     let mut verify_micros = 0;
-    let mut sol = match known {
-        Some(Won::Explicit(sol)) => sol,
-        _ => solve(&arena),
-    };
+    let mut sol = solve(&arena);
     let mut strong = false;
     let none = |verify_micros| Solved {
         tree: None,
@@ -252,29 +239,6 @@ pub fn part(spec: &Spec, keep: &[usize]) -> Vec<Conjunct<TaskPart>> {
 /// Whether the agent wins `spec` under `assumptions`.
 pub fn wins_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
     wins_task(spec, &spec.task, assumptions)
-}
-
-/// A game the agent wins, as a question of derive mode left it for [`solve_spec_from`].
-pub enum Won {
-    /// The explicit game's solution, to extract the tree from.
-    Explicit(Solution),
-    /// The symbolic game, solved again for the tree (its solve costs little).
-    Symbolic,
-}
-
-/// The solved game of `spec` under `assumptions`, when the agent wins it.
-pub fn winning(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<Won>> {
-    match Engine::for_task(spec, &spec.task, assumptions) {
-        Engine::Explicit => {
-            let arena = Arena::new(spec, assumptions)?;
-            let sol = solve(&arena);
-            Ok(sol.wins.then_some(Won::Explicit(sol)))
-        }
-        Engine::Symbolic => {
-            let mut arena = SymArena::for_task(spec, &spec.task, assumptions)?;
-            Ok(symbolic::solve::wins(&mut arena).then_some(Won::Symbolic))
-        }
-    }
 }
 
 /// Whether the environment can keep `assumptions` from every position the agent can

@@ -10,11 +10,13 @@
 //! together with the declared assumptions ([`super::exact::keepable_under`]).
 
 use super::candidates;
-use super::exact::{keepable_under, start_cost, winning, wins_under, wins_with, Won};
+use super::exact::{keepable_under, solve_spec, start_cost, wins_under, wins_with, GameSize};
 use super::{with_derived, Derived};
 use crate::error::Result;
 use crate::ltl::{AssumptionPart, Prop, TaskPart};
 use crate::spec::Spec;
+use crate::tree::Tree;
+use crate::verify::Verdict;
 
 /// Most swaps tried to find the alternatives to a derived `GF b`, and to prefer the one
 /// with the cheaper start.
@@ -29,8 +31,18 @@ pub struct Mined {
     pub derived: Vec<Derived>,
     /// `GF b` that would have served instead of a derived one.
     pub alternatives: Vec<String>,
-    /// The game solved under the declared and the derived assumptions.
-    pub solution: Won,
+    /// The tree, verified under the declared and the derived assumptions.
+    pub tree: Tree,
+    /// The size of the game it came from, and the verifier's time.
+    pub solved: SolvedSize,
+}
+
+/// What [`Mined::tree`] cost.
+pub struct SolvedSize {
+    /// The game's size.
+    pub size: GameSize,
+    /// Time the verifier took, in microseconds (every check of the tree).
+    pub verify_micros: u128,
 }
 
 /// The assumptions to add to `declared` so that the agent wins, or `None`.
@@ -104,16 +116,12 @@ fn settle(
         }
     }
     let alternatives = prefer_cheaper(spec, declared, &mut derived, &dropped)?;
-    weaken_all(spec, declared, &mut derived)?;
+    let Some((tree, solved)) = weaken_all(spec, declared, &mut derived)? else {
+        return Ok(None);
+    };
     if !keepable(spec, declared, &derived)? {
         return Ok(None);
     }
-    let solution = winning(spec, &with_derived(declared, &derived))?.ok_or_else(|| {
-        super::internal(
-            spec,
-            "the derived assumptions won every test but not the game",
-        )
-    })?;
     let alternatives = alternatives
         .into_iter()
         .filter(|a| !derived.iter().any(|d| &d.formula == a))
@@ -121,7 +129,8 @@ fn settle(
     Ok(Some(Mined {
         derived,
         alternatives,
-        solution,
+        tree,
+        solved,
     }))
 }
 
@@ -251,25 +260,98 @@ fn prefer_cheaper(
 }
 
 /// Replace each derived conjunct by a one-literal weakening while the agent still wins,
-/// until none of its weakenings does.
-fn weaken_all(spec: &Spec, declared: &[AssumptionPart], derived: &mut [Derived]) -> Result<()> {
+/// until none of its weakenings does; and the tree for the result, verified under it
+/// (`None` where the game wins only vacuously). A weakening the current tree meets is
+/// taken without a solve; only where it does not does the game decide.
+fn weaken_all(
+    spec: &Spec,
+    declared: &[AssumptionPart],
+    derived: &mut [Derived],
+) -> Result<Option<(Tree, SolvedSize)>> {
     let env = crate::game::monitors::mentioned_env(&spec.task, declared);
+    let mut verify_micros = 0;
+    let first = |d: &Derived| {
+        let atoms = super::weaken::atoms(&d.kind, &env);
+        super::weaken::weakenings(spec, &d.kind, &atoms)
+            .into_iter()
+            .next()
+    };
+    // Each conjunct's first weakening (a race's entry form), all in one solve: most
+    // often they all hold, and each solve is of the whole task.
+    let mut current: Option<(Tree, GameSize)> = None;
+    let together: Vec<Derived> = derived
+        .iter()
+        .map(|d| match first(d) {
+            Some(w) => Derived {
+                formula: candidates::formula(spec, &w),
+                kind: w,
+                ..d.clone()
+            },
+            None => d.clone(),
+        })
+        .collect();
+    if together
+        .iter()
+        .zip(derived.iter())
+        .filter(|(a, b)| a.kind != b.kind)
+        .count()
+        > 1
+    {
+        let solved = solve_spec(spec, &with_derived(declared, &together))?;
+        verify_micros += solved.verify_micros;
+        if let Some(tree) = solved.tree {
+            derived.clone_from_slice(&together);
+            current = Some((tree, solved.size));
+        }
+    }
     for k in 0..derived.len() {
         'again: loop {
             let atoms = super::weaken::atoms(&derived[k].kind, &env);
             for w in super::weaken::weakenings(spec, &derived[k].kind, &atoms) {
                 let mut tried = derived.to_vec();
                 tried[k].kind = w;
-                if wins_under(spec, &with_derived(declared, &tried))? {
-                    derived[k].formula = candidates::formula(spec, &tried[k].kind);
-                    derived[k].kind = tried[k].kind.clone();
-                    continue 'again;
+                let all = with_derived(declared, &tried);
+                // The current tree, if it meets the weaker set, spares a solve.
+                let met = match &current {
+                    Some((tree, _)) => {
+                        let started = std::time::Instant::now();
+                        let v = crate::verify::verify(spec, tree, &all)?;
+                        verify_micros += started.elapsed().as_micros();
+                        matches!(v, Verdict::Verified { .. })
+                    }
+                    None => false,
+                };
+                if !met {
+                    let solved = solve_spec(spec, &all)?;
+                    verify_micros += solved.verify_micros;
+                    let Some(tree) = solved.tree else { continue };
+                    current = Some((tree, solved.size));
                 }
+                derived[k].formula = candidates::formula(spec, &tried[k].kind);
+                derived[k].kind = tried[k].kind.clone();
+                continue 'again;
             }
             break;
         }
     }
-    Ok(())
+    let (tree, size) = match current {
+        Some(c) => c,
+        None => {
+            let solved = solve_spec(spec, &with_derived(declared, derived))?;
+            verify_micros += solved.verify_micros;
+            let Some(tree) = solved.tree else {
+                return Ok(None);
+            };
+            (tree, solved.size)
+        }
+    };
+    Ok(Some((
+        tree,
+        SolvedSize {
+            size,
+            verify_micros,
+        },
+    )))
 }
 
 /// Whether the environment can keep `derived` with `declared`. Where the declared

@@ -118,16 +118,10 @@ pub fn synthesize(spec: &Spec) -> Result<Synthesis> {
             let Some(m) = mine::mine(spec, &declared)? else {
                 return Err(core::no_solution(spec, &declared, false)?);
             };
-            let all = with_derived(&declared, &m.derived);
-            // The last winning check of the pruning was under exactly `all`.
-            let again = exact::solve_spec_from(spec, &all, Some(m.solution))?;
-            size = again.size;
-            verify_micros += again.verify_micros;
-            // The game wins under them, but only vacuously: no tree to give.
-            let Some(tree) = again.tree else {
-                return Err(core::no_solution(spec, &declared, false)?);
-            };
-            (tree, m.derived, m.alternatives)
+            // Mining verified its tree under exactly the declared and derived assumptions.
+            size = m.solved.size;
+            verify_micros += m.solved.verify_micros;
+            (m.tree, m.derived, m.alternatives)
         }
     };
     Ok(Synthesis {
