@@ -98,8 +98,15 @@ fn a_start_on_an_obstacle_is_fine_when_the_task_allows_it() {
 fn a_wait_the_environment_could_end_only_by_dooming_itself_is_no_wait() {
     // Parked in `ra` under `GF !ra`, the agent waited for the environment to move on;
     // its only way on was `e2`, after which `G(e2 -> X false)` leaves it no valuation.
-    let err = synthesize(&load("wait-ended-only-by-self-doom.toml")).expect_err("no solution");
+    let mut spec = load("wait-ended-only-by-self-doom.toml");
+    spec.mode = bt_synth::Mode::Strict;
+    let err = synthesize(&spec).expect_err("no solution under the declared assumptions");
     assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
+    // Derive mode asks that `e0` rise only with `e2`, which dooms the environment.
+    assert_eq!(
+        derived("wait-ended-only-by-self-doom.toml"),
+        "G(!e2 -> !e0)"
+    );
 }
 
 #[test]
