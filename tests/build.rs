@@ -8,6 +8,10 @@
 #[path = "gen.rs"]
 mod gen;
 mod random_trees;
+// The external tools' probe, shared with the tests (`bt_tests::tools`).
+#[allow(dead_code)]
+#[path = "tools.rs"]
+mod tools;
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -46,6 +50,8 @@ fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=gen.rs");
     println!("cargo:rerun-if-changed=random_trees.rs");
+    println!("cargo:rerun-if-changed=tools.rs");
+    probe_tools();
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("OUT_DIR"));
     let manifest = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("dir"));
     // (module, spec file, tree JSON for IR not made by synthesis)
@@ -167,6 +173,57 @@ fn ir_modules(
         write_if_changed(&out.join(format!("{module}.rs")), &source);
         cases.push((module, world.clone(), Some(json)));
     }
+}
+
+/// Sets [`tools::Tool::cfg`] for each tool missing here, unless `CI` is set, and asks
+/// cargo to probe again when something that could install it changes.
+fn probe_tools() {
+    for var in ["CI", "PATH", "BT_BTCPP_PYTHON", "BT_REFEREE_PYTHON"] {
+        println!("cargo:rerun-if-env-changed={var}");
+    }
+    let ci = std::env::var_os("CI").is_some();
+    let mut watch = std::collections::BTreeSet::new();
+    for tool in tools::Tool::ALL {
+        println!("cargo:rustc-check-cfg=cfg({})", tool.cfg());
+        if ci || tool.find().is_ok() {
+            continue;
+        }
+        println!("cargo:rustc-cfg={}", tool.cfg());
+        match tool.python_var() {
+            // A package manager installs into a directory on PATH.
+            None => watch.extend(flat_path_dirs()),
+            // A venv being filled; one not yet made is not seen (cargo would take a
+            // missing path as changed on every build).
+            Some(var) if std::env::var_os(var).is_none() => {
+                watch.extend(tool.venv().filter(|v| v.is_dir()));
+            }
+            Some(_) => {}
+        }
+    }
+    for path in watch {
+        println!("cargo:rerun-if-changed={}", path.display());
+    }
+}
+
+/// PATH's directories that hold no subdirectory: cargo scans a watched directory
+/// recursively, cheap only for a plain `bin`.
+fn flat_path_dirs() -> Vec<PathBuf> {
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    std::env::split_paths(&path)
+        .filter(|dir| dir.is_absolute())
+        .filter(|dir| {
+            let Ok(entries) = std::fs::read_dir(dir) else {
+                return false;
+            };
+            let here = dir.canonicalize().ok();
+            entries.flatten().all(|e| {
+                let path = e.path();
+                // A link back to the directory itself (Debian's `/usr/bin/X11`) is
+                // harmless: cargo's scan skips the loop.
+                !path.is_dir() || path.canonicalize().ok() == here
+            })
+        })
+        .collect()
 }
 
 fn write_if_changed(path: &Path, text: &str) {

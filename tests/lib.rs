@@ -213,6 +213,8 @@ pub fn first_difference(a: &Trace, b: &Trace) -> Option<(usize, Option<Step>, Op
 #[path = "gen.rs"]
 pub mod gen;
 
+pub mod tools;
+
 /// The `bt-synth` command's subcommands as functions returning their output: the
 /// binary's own module (`bt-synth/src/bin/bt-synth/cli.rs`), compiled here too so the
 /// tests can run a subcommand without a process.

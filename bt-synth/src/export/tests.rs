@@ -1,6 +1,6 @@
 //! The Promela export's shape: what is in the state vector, how the environment and
 //! the `X` conjuncts are encoded, and its errors. (SPIN itself runs on the exports in
-//! `tests/tests/spin.rs`.)
+//! `tests/tests/integration/spin.rs`.)
 
 use std::path::PathBuf;
 

@@ -1,6 +1,6 @@
 //! Loading specs that are right: the paper's examples, explicit worlds, the optional
 //! fields, and the plumbing between the formula parser and file locations.
-//! (Errors are tested end to end in `tests/tests/spec_errors.rs`.)
+//! (Errors are tested end to end in `tests/tests/integration/spec_errors.rs`.)
 
 use std::path::PathBuf;
 

@@ -4,7 +4,7 @@
 //!
 //! `cargo test` runs 500 seeded cases and 256 proptest cases (which shrink a failure to
 //! a small spec); `BT_PROPTEST_CASES=20000 cargo test --release -p bt-tests --test
-//! properties` is the soak, with as many of each. The seeded test runs every case and
+//! integration properties::` is the soak, with as many of each. The seeded test runs every case and
 //! prints its totals (verified, no solution, vacuous, counterexamples, errors) before
 //! it fails; `BT_PROPTEST_START=N` starts it at seed `N`, for seeds not run before.
 

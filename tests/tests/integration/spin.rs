@@ -5,10 +5,9 @@
 //! assumption they need. Each expectation says why it holds, independently of SPIN and
 //! of the verifier.
 //!
-//! Skipped with a notice when `spin` is not installed, unless `CI` is set: then a
-//! missing `spin` fails the test. Run with `--nocapture` to see each pan run's figures.
+//! Needs `spin` and `gcc`: without them (and `CI` unset) the tests are listed as
+//! ignored (`bt_tests::tools`). Run with `--nocapture` to see each pan run's figures.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -20,6 +19,7 @@ use bt_synth::synthesize;
 use bt_synth::{Action, Entry, Machine, MoveTable, Node, Tree};
 use bt_synth::{AssumptionPart, BoolExpr};
 use bt_synth::{Source, Spec};
+use bt_tests::tools::Tool;
 
 /// Depth limit of pan's search: far beyond the examples' depths (under 300), and
 /// checked: pan's "max search depth too small" fails the test.
@@ -59,10 +59,12 @@ struct Pan {
 }
 
 #[test]
+#[cfg_attr(
+    bt_no_spin,
+    ignore = "needs spin and gcc (apt-get install spin gcc; .ci/run does)"
+)]
 fn spin_agrees_on_the_paper_examples() {
-    if skip() {
-        return;
-    }
+    Tool::Spin.require();
     let cases = cases();
     let next = AtomicUsize::new(0);
     let results = Mutex::new(Vec::new());
@@ -92,24 +94,6 @@ fn spin_agrees_on_the_paper_examples() {
         started.elapsed().as_secs_f64()
     );
     assert!(failures.is_empty(), "\n{}", failures.join("\n\n"));
-}
-
-/// Whether to skip, `spin` not being installed (a failure when `CI` is set); with
-/// `spin`, `gcc` must be there too.
-fn skip() -> bool {
-    if !installed("spin") {
-        if std::env::var_os("CI").is_some() {
-            panic!("`spin` is not installed, and CI is set: install it (apt-get install spin)");
-        }
-        // Past the test harness's capture, so the skip shows in `cargo test`'s output.
-        let _ = writeln!(
-            std::io::stderr(),
-            "notice: `spin` is not installed; skipping the SPIN cross-check (tests/tests/spin.rs)"
-        );
-        return true;
-    }
-    assert!(installed("gcc"), "`spin` is installed but `gcc` is not");
-    false
 }
 
 /// The synthesized trees of the three paper examples (3 also in its two variants
@@ -384,10 +368,12 @@ const EIGHT: &str = "G(e0 & e1 & e2 & e3 & e4 & e5 & e6 & e7 -> X !P)";
 /// SPIN takes: it compiles, and its random simulations are runs of the tree. (Its state
 /// space, 2^64 valuations per tick, is for simulation, not for `pan`.)
 #[test]
+#[cfg_attr(
+    bt_no_spin,
+    ignore = "needs spin and gcc (apt-get install spin gcc; .ci/run does)"
+)]
 fn spin_simulates_a_model_of_64_environment_propositions() {
-    if skip() {
-        return;
-    }
+    Tool::Spin.require();
     let names = numbered(64);
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
     let spec = swap_world("sixty-four", "p", &names, "GF P", "");
@@ -739,14 +725,6 @@ fn run(dir: &Path, program: &str, args: &[&str]) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     stdout
-}
-
-fn installed(program: &str) -> bool {
-    let flag = if program == "spin" { "-V" } else { "--version" };
-    Command::new(program)
-        .arg(flag)
-        .output()
-        .is_ok_and(|o| o.status.success())
 }
 
 fn panic_text(e: &(dyn std::any::Any + Send)) -> String {

@@ -5,8 +5,8 @@
 //! own soak shares its generator and checker with the code under test.
 //!
 //! Needs a Python with `omega==0.4.0` and `dd==0.6.0`: `BT_REFEREE_PYTHON`, or the venv
-//! `target/referee-venv` that `.ci/run` creates. Skipped with a notice without one,
-//! unless `CI` is set: then a missing referee fails the test.
+//! `target/referee-venv` that `.ci/run` creates. Without one (and `CI` unset) the test
+//! is listed as ignored (`bt_tests::tools`).
 //!
 //! While `--mode strict` is not implemented, strict verdicts cannot be compared; the
 //! derive-mode categories the current synthesis already promises to meet are then the
@@ -26,6 +26,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use bt_tests::tools::Tool;
+
 /// Seeds of the CI soak (issue 8 asks for at least 300).
 const SEEDS: &str = "300";
 /// Worker processes (the CI machine has 2 cores).
@@ -39,19 +41,6 @@ fn root() -> PathBuf {
         .parent()
         .expect("workspace root")
         .to_path_buf()
-}
-
-/// A Python that imports omega and CUDD, if there is one.
-fn referee_python() -> Option<PathBuf> {
-    let candidate = match std::env::var_os("BT_REFEREE_PYTHON") {
-        Some(p) => PathBuf::from(p),
-        None => root().join("target/referee-venv/bin/python"),
-    };
-    let ok = Command::new(&candidate)
-        .args(["-c", "import omega, dd.cudd"])
-        .output()
-        .is_ok_and(|o| o.status.success());
-    ok.then_some(candidate)
 }
 
 /// Whether the binary implements `--mode strict` (today it exits 2, `not_implemented`).
@@ -81,23 +70,12 @@ fn run(python: &Path, args: &[&str]) -> (bool, String) {
 }
 
 #[test]
+#[cfg_attr(
+    bt_no_referee,
+    ignore = "needs a Python with omega and dd: target/referee-venv (.ci/run makes it) or $BT_REFEREE_PYTHON"
+)]
 fn referee_agrees_with_synthesis_on_random_specs() {
-    let Some(python) = referee_python() else {
-        if std::env::var_os("CI").is_some() {
-            panic!(
-                "the omega referee is unavailable and CI is set: create it with \
-                 `python3 -m venv target/referee-venv && target/referee-venv/bin/pip install \
-                 omega==0.4.0 dd==0.6.0`, or set BT_REFEREE_PYTHON"
-            );
-        }
-        // Past the harness's capture, so the skip shows in `cargo test`'s output.
-        let _ = writeln!(
-            std::io::stderr(),
-            "notice: no Python with omega (target/referee-venv or BT_REFEREE_PYTHON); \
-             skipping the referee soak (tests/tests/referee.rs)"
-        );
-        return;
-    };
+    let python = Tool::Referee.require();
     // The referee's own hand-made ground truth first: a referee that fails it
     // judges nothing.
     let (ok, text) = run(&python, &["tests/referee/referee.py", "selftest"]);

@@ -2,7 +2,7 @@
 //! in under `tests/golden/` (as prost-build keeps its `_expected` files), so a change of
 //! the generated code shows up in review as a diff of those files.
 //!
-//! `BT_BLESS=1 cargo test -p bt-tests --test golden` rewrites them. Generated code
+//! `BT_BLESS=1 cargo test -p bt-tests --test integration golden::` rewrites them. Generated code
 //! includes the synthesized tree, so a change of synthesis changes them too: bless, then
 //! read the diff.
 
@@ -93,7 +93,7 @@ fn generated_modules_match_their_golden_files() {
     assert!(
         stale.is_empty(),
         "generated code differs from the golden files (after a deliberate change: \
-         `BT_BLESS=1 cargo test -p bt-tests --test golden`, then review the diff):\n\n{}",
+         `BT_BLESS=1 cargo test -p bt-tests --test integration golden::`, then review the diff):\n\n{}",
         stale.join("\n")
     );
 }

@@ -5,13 +5,13 @@ use bt_tests::{example, has, run, solve, STRATEGIES};
 
 #[test]
 fn readme_spec_block_is_the_shipped_file() {
-    let readme = include_str!("../../README.md");
+    let readme = include_str!("../../../README.md");
     let start = readme
         .find("```toml\n# The agent must reach the dock")
         .expect("the README has the example")
         + "```toml\n".len();
     let end = start + readme[start..].find("```").expect("the block ends");
-    let shipped = include_str!("../../examples/specs/readme.toml");
+    let shipped = include_str!("../../../examples/specs/readme.toml");
     assert_eq!(&readme[start..end], shipped);
 }
 
@@ -44,7 +44,7 @@ fn readme_spec_is_solved_and_its_runs_keep_the_task() {
 /// are publishable, at the workspace's version, with features that exist.
 #[test]
 fn readme_dependency_lines_name_publishable_packages() {
-    let readme = include_str!("../../README.md");
+    let readme = include_str!("../../../README.md");
     let metadata = std::process::Command::new(env!("CARGO"))
         .args([
             "metadata",

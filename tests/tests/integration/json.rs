@@ -1,16 +1,16 @@
 //! The JSON documents, schema 1: `synth --format json` round-trips through `check
 //! --tree` (and verifies), no sentinel reaches the JSON, and every document validates
 //! against `bt-synth/schema/bt-synth-1.schema.json` (with Python's `jsonschema`, from
-//! the venv `.ci/run` makes, or `$BT_BTCPP_PYTHON`; skipped with a notice without it,
-//! unless `CI` is set).
+//! the venv `.ci/run` makes, or `$BT_BTCPP_PYTHON`; listed as ignored without it, unless
+//! `CI` is set: `bt_tests::tools`).
 #![deny(warnings)]
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use bt_synth::Strategy;
 use bt_tests::cli::{self, CheckOptions, SimulateOptions};
+use bt_tests::tools::Tool;
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
@@ -88,18 +88,6 @@ fn synth_json_round_trips_through_check() {
     }
 }
 
-/// A Python with `jsonschema`, if any.
-fn python() -> Option<PathBuf> {
-    let python = std::env::var_os("BT_BTCPP_PYTHON")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join("target/btcpp-venv/bin/python"));
-    let found = Command::new(&python)
-        .args(["-c", "import jsonschema"])
-        .output()
-        .is_ok_and(|o| o.status.success());
-    found.then_some(python)
-}
-
 /// Validates each file against the schema; returns the files that fail, with why.
 fn invalid(python: &Path, files: &[PathBuf]) -> Vec<String> {
     let schema = workspace().join("bt-synth/schema/bt-synth-1.schema.json");
@@ -129,18 +117,12 @@ fn invalid(python: &Path, files: &[PathBuf]) -> Vec<String> {
 }
 
 #[test]
+#[cfg_attr(
+    bt_no_jsonschema,
+    ignore = "needs a Python with jsonschema: target/btcpp-venv (.ci/run makes it) or $BT_BTCPP_PYTHON"
+)]
 fn every_document_validates_against_the_schema() {
-    let Some(python) = python() else {
-        if std::env::var_os("CI").is_some() {
-            panic!("no Python with jsonschema, and CI is set: .ci/run installs it");
-        }
-        let _ = writeln!(
-            std::io::stderr(),
-            "notice: no Python with jsonschema (target/btcpp-venv or $BT_BTCPP_PYTHON); \
-             skipping the JSON Schema check (tests/tests/json.rs)"
-        );
-        return;
-    };
+    let python = Tool::JsonSchema.require();
     let ex1 = spec("paper-example-1.toml");
     let synth = ok(cli::synth(&ex1, None, true));
     let mut docs = vec![

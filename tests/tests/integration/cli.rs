@@ -75,12 +75,15 @@ fn a_closed_pipe_is_a_clean_exit() {
 /// Any other I/O error on standard output is a message and exit code 2, not a panic:
 /// `/dev/full` fails every write with ENOSPC.
 #[test]
+#[cfg_attr(
+    not(any(target_os = "linux", target_os = "freebsd")),
+    ignore = "needs /dev/full"
+)]
 fn a_failing_stdout_is_an_error_message() {
-    let full = std::fs::OpenOptions::new().write(true).open("/dev/full");
-    let Ok(full) = full else {
-        eprintln!("no /dev/full here: skipped");
-        return;
-    };
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("open /dev/full");
     let spec = example("paper-example-1.toml");
     let out = bt_synth(&["synth", spec.to_str().unwrap()])
         .stdout(full)

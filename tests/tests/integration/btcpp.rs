@@ -7,8 +7,8 @@
 //! interpreter's.
 //!
 //! Needs a Python with `behaviortreepy`: `$BT_BTCPP_PYTHON`, else the venv `.ci/run`
-//! makes in `target/btcpp-venv`. Skipped with a notice when there is none, unless `CI`
-//! is set: then it fails.
+//! makes in `target/btcpp-venv`. Without one (and `CI` unset) the test is listed as
+//! ignored (`bt_tests::tools`).
 #![deny(warnings)]
 
 use std::io::Write;
@@ -21,6 +21,7 @@ use bt_synth::{btcpp_tree_id as tree_id, export_btcpp as btcpp, BtcppOptions as 
 use bt_synth::{Action, Condition, Entry, MoveTable, Node, Tree};
 use bt_synth::{BoolExpr, Prop};
 use bt_synth_runtime::Status;
+use bt_tests::tools::Tool;
 use bt_tests::{env_inputs, first_difference, generated::CASES, machine_trace, Step, Trace};
 
 const TICKS: usize = 10_000;
@@ -98,18 +99,6 @@ fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// The Python that has `behaviortreepy`, if any.
-fn python() -> Option<PathBuf> {
-    let python = std::env::var_os("BT_BTCPP_PYTHON")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join("target/btcpp-venv/bin/python"));
-    let ok = Command::new(&python)
-        .args(["-c", "import behaviortreepy"])
-        .output()
-        .is_ok_and(|o| o.status.success());
-    ok.then_some(python)
-}
-
 fn status(text: &str) -> Status {
     match text {
         "success" => Status::Success,
@@ -120,22 +109,12 @@ fn status(text: &str) -> Status {
 }
 
 #[test]
+#[cfg_attr(
+    bt_no_btcpp,
+    ignore = "needs a Python with behaviortreepy: target/btcpp-venv (.ci/run makes it) or $BT_BTCPP_PYTHON"
+)]
 fn btcpp_engine_ticks_like_the_interpreter() {
-    let Some(python) = python() else {
-        if std::env::var_os("CI").is_some() {
-            panic!(
-                "no Python with behaviortreepy, and CI is set: .ci/run installs it in \
-                 target/btcpp-venv (or set BT_BTCPP_PYTHON)"
-            );
-        }
-        // Past the test harness's capture, so the skip shows in `cargo test`'s output.
-        let _ = writeln!(
-            std::io::stderr(),
-            "notice: no Python with behaviortreepy (target/btcpp-venv or $BT_BTCPP_PYTHON); \
-             skipping the BehaviorTree.CPP closed-loop test (tests/tests/btcpp.rs)"
-        );
-        return;
-    };
+    let python = Tool::Btcpp.require();
     let dir = std::env::temp_dir().join(format!("bt-synth-btcpp-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
 
