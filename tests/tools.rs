@@ -75,14 +75,14 @@ impl Tool {
             Tool::JsonSchema => (self.python(), "jsonschema"),
             Tool::Referee => (self.python(), "omega, dd.cudd"),
         };
-        if runs(
-            Command::new(&python)
-                .arg("-c")
-                .arg(format!("import {imports}")),
-        ) {
-            Ok(python)
-        } else {
-            Err(format!("{} cannot `import {imports}`", python.display()))
+        match Command::new(&python)
+            .arg("-c")
+            .arg(format!("import {imports}"))
+            .output()
+        {
+            Ok(out) if out.status.success() => Ok(python),
+            Ok(_) => Err(format!("{} cannot `import {imports}`", python.display())),
+            Err(e) => Err(format!("cannot run {}: {e}", python.display())),
         }
     }
 
@@ -100,15 +100,19 @@ impl Tool {
     }
 
     /// [`Tool::find`], or a panic that says what is missing and where to get it.
+    #[track_caller]
     pub fn require(self) -> PathBuf {
-        self.find().unwrap_or_else(|why| {
-            let ci = if std::env::var_os("CI").is_some() {
-                ", and CI is set"
-            } else {
-                ""
-            };
-            panic!("{why}{ci} ({})", self.hint())
-        })
+        match self.find() {
+            Ok(program) => program,
+            Err(why) => {
+                let ci = if std::env::var_os("CI").is_some() {
+                    ", and CI is set"
+                } else {
+                    ""
+                };
+                panic!("{why}{ci} ({})", self.hint())
+            }
+        }
     }
 
     /// The Python to try: `$VAR` if set, else the venv's.
