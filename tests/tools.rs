@@ -8,6 +8,11 @@
 //! with the reason. With `CI` set it sets none: every such test runs, and a missing
 //! tool fails it. A test that runs calls [`Tool::require`] and fails if the tool is
 //! missing then, so it never passes without having run.
+//!
+//! `build.rs` looks again when `CI`, `PATH`, `BT_BTCPP_PYTHON` or `BT_REFEREE_PYTHON`
+//! changes, when a plain directory on `PATH` does (a package installed), or when an
+//! existing venv does; a venv made where there was none is seen once `build.rs` runs
+//! again (`touch tests/build.rs`).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
