@@ -242,7 +242,7 @@ type FxSet<K> = HashSet<K, FxBuild>;
 
 /// Smallest and largest computed tables (entries); between them a table has about one
 /// entry per node.
-const MIN_CACHE_BITS: u32 = 14;
+const MIN_CACHE_BITS: u32 = 10;
 const MAX_CACHE_BITS: u32 = 20;
 /// The unique table starts with this many slots (it grows at half load).
 const MIN_UNIQUE_BITS: u32 = 10;

@@ -22,6 +22,9 @@ use crate::verify::Verdict;
 /// with the cheaper start.
 const MAX_SWAPS: usize = 8;
 
+/// Most triggers whose `G !q` are each tried alone as the base of a pool.
+const MAX_SINGLE_NEVER: usize = 3;
+
 /// Most `GF l` candidates whose pairs are tried (28 pairs for eight).
 const MAX_PAIRED_LITERALS: usize = 8;
 
@@ -63,7 +66,8 @@ pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
         pools.push(races.iter().chain(&never).chain(&waits).cloned().collect());
     }
     let mut bases: Vec<Vec<Derived>> = vec![never.clone(), Vec::new()];
-    if never.len() > 1 {
+    // One `G !q` at a time only for a few triggers: each base is a round of solves.
+    if (2..=MAX_SINGLE_NEVER).contains(&never.len()) {
         bases.extend(never.iter().map(|n| vec![n.clone()]));
     }
     let mut consistent = bases.into_iter().map(|mut pool| {
