@@ -112,16 +112,36 @@ pub fn env_wins(g: &Arena<'_>) -> Vec<bool> {
     v.lift(w)
 }
 
+/// Against every move of the world (`v.any`), the positions where some move leaves the
+/// environment no answer (its assumptions allow no valuation after it): it cannot keep
+/// them there. Elsewhere every position.
+fn answerable(v: &View<'_, '_>) -> Vec<bool> {
+    let g = v.g;
+    (0..v.num_positions())
+        .map(|p| {
+            if !v.any {
+                return true;
+            }
+            let (_, s, e) = g.decode(p);
+            let tr = g.trig_of[g.class(s) * g.nv + e] as usize;
+            g.world
+                .moves(s)
+                .all(|(_, t)| g.allowed[g.class(t) * g.ntrig + tr] != 0)
+        })
+        .collect()
+}
+
 /// [`env_wins`] in the view's positions.
 fn env_wins_in(v: &View<'_, '_>) -> Vec<bool> {
     let g = v.g;
     let np = v.num_positions();
+    let ok = answerable(v);
     let inside_c: Vec<bool> = match &g.persist {
-        None => vec![true; np],
+        None => ok.clone(),
         Some((ce, broke)) => (0..np)
             .map(|p| {
                 let (m, s, e) = g.decode(p);
-                ce[g.class(s)] >> e & 1 == 1 && m & broke == 0
+                ok[p] && ce[g.class(s)] >> e & 1 == 1 && m & broke == 0
             })
             .collect(),
     };
@@ -151,8 +171,7 @@ fn env_wins_in(v: &View<'_, '_>) -> Vec<bool> {
         }
         z = next;
     }
-    let all = vec![true; np];
-    env_attr(v, &z, &all)
+    env_attr(v, &z, &ok)
 }
 
 /// Whether the environment can keep the assumptions of `g` against every agent: from

@@ -14,6 +14,10 @@ use crate::spec::Spec;
 /// dropping each (one game solve per conjunct, on the failure path only).
 const MAX_HELP_SOLVES: usize = 8;
 
+/// Above this many declared assumptions, the help does not try derive mode without each
+/// (a whole mining run per assumption, on the failure path only).
+const MAX_HELP_MINES: usize = 3;
+
 /// `err` with a label at `span` of `spec`, unless the error already points there.
 pub(super) fn label(mut err: Error, spec: &Spec, span: Range<usize>, message: &str) -> Error {
     let at = spec.source.location(span);
@@ -100,7 +104,7 @@ pub(super) fn blockers(
 /// with what it would then assume. Removing an assumption only helps derive mode, so
 /// strict mode never asks.
 fn against_declared(mut err: Error, spec: &Spec, declared: &[AssumptionPart]) -> Result<Error> {
-    if declared.len() != spec.assumptions.len() || declared.len() > MAX_HELP_SOLVES {
+    if declared.len() != spec.assumptions.len() || declared.len() > MAX_HELP_MINES {
         return Ok(err);
     }
     for j in 0..declared.len() {

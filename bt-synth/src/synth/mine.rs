@@ -147,10 +147,10 @@ fn winning_pool(
     declared: &[AssumptionPart],
     pool: Vec<Derived>,
 ) -> Result<Option<Vec<Derived>>> {
-    let wins = |extra: &[&Derived]| {
+    let wins = |extra: &[&Derived]| -> Result<Option<Vec<Derived>>> {
         let mut all = pool.clone();
         all.extend(extra.iter().map(|&d| d.clone()));
-        wins_under(spec, &with_derived(declared, &all)).map(|w| w.then_some(all))
+        Ok(wins_under(spec, &with_derived(declared, &all))?.then_some(all))
     };
     if let Some(all) = wins(&[])? {
         return Ok(Some(all));

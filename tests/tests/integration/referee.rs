@@ -36,7 +36,6 @@ fn root() -> PathBuf {
         .to_path_buf()
 }
 
-
 fn run(python: &Path, args: &[&str]) -> (bool, String) {
     let out = Command::new(python)
         .args(args)

@@ -50,11 +50,32 @@ fn steady_valuation(g: &mut SymArena<'_>) -> bool {
 /// that leaves the environment an answer (`any`).
 fn env_wins_against(g: &mut SymArena<'_>, any: bool) -> Set {
     let ns = g.ns;
-    let all: Set = vec![Bdd::TRUE; ns];
+    // Against every move of the world, the environment cannot keep its assumptions
+    // where some move leaves it no answer.
+    let ok: Set = (0..ns as u32)
+        .map(|s| {
+            if !any {
+                return Bdd::TRUE;
+            }
+            let mut dead = Bdd::FALSE;
+            for split in g.splits(s).to_vec() {
+                if split
+                    .moves
+                    .iter()
+                    .any(|mv| g.node(mv.kind).allowed.is_false())
+                {
+                    dead = g.bdd.or(dead, split.fires);
+                }
+            }
+            g.bdd.not(dead)
+        })
+        .collect();
     let stay = match g.persist.clone() {
-        None => all.clone(),
+        None => ok.clone(),
         Some(pc) => {
-            let inside: Set = (0..ns as u32).map(|s| pc[g.class(s)]).collect();
+            let inside: Set = (0..ns as u32)
+                .map(|s| g.bdd.and(pc[g.class(s)], ok[s as usize]))
+                .collect();
             env_safe(g, &inside, any)
         }
     };
@@ -81,7 +102,7 @@ fn env_wins_against(g: &mut SymArena<'_>, any: bool) -> Set {
         }
         z = next;
     }
-    env_attr(g, &z, &all, any)
+    env_attr(g, &z, &ok, any)
 }
 
 /// The positions at `s` where every legal move of the agent (every move that leaves the
