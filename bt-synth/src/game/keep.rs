@@ -145,7 +145,9 @@ fn env_wins_in(v: &View<'_, '_>) -> Vec<bool> {
             })
             .collect(),
     };
-    let stay = if g.persist.is_some() {
+    // Against every move, the environment must also keep the play where each move
+    // leaves it an answer.
+    let stay = if g.persist.is_some() || v.any {
         env_safe(v, &inside_c)
     } else {
         inside_c

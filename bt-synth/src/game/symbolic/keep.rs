@@ -71,6 +71,7 @@ fn env_wins_against(g: &mut SymArena<'_>, any: bool) -> Set {
         })
         .collect();
     let stay = match g.persist.clone() {
+        None if any => env_safe(g, &ok, any),
         None => ok.clone(),
         Some(pc) => {
             let inside: Set = (0..ns as u32)
