@@ -149,6 +149,7 @@ fn no_derived_conjunct_can_be_weakened_by_a_literal() {
             }
         }
     }
+    eprintln!("{checked} weakenings checked");
     assert!(checked >= 20, "only {checked} weakenings were checked");
     assert!(
         failures.is_empty(),
@@ -220,6 +221,7 @@ fn declaring_an_assumption_never_makes_a_solvable_spec_unsolvable() {
             }
         }
     }
+    eprintln!("{checked} declarations checked");
     assert!(checked > 50, "only {checked} declarations were checked");
     assert!(
         failures.is_empty(),
@@ -316,6 +318,7 @@ fn no_small_keepable_assumption_set_wins_where_derive_mode_finds_none() {
             }
         }
     }
+    eprintln!("{searched} no-solution specs searched");
     assert!(searched >= 3, "only {searched} specs were searched");
     assert!(
         failures.is_empty(),
