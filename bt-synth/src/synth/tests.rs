@@ -541,6 +541,7 @@ fn every_fact_a_no_solution_message_states_is_true() {
             }
         }
     }
+    eprintln!("{explained} no-solution messages checked");
     assert!(
         explained >= seeds() / 10,
         "only {explained} no-solution verdicts"
