@@ -3,7 +3,8 @@
 //!
 //! The agent must never lead the play out of this region (else a tree would meet its
 //! task only because no run keeps the assumptions), and derived assumptions must leave
-//! every position the agent can reach inside it.
+//! the environment some start in it from which it keeps them against every move of the
+//! world ([`keepable`]).
 //!
 //! For `FG` assumptions the region is computed from below: the environment first gets
 //! into a part where it can keep `C` for ever, then serves every `GF b` there. That is
