@@ -8,6 +8,16 @@ use crate::ltl::{BoolExpr, Prop};
 /// Most environment propositions one spec's formulas may mention together.
 pub const MAX_ENV: usize = 6;
 
+/// The environment bitset (bit `i` = env proposition `i`) of valuation number `v` over
+/// the propositions `props`: bit `k` of `v` is the value of `props[k]`.
+pub fn valuation_of(props: &[u16], v: u64) -> u64 {
+    props
+        .iter()
+        .enumerate()
+        .filter(|&(k, _)| v >> k & 1 == 1)
+        .fold(0, |acc, (_, &p)| acc | 1 << p)
+}
+
 /// A set of environment valuations: bit `v` stands for valuation number `v`.
 pub type EnvMask = u64;
 
@@ -43,11 +53,7 @@ impl EnvSpace {
 
     /// The environment bitset (bit `i` = env proposition `i`) of valuation number `v`.
     pub fn valuation(&self, v: usize) -> u64 {
-        self.props
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| v >> i & 1 == 1)
-            .fold(0, |acc, (_, &p)| acc | 1 << p)
+        valuation_of(&self.props, v as u64)
     }
 
     /// The valuations at which `f` holds, with the agent's labels fixed to `label`.

@@ -118,7 +118,7 @@ pub fn literal_waits(spec: &Spec, declared: &[AssumptionPart]) -> Vec<Derived> {
 }
 
 /// `GF b` as a candidate.
-pub fn recurrent(spec: &Spec, b: BoolExpr) -> Derived {
+fn recurrent(spec: &Spec, b: BoolExpr) -> Derived {
     let kind = AssumptionPart::Recurrent { b };
     Derived {
         formula: formula(spec, &kind),
@@ -151,13 +151,11 @@ fn wrap(s: &str) -> String {
     }
 }
 
-/// The distinct labels of the world's states.
+/// The distinct labels of the world's states, in increasing order (from the world's
+/// label classes, computed once per world: weakening asks for them at every try).
 pub fn world_labels(spec: &Spec) -> Vec<u64> {
-    let mut labels: Vec<u64> = (0..spec.world.num_states() as u32)
-        .map(|s| spec.world.label(s))
-        .collect();
+    let mut labels = spec.world.label_classes().labels().to_vec();
     labels.sort_unstable();
-    labels.dedup();
     labels
 }
 
@@ -255,7 +253,7 @@ fn dedup(list: Vec<Derived>) -> Vec<Derived> {
 }
 
 /// The agent propositions `e` names, as a bitset.
-pub fn agent_props(e: &BoolExpr) -> u64 {
+fn agent_props(e: &BoolExpr) -> u64 {
     let mut bits = 0u64;
     e.any_prop(&mut |p| {
         if let Prop::Agent(i) = p {
@@ -282,7 +280,7 @@ fn literals(class: u64, bits: u64) -> BoolExpr {
 }
 
 /// `e` with the agent propositions in `bits` fixed to their values in `label`.
-pub fn restrict(e: &BoolExpr, label: u64, bits: u64) -> BoolExpr {
+fn restrict(e: &BoolExpr, label: u64, bits: u64) -> BoolExpr {
     match e {
         BoolExpr::Prop(Prop::Agent(i)) if bits >> i & 1 == 1 => {
             BoolExpr::Const(label >> i & 1 == 1)

@@ -164,6 +164,7 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
     let mut chain = Vec::new();
     let mut fence = None;
     let mut bounds: Vec<usize> = Vec::new();
+    let fenced = Fenced::new(spec, core);
     let s0_label = world.label(world.initial());
     let violated_at_start = core
         .iter()
@@ -179,11 +180,11 @@ fn own_error(spec: &Spec, declared: &[AssumptionPart], core: &[usize], strict: b
         chain.push(why.clone());
         fence = Some(j);
         why
-    } else if let Some(why) = named.and_then(|i| unreachable_goal(spec, core, i)) {
+    } else if let Some(why) = named.and_then(|i| unreachable_goal(spec, &fenced, i)) {
         chain.push(why.clone());
-        bounds = fences(spec, core).0;
+        bounds = fenced.ids();
         why
-    } else if let Some(why) = apart_goals(spec, core) {
+    } else if let Some(why) = apart_goals(spec, core, &fenced) {
         chain.push(why.clone());
         why
     } else if !env_has_say {
@@ -230,11 +231,7 @@ pub(super) fn no_start_valuation(spec: &Spec, declared: &[AssumptionPart]) -> bo
     }
     let label = spec.world.label(spec.world.initial());
     !(0u64..1 << env.len()).any(|v| {
-        let e = env
-            .iter()
-            .enumerate()
-            .filter(|&(k, _)| v >> k & 1 == 1)
-            .fold(0u64, |acc, (_, &i)| acc | 1 << i);
+        let e = crate::game::envspace::valuation_of(&env, v);
         declared.iter().all(|a| match a {
             AssumptionPart::Always { b } => b.eval(label, e),
             _ => true,
@@ -305,22 +302,47 @@ fn reach_within(spec: &Spec, from: &[u32], allowed: &dyn Fn(u32) -> bool) -> Vec
     seen
 }
 
-/// The `G p` conjuncts of `core`, and whether a state is allowed by all of them.
-fn fences<'s>(spec: &'s Spec, core: &[usize]) -> (Vec<usize>, impl Fn(u32) -> bool + 's) {
-    let ids: Vec<usize> = core
-        .iter()
-        .copied()
-        .filter(|&i| matches!(spec.task[i].kind, TaskPart::Safety { .. }))
-        .collect();
-    let ps: Vec<&BoolExpr> = ids
-        .iter()
-        .filter_map(|&i| match &spec.task[i].kind {
-            TaskPart::Safety { p } => Some(p),
-            _ => None,
-        })
-        .collect();
-    let allowed = move |s: u32| ps.iter().all(|p| p.eval(spec.world.label(s), 0));
-    (ids, allowed)
+/// The `G p` conjuncts of a smallest unsolvable set, and what the agent can reach
+/// through the states they allow: what the world-level reasons read.
+struct Fenced<'s> {
+    /// The `G p` conjuncts (indices into the task) and their `p`.
+    fences: Vec<(usize, &'s BoolExpr)>,
+    /// Per state, whether a path from the start reaches it through allowed states
+    /// (`None` where the start itself is not allowed).
+    from_start: Option<Vec<bool>>,
+}
+
+impl<'s> Fenced<'s> {
+    fn new(spec: &'s Spec, core: &[usize]) -> Fenced<'s> {
+        let fences: Vec<(usize, &BoolExpr)> = core
+            .iter()
+            .filter_map(|&i| match &spec.task[i].kind {
+                TaskPart::Safety { p } => Some((i, p)),
+                _ => None,
+            })
+            .collect();
+        let mut fenced = Fenced {
+            fences,
+            from_start: None,
+        };
+        let s0 = spec.world.initial();
+        if fenced.allowed(spec, s0) {
+            fenced.from_start = Some(reach_within(spec, &[s0], &|s| fenced.allowed(spec, s)));
+        }
+        fenced
+    }
+
+    /// Whether state `s` meets every `G p` of the set.
+    fn allowed(&self, spec: &Spec, s: u32) -> bool {
+        self.fences
+            .iter()
+            .all(|(_, p)| p.eval(spec.world.label(s), 0))
+    }
+
+    /// The `G p` conjuncts' indices.
+    fn ids(&self) -> Vec<usize> {
+        self.fences.iter().map(|&(i, _)| i).collect()
+    }
 }
 
 fn through(spec: &Spec, ids: &[usize]) -> String {
@@ -334,14 +356,9 @@ fn through(spec: &Spec, ids: &[usize]) -> String {
 
 /// Where two `GF` goals of `core` are apart: from every state meeting the first that the
 /// agent can reach, no state meeting the second is reachable through the allowed states.
-fn apart_goals(spec: &Spec, core: &[usize]) -> Option<String> {
+fn apart_goals(spec: &Spec, core: &[usize], fenced: &Fenced<'_>) -> Option<String> {
     let world = &spec.world;
-    let (ids, allowed) = fences(spec, core);
-    let s0 = world.initial();
-    if !allowed(s0) {
-        return None;
-    }
-    let from_start = reach_within(spec, &[s0], &allowed);
+    let from_start = fenced.from_start.as_ref()?;
     let goals: Vec<(usize, &BoolExpr)> = core
         .iter()
         .filter_map(|&i| match &spec.task[i].kind {
@@ -360,7 +377,7 @@ fn apart_goals(spec: &Spec, core: &[usize]) -> Option<String> {
             if at_a.is_empty() {
                 continue;
             }
-            let after = reach_within(spec, &at_a, &allowed);
+            let after = reach_within(spec, &at_a, &|s| fenced.allowed(spec, s));
             let meets_b = (0..world.num_states() as u32)
                 .any(|s| after[s as usize] && b.eval(world.label(s), 0));
             if !meets_b {
@@ -371,7 +388,7 @@ fn apart_goals(spec: &Spec, core: &[usize]) -> Option<String> {
                     spec.task[j].text,
                     b.display(sym),
                     a.display(sym),
-                    through(spec, &ids)
+                    through(spec, &fenced.ids())
                 ));
             }
         }
@@ -381,23 +398,18 @@ fn apart_goals(spec: &Spec, core: &[usize]) -> Option<String> {
 
 /// Where goal conjunct `goal` of `core` asks for states that no path from the start
 /// reaches through the states its `G p` conjuncts allow: that fact, in words.
-fn unreachable_goal(spec: &Spec, core: &[usize], goal: usize) -> Option<String> {
+fn unreachable_goal(spec: &Spec, fenced: &Fenced<'_>, goal: usize) -> Option<String> {
     let p = goal_condition(spec, goal)?;
     let world = &spec.world;
-    let (ids, allowed) = fences(spec, core);
-    let s0 = world.initial();
-    if !allowed(s0) {
-        return None;
-    }
-    let seen = reach_within(spec, &[s0], &allowed);
+    let seen = fenced.from_start.as_ref()?;
     if (0..world.num_states() as u32).any(|s| seen[s as usize] && p.eval(world.label(s), 0)) {
         return None;
     }
     Some(format!(
         "no state satisfying `{}` is reachable from the start {}{}",
         p.display(&spec.symbols),
-        world.state_name(s0),
-        through(spec, &ids)
+        world.state_name(world.initial()),
+        through(spec, &fenced.ids())
     ))
 }
 

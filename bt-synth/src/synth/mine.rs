@@ -126,25 +126,9 @@ fn settle(
     // A weaker conjunct can leave another unneeded (the agent may not win by dooming
     // the environment, so winning is not monotone in the assumptions): drop tests again.
     if derived.len() > 1 {
-        let mut dropped_any = false;
-        let mut i = 0;
-        while i < derived.len() {
-            let rest: Vec<Derived> = derived
-                .iter()
-                .enumerate()
-                .filter(|&(j, _)| j != i)
-                .map(|(_, d)| d.clone())
-                .collect();
-            if !part_loses(spec, declared, &rest, &derived[i].kind)?
-                && wins_under(spec, &with_derived(declared, &rest))?
-            {
-                derived = rest;
-                dropped_any = true;
-            } else {
-                i += 1;
-            }
-        }
-        if dropped_any {
+        let (needed, _) = prune(spec, declared, derived.clone(), &[])?;
+        if needed.len() < derived.len() {
+            derived = needed;
             let again = solve_spec(spec, &with_derived(declared, &derived))?;
             let Some(t) = again.tree else {
                 return Ok(None);

@@ -7,6 +7,7 @@ use crate::ltl::{AssumptionPart, BoolExpr, Prop};
 use crate::spec::Spec;
 
 use super::candidates::world_labels;
+use crate::game::envspace::valuation_of;
 
 /// Environment valuations enumerated when comparing two guards; past this many of the
 /// guard's environment propositions, a weakening is taken to be strict.
@@ -91,14 +92,7 @@ fn somewhere(labels: &[u64], e: &BoolExpr) -> bool {
     if env.len() > MAX_COMPARED_ENV {
         return true;
     }
-    labels.iter().any(|&l| {
-        (0u64..1 << env.len()).any(|v| {
-            let valuation = env
-                .iter()
-                .enumerate()
-                .filter(|&(k, _)| v >> k & 1 == 1)
-                .fold(0u64, |acc, (_, &i)| acc | 1 << i);
-            e.eval(l, valuation)
-        })
-    })
+    labels
+        .iter()
+        .any(|&l| (0u64..1 << env.len()).any(|v| e.eval(l, valuation_of(&env, v))))
 }
