@@ -72,14 +72,32 @@ pub struct GameSize {
 
 /// What one solve found.
 pub struct Solved {
+    /// Whether the agent wins the game (perhaps only where the environment cannot keep
+    /// the assumptions: then there is no [`Solved::tree`]).
+    pub wins: bool,
     /// The tree, when the agent wins without the assumptions becoming vacuous; it
     /// has passed the verifier.
     pub tree: Option<Tree>,
+    /// The moves the agent can guarantee to its goals from the start, summed over its
+    /// goal tables ([`start_cost`]), when it wins.
+    pub cost: Option<u64>,
     /// The game's size, when there is a tree (nothing reports it otherwise, and
     /// counting the edges takes a pass over the game).
     pub size: GameSize,
     /// Time the verifier took, in microseconds.
     pub verify_micros: u128,
+}
+
+impl Solved {
+    fn without_tree(wins: bool, cost: Option<u64>, verify_micros: u128) -> Solved {
+        Solved {
+            wins,
+            tree: None,
+            cost,
+            size: GameSize::default(),
+            verify_micros,
+        }
+    }
 }
 
 /// Solve `spec`'s game under `assumptions` and, when the agent wins, extract the tree
@@ -93,12 +111,9 @@ pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved>
     let arena = Arena::new(spec, assumptions)?;
     let mut verify_micros = 0;
     let mut sol = solve(&arena);
+    let (wins, cost) = (sol.wins, sol.wins.then(|| explicit_cost(&arena, &sol)));
     let mut strong = false;
-    let none = |verify_micros| Solved {
-        tree: None,
-        size: GameSize::default(),
-        verify_micros,
-    };
+    let none = |verify_micros| Solved::without_tree(wins, cost, verify_micros);
     loop {
         if !sol.wins {
             return Ok(none(verify_micros));
@@ -108,7 +123,9 @@ pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved>
         tree.check_size(spec)?;
         if verified(spec, &tree, assumptions, &mut verify_micros, "game")? {
             return Ok(Solved {
+                wins,
                 tree: Some(tree),
+                cost,
                 size: size(&arena),
                 verify_micros,
             });
@@ -126,15 +143,16 @@ pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved>
 fn solve_symbolic(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved> {
     let mut arena = SymArena::for_task(spec, &spec.task, assumptions)?;
     let mut sol = symbolic::solve::solve(&mut arena);
+    let (wins, cost) = (
+        sol.wins,
+        sol.wins.then(|| symbolic_cost(spec, &mut arena, &sol)),
+    );
     let mut verify_micros = 0;
     let mut strong = false;
+    let none = |verify_micros| Solved::without_tree(wins, cost, verify_micros);
     loop {
         if !sol.wins {
-            return Ok(Solved {
-                tree: None,
-                size: GameSize::default(),
-                verify_micros,
-            });
+            return Ok(none(verify_micros));
         }
         let tree = symbolic::extract::extract(spec, &mut arena, &sol, assumptions)?;
         tree.check_size(spec)?;
@@ -146,17 +164,15 @@ fn solve_symbolic(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved>
             "symbolic game",
         )? {
             return Ok(Solved {
+                wins,
                 tree: Some(tree),
+                cost,
                 size: symbolic_size(&arena),
                 verify_micros,
             });
         }
         if strong {
-            return Ok(Solved {
-                tree: None,
-                size: GameSize::default(),
-                verify_micros,
-            });
+            return Ok(none(verify_micros));
         }
         strong = true;
         let allowed = symbolic::keep::env_wins(&mut arena);
@@ -280,42 +296,45 @@ pub fn start_cost(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<
         Engine::Explicit => {
             let arena = Arena::new(spec, assumptions)?;
             let sol = solve(&arena);
-            if !sol.wins {
-                return Ok(None);
-            }
-            let st = &sol.strategy;
-            Ok(Some(
-                (0..st.goals())
-                    .map(|k| {
-                        arena
-                            .initial
-                            .iter()
-                            .map(|&p| st.rank(k, p))
-                            .filter(|&r| r != u32::MAX)
-                            .max()
-                            .map_or(0, u64::from)
-                    })
-                    .sum(),
-            ))
+            Ok(sol.wins.then(|| explicit_cost(&arena, &sol)))
         }
         Engine::Symbolic => {
             let mut arena = SymArena::for_task(spec, &spec.task, assumptions)?;
             let sol = symbolic::solve::solve(&mut arena);
-            if !sol.wins {
-                return Ok(None);
-            }
-            let s0 = spec.world.initial();
-            let mut total = 0u64;
-            for k in 0..sol.strategy.goals() {
-                let mut top = 0u64;
-                for e in sol.strategy.at(k, s0) {
-                    if !arena.bdd.and(e.guard, arena.initial).is_false() {
-                        top = top.max(u64::from(e.rank));
-                    }
-                }
-                total += top;
-            }
-            Ok(Some(total))
+            Ok(sol.wins.then(|| symbolic_cost(spec, &mut arena, &sol)))
         }
     }
+}
+
+/// [`start_cost`] of a won explicit game: per goal table, the highest rank among the
+/// initial positions.
+fn explicit_cost(arena: &Arena<'_>, sol: &crate::game::solve::Solution) -> u64 {
+    let st = &sol.strategy;
+    (0..st.goals())
+        .map(|k| {
+            arena
+                .initial
+                .iter()
+                .map(|&p| st.rank(k, p))
+                .filter(|&r| r != u32::MAX)
+                .max()
+                .map_or(0, u64::from)
+        })
+        .sum()
+}
+
+/// [`start_cost`] of a won symbolic game.
+fn symbolic_cost(spec: &Spec, arena: &mut SymArena<'_>, sol: &symbolic::solve::Solution) -> u64 {
+    let s0 = spec.world.initial();
+    let mut total = 0u64;
+    for k in 0..sol.strategy.goals() {
+        let mut top = 0u64;
+        for e in sol.strategy.at(k, s0) {
+            if !arena.bdd.and(e.guard, arena.initial).is_false() {
+                top = top.max(u64::from(e.rank));
+            }
+        }
+        total += top;
+    }
+    total
 }
