@@ -8,7 +8,8 @@ verifier: the point is independence.
 
 Usage:
     referee.py realizable SPEC.toml [--assume F]... [--plain]   # realizable / unrealizable
-    referee.py derived SPEC.toml --assume F [--assume F]...   # checks a derived set
+    referee.py derived SPEC.toml --assume F [--assume F]... [--minimal]   # checks a derived set
+    referee.py weakenings SPEC.toml F                 # the one-literal weakenings of F
     referee.py gen --seed N --out DIR [--count K] [PROFILE]   # writes random small specs
     referee.py selftest                               # the hand-made ground truth
     referee.py crosscheck [--seed N] [--count K] [PROFILE]   # the internal cross-checks
@@ -131,6 +132,14 @@ Derived-assumption checks (`derived` mode) for a set D of derived conjuncts:
       keepable in that sense (a declared `GF ra` the agent can break by staying
       away), that is no fault of D: (c) is then judged on the declared `G b` and
       `G(b -> X c)` plus D.
+  (d) minimal per formula (`derived --minimal`): no d in D can be replaced by a
+      strictly weaker one-literal weakening (`weakenings`) under which declared + D
+      is still realizable (in the reading of (b)): `G(b -> X c)` as `G(b & l -> X c)`,
+      `G b` as `G(l -> b)`, `GF b` as `GF(b | l)`, `l` a literal over the agent
+      propositions d names and the mentioned environment propositions (for `GF b`
+      only those), strictly weaker at some letter (a world label with a valuation of
+      the mentioned environment propositions) and not true at every letter (that is
+      dropping d, which (b) judges). At most `MAX_WEAKENINGS` per conjunct are tried.
 
 Random specs (`gen`, the class `Profile`): grids of 1-3 rows and 2-4 columns of free
 cells, walls (`obstacle`), one-way cells (`> < ^ v`: entered only by that move) and
@@ -1008,8 +1017,11 @@ def keepable(spec):
         return gr1.is_realizable(z, aut)
 
 
-def check_derived(text, derived):
-    """(a) realizable with declared + derived, (b) each needed, (c) keepable.
+def check_derived(text, derived, minimal=False):
+    """(a) realizable with declared + derived, (b) each needed, (c) keepable; with
+    `minimal`, also (d) `minimal`: per conjunct, the one-literal weakenings under which
+    the agent still wins, and `untried`: per conjunct, the weakenings past
+    `MAX_WEAKENINGS` left out (`derived_minimal`).
 
     (c) is judged on declared + derived when the declared assumptions are keepable on
     their own; when they are not (a declared `GF b` the agent alone can break, say),
@@ -1029,7 +1041,92 @@ def check_derived(text, derived):
         n = len(declared.assumptions)
         safety = [p for p in declared.assumptions if p[0] != "GF"]
         keep = keepable(Spec(full.world, full.env, full.task, safety + full.assumptions[n:]))
-    return {"realizable": a, "needed": needed, "keepable": keep}
+    res = {"realizable": a, "needed": needed, "keepable": keep}
+    if minimal:
+        m = derived_minimal(text, derived)
+        res["minimal"] = [wins for wins, _ in m]
+        res["untried"] = [left for _, left in m]
+    return res
+
+
+# ---------------------------------------------------------------- minimality of derived sets
+
+MAX_WEAKENINGS = 16  # per derived conjunct, the realizability checks `derived_minimal` makes
+
+
+def _letters(spec):
+    """The spec's letters: every distinct world label x every valuation of the mentioned
+    environment propositions, as (labels, true environment propositions) pairs."""
+    import itertools
+
+    labels = []
+    for labs in spec.world.labels:
+        if frozenset(labs) not in labels:
+            labels.append(frozenset(labs))
+    vals = [frozenset(n for n, bit in zip(spec.env, bits) if bit)
+            for bits in itertools.product([False, True], repeat=len(spec.env))]
+    return [(labs, e) for labs in labels for e in vals]
+
+
+def _holds_somewhere(f, letters):
+    return any(_eval(f, labs, e) for labs, e in letters)
+
+
+def weakenings(text, formula, limit=None):
+    """The strictly weaker one-literal forms of a derived `formula` on the spec `text`'s
+    world (at most `limit`, in a fixed order), as formula texts:
+      * `G(b -> X c)` as `G((b) & l -> X(c))`, strictly weaker when `b & !l` holds at
+        some letter;
+      * `G b` as `G(l -> (b))`, strictly weaker when `!b & !l` holds at some letter;
+      * `GF b` as `GF((b) | l)`, strictly weaker when `l & !b` holds at some letter.
+    A letter is a label of some world state with a valuation of the environment
+    propositions the spec (with `formula`) mentions. `l` ranges over the literals (atom,
+    then its negation) of the agent propositions the conjunct's own formulas name
+    (in the order the world declares them), then of the mentioned environment
+    propositions (in declaration order); for `GF b` over environment propositions only. A weakening
+    that holds on every letter (`b & l`, resp. `l & !b`, `!b & !l`, holds nowhere) is
+    equivalent to dropping the conjunct, which `check_derived`'s `needed` judges: left
+    out. Other forms (none the referee reads) have no weakening."""
+    spec = load_text(text, [formula])
+    letters = _letters(spec)
+    parts = conjuncts(parse(formula))
+    out = []
+    for i, f in enumerate(parts):
+        kind, b, c = classify_assumption(f)
+        own = props_of(b) | (props_of(c) if c is not None else set())
+        atoms = ([] if kind == "GF" else [p for p in spec.world.props if p in own]) + list(spec.env)
+        for atom in atoms:
+            for lit in (("prop", atom), ("not", ("prop", atom))):
+                if kind == "trans":
+                    strict = _holds_somewhere(("and", [b, ("not", lit)]), letters)
+                    useful = _holds_somewhere(("and", [b, lit]), letters)
+                    new = f"G(({show(b)}) & {show(lit)} -> X({show(c)}))"
+                elif kind == "G":
+                    strict = _holds_somewhere(("and", [("not", b), ("not", lit)]), letters)
+                    useful = _holds_somewhere(("and", [("not", b), lit]), letters)
+                    new = f"G({show(lit)} -> ({show(b)}))"
+                else:  # GF
+                    strict = _holds_somewhere(("and", [lit, ("not", b)]), letters)
+                    useful = _holds_somewhere(("and", [("not", b), ("not", lit)]), letters)
+                    new = f"GF(({show(b)}) | {show(lit)})"
+                if strict and useful:
+                    rest = [show(g) for g in parts[:i] + parts[i + 1:]]
+                    out.append(" & ".join([new] + rest) if rest else new)
+    return out if limit is None else out[:limit]
+
+
+def derived_minimal(text, derived, limit=MAX_WEAKENINGS):
+    """Per derived conjunct, (the weakenings among the first `limit` of `weakenings`
+    under which declared + the other derived conjuncts + the weakening is still
+    realizable, in the reading `realizable` and `check_derived`'s `needed` use; how many
+    weakenings past `limit` were not tried). Minimal: every list empty."""
+    out = []
+    for i, d in enumerate(derived):
+        ws = weakenings(text, d)
+        wins = [w for w in ws[:limit]
+                if realizable(load_text(text, derived[:i] + [w] + derived[i + 1:]))[0]]
+        out.append((wins, max(0, len(ws) - limit)))
+    return out
 
 
 # ---------------------------------------------------------------- random specs
@@ -1455,6 +1552,36 @@ SELFTEST_DERIVED = [
      ["GF e0", "G(rb -> !e0)"], {"realizable": True, "needed": [False, False], "keepable": False}),
 ]
 
+# Weakenings written out by hand, on the corridor rb . ra (letters: {}, {ra}, {rb}, each
+# with every valuation of e0, e1). (name, spec, formula, expected weakenings)
+RACE2 = 'task = "G(e0 -> !ra) & GF ra & G(e1 -> F rb)"\nenvironment = ["e0", "e1"]\n' + CORRIDOR
+SELFTEST_WEAKENINGS = [
+    # b = !e0, atoms ra (named in c), e0, e1: ra and !ra both split b; e0 makes b false
+    # everywhere (dropping), !e0 changes nothing; e1 and !e1 split b.
+    ("race, exit form", RACE2, "G(!e0 -> X(ra -> !e0))",
+     ["G((!e0) & ra -> X(ra -> !e0))", "G((!e0) & !ra -> X(ra -> !e0))",
+      "G((!e0) & e1 -> X(ra -> !e0))", "G((!e0) & !e1 -> X(ra -> !e0))"]),
+    # b = !e0 & !ra: ra and e0 make it false everywhere, !ra and !e0 change nothing.
+    ("race, entry form", RACE2, "G(!e0 & !ra -> X(ra -> !e0))",
+     ["G((!e0 & !ra) & e1 -> X(ra -> !e0))", "G((!e0 & !ra) & !e1 -> X(ra -> !e0))"]),
+    # !b = ra & e0: ra and e0 change nothing, !ra and !e0 make it true everywhere.
+    ("G b", RACE2, "G(ra -> !e0)", ["G(e1 -> (ra -> !e0))", "G(!e1 -> (ra -> !e0))"]),
+    # Environment literals only: e0 makes it true everywhere, !e0 changes nothing.
+    ("GF b", RACE2, "GF !e0", ["GF((!e0) | e1)", "GF((!e0) | !e1)"]),
+]
+
+# (name, spec, derived, expected `minimal`): the winning weakenings per conjunct.
+SELFTEST_MINIMAL = [
+    # Entering ra from the middle after a tick with !e0 keeps e0 off there; in ra
+    # itself nothing needs to hold, the agent leaves. Entering on the exit form's
+    # `ra` instead lets e0 rise at the entry.
+    ("the race's exit form weakens to its entry form",
+     'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
+     ["G(!e0 -> X(ra -> !e0))", "GF !e0"], [["G((!e0) & !ra -> X(ra -> !e0))"], []]),
+    ("the entry form is minimal", 'task = "G(e0 -> !ra) & GF ra"\nenvironment = ["e0"]\n' + CORRIDOR,
+     ["G(!e0 & !ra -> X(ra -> !e0))", "GF !e0"], [[], []]),
+]
+
 
 def consistent(spec, ours, plain):
     """Our reading only takes wins away from standard GR(1), and only through
@@ -1581,7 +1708,18 @@ def selftest():
         ok = got == want
         bad += not ok
         print(f"{'ok  ' if ok else 'FAIL'} derived: {name}: {got}")
-    print(f"{len(SELFTEST) + len(SELFTEST_DERIVED) - bad} passed, {bad} failed")
+    for name, text, formula, want in SELFTEST_WEAKENINGS:
+        got = weakenings(text, formula)
+        ok = got == want
+        bad += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} weakenings: {name}: {formula}: {got}")
+    for name, text, derived, want in SELFTEST_MINIMAL:
+        got = check_derived(text, derived, minimal=True)["minimal"]
+        ok = got == want
+        bad += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} minimal: {name}: {got}")
+    total = len(SELFTEST) + len(SELFTEST_DERIVED) + len(SELFTEST_WEAKENINGS) + len(SELFTEST_MINIMAL)
+    print(f"{total - bad} passed, {bad} failed")
     return 1 if bad else 0
 
 
@@ -1601,6 +1739,11 @@ def main(argv):
     d = sub.add_parser("derived")
     d.add_argument("spec")
     d.add_argument("--assume", action="append", default=[])
+    d.add_argument("--minimal", action="store_true",
+                   help="also try each conjunct's one-literal weakenings (check (d))")
+    wk = sub.add_parser("weakenings")
+    wk.add_argument("spec")
+    wk.add_argument("formula")
     g = sub.add_parser("gen")
     g.add_argument("--seed", type=int, required=True)
     g.add_argument("--count", type=int, default=1)
@@ -1622,11 +1765,17 @@ def main(argv):
             return 0 if ok else 1
         if a.cmd == "derived":
             with open(a.spec, encoding="utf-8") as fh:
-                res = check_derived(fh.read(), a.assume)
+                res = check_derived(fh.read(), a.assume, minimal=a.minimal)
             import json
 
             print(json.dumps(res))
-            return 0 if res["realizable"] and all(res["needed"]) and res["keepable"] else 1
+            ok = res["realizable"] and all(res["needed"]) and res["keepable"]
+            return 0 if ok and not any(res.get("minimal", [])) else 1
+        if a.cmd == "weakenings":
+            with open(a.spec, encoding="utf-8") as fh:
+                for w in weakenings(fh.read(), a.formula):
+                    print(w)
+            return 0
         if a.cmd == "gen":
             os.makedirs(a.out, exist_ok=True)
             for seed in range(a.seed, a.seed + a.count):

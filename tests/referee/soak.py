@@ -23,7 +23,13 @@ declared assumptions, and the binary is run twice:
                                declared + D;
           derived-needed       each conjunct of D needed (dropping it: unrealizable);
           derived-keepable     declared + D keepable by the environment whatever the
-                               agent does (referee.py's docstring says how).
+                               agent does (referee.py's docstring says how);
+          derived-minimal      each conjunct of D minimal per formula: no strictly
+                               weaker one-literal weakening of it (`G(b & l -> X c)`,
+                               `G(l -> b)`, `GF(b | l)`; `referee.weakenings`, at most
+                               `referee.MAX_WEAKENINGS` tried) keeps declared + D
+                               realizable; the detail names the conjunct and the
+                               weakenings that still win.
   check   `bt-synth check SPEC` on every derive-mode tree: a tree the project's verifier
           passes (exit 0) is a witness, so the referee must call declared + D
           realizable (`check-verified`). This checks the referee against the
@@ -68,6 +74,7 @@ CATEGORIES = [
     "derived-realizable",
     "derived-needed",
     "derived-keepable",
+    "derived-minimal",
     "check-verified",
     "rejected",
     "derived-unreadable",
@@ -193,7 +200,7 @@ def judge(res, text, path, binary, refusals):
         else:
             t1 = time.perf_counter()
             try:
-                d = referee.check_derived(text, derived)
+                d = referee.check_derived(text, derived, minimal=True)
             except referee.Unsupported as e:
                 verdict("derived-unreadable", False, str(e))
                 return res
@@ -205,6 +212,11 @@ def judge(res, text, path, binary, refusals):
             for f, needed in zip(derived, d["needed"]):
                 verdict("derived-needed", needed, f"not needed: {f}")
             verdict("derived-keepable", d["keepable"], f"not keepable: {derived}")
+            res["untried"] = sum(d["untried"])
+            for f, wins, untried in zip(derived, d["minimal"], d["untried"]):
+                more = f" ({untried} further weakenings not tried)" if untried else ""
+                verdict("derived-minimal", not wins,
+                        f"not minimal: {f} weakens to {wins} and still wins, D = {derived}{more}")
     else:
         verdict("rejected", False, f"derive exit {code}: {err.strip()[:200]}")
     return res
@@ -278,6 +290,10 @@ def main(argv):
               f"{sum(r['realizable'] for r in refused)} of them realizable)")
         for msg, n in sorted(reasons.items()):
             print(f"    {n:6} x {msg}")
+    untried = [r["untried"] for r in judged if r.get("untried")]
+    if untried:
+        print(f"  derived-minimal: {sum(untried)} weakenings past the cap of {referee.MAX_WEAKENINGS} "
+              f"per conjunct not tried, on {len(untried)} specs")
     timed_out = [r for r in judged if "timed_out" in r]
     if timed_out:
         print(f"  timed-out            {len(timed_out):6} specs where a run of the binary took over "
