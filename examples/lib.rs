@@ -6,9 +6,9 @@
 
 use std::path::Path;
 
-use bt_synth::synthesize;
-use bt_synth::Spec;
-use bt_synth::{simulate, Strategy};
+use bt_synth::simulate::{simulate, Strategy};
+use bt_synth::verify::assumptions_of;
+use bt_synth::{synthesize, Spec};
 
 /// The directory holding the example spec files.
 pub const SPEC_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/specs");
@@ -24,7 +24,7 @@ pub fn show_run(name: &str, steps: usize) -> Result<(), bt_synth::Error> {
     let syn = synthesize(&spec)?;
     println!("{}", syn.tree.to_text(&spec.symbols));
     println!("derived assumptions: {}\n", syn.derived_formula());
-    let assumptions = bt_synth::assumptions_of(&spec, &syn);
+    let assumptions = assumptions_of(&spec, &syn);
     let trace = simulate(
         &spec,
         &syn.tree,

@@ -17,9 +17,10 @@ use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
 use bt_synth::build::Builder;
-use bt_synth::CodegenOptions as Options;
+use bt_synth::codegen::Options;
+use bt_synth::synthesis::Stats;
+use bt_synth::Synthesis;
 use bt_synth::{Source, Spec};
-use bt_synth::{Stats, Synthesis};
 
 /// The paper's examples, as module name and spec path (relative to this crate).
 const PAPER: [(&str, &str); 5] = [
@@ -82,7 +83,7 @@ fn main() {
         let steps = syn.tree.moves.iter().any(|m| {
             m.entries
                 .iter()
-                .any(|e| e.action != 0 && e.action != bt_synth::Entry::NONE)
+                .any(|e| e.action != 0 && e.action != bt_synth::tree::Entry::NONE)
         });
         if !steps {
             continue;
@@ -158,7 +159,7 @@ fn ir_modules(
     let world = out.join("random").join(file);
     write_if_changed(&world, text);
     let spec = Spec::parse(Source::new(file, text)).expect("IR world");
-    let mut rng = bt_synth::internals::Rng::new(0x7EE5);
+    let mut rng = bt_synth::simulate::Rng::new(0x7EE5);
     for k in 0..trees {
         let tree = random_trees::random_tree(&mut rng, &spec, flags);
         let module = format!("{prefix}_{k}");
@@ -178,8 +179,9 @@ fn ir_modules(
         };
         let mut opts = Options::new(&module);
         opts.spec_name = file.to_string();
-        let tokens = bt_synth::generate(&spec, &syn, &opts).unwrap_or_else(|e| panic!("{e}"));
-        let source = bt_synth::format_module(tokens).unwrap_or_else(|e| panic!("{e}"));
+        let tokens =
+            bt_synth::codegen::generate(&spec, &syn, &opts).unwrap_or_else(|e| panic!("{e}"));
+        let source = bt_synth::codegen::format(tokens).unwrap_or_else(|e| panic!("{e}"));
         write_if_changed(&out.join(format!("{module}.rs")), &source);
         cases.push((module, world.clone(), Some(json)));
     }

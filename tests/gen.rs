@@ -7,7 +7,7 @@
 //! bytes and shrinks them, so a failure shrinks to a small spec; [`case`] draws the
 //! bytes from a seed for plain loops.
 
-use bt_synth::internals::Rng;
+use bt_synth::simulate::Rng;
 
 /// The source of choices: the bytes, then zeros.
 pub struct Choices<'a> {

@@ -7,8 +7,9 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+use bt_synth::tree::Machine;
 use bt_synth::Spec;
-use bt_synth::{Machine, Tree};
+use bt_synth::Tree;
 use bt_synth_runtime::Status;
 
 /// One tick of a run: the state ticked in, the root's status, the action's index.
@@ -105,7 +106,7 @@ pub fn replay_trace(
     slots: &mut [u16],
     events: &[TraceEvent],
 ) -> Result<Status, String> {
-    use bt_synth::Node;
+    use bt_synth::tree::Node;
     use bt_synth_runtime::{try_tick_children, Control};
     fn visit(
         tree: &Tree,
@@ -220,11 +221,16 @@ pub mod tools;
 /// tests can run a subcommand without a process.
 #[path = "../bt-synth/src/bin/bt-synth/cli.rs"]
 pub mod cli;
+// The command's progress line, which `cli` starts (never shown here: it is off unless
+// the binary's `main` enables it).
+#[allow(dead_code)]
+#[path = "../bt-synth/src/bin/bt-synth/progress.rs"]
+mod progress;
 
 use std::path::Path as StdPath;
 
+use bt_synth::simulate::{self, simulate, Strategy};
 use bt_synth::Source;
-use bt_synth::{simulate, SimStep, Strategy};
 use bt_synth::{synthesize, Synthesis};
 
 /// Load `examples/specs/NAME.toml`.
@@ -250,8 +256,8 @@ pub fn run(
     strategy: Strategy,
     steps: usize,
     seed: u64,
-) -> Vec<SimStep> {
-    let assumptions = bt_synth::assumptions_of(spec, syn);
+) -> Vec<simulate::Step> {
+    let assumptions = bt_synth::verify::assumptions_of(spec, syn);
     simulate(spec, &syn.tree, &assumptions, strategy, steps, seed)
 }
 
@@ -269,7 +275,7 @@ pub fn has(spec: &Spec, s: u32, prop: &str) -> bool {
 /// The grid cell index of (row, col) in a grid spec.
 pub fn cell(spec: &Spec, row: usize, col: usize) -> u32 {
     match spec.world.layout() {
-        bt_synth::Layout::Grid { cols, .. } => (row * cols + col) as u32,
+        bt_synth::world::Layout::Grid { cols, .. } => (row * cols + col) as u32,
         _ => panic!("not a grid"),
     }
 }
@@ -283,8 +289,8 @@ pub const STRATEGIES: [Strategy; 3] = [
 
 /// A memoryless tree: one move whose single slot, always enabled, takes `entries[s]` in
 /// state `s` (an empty entry means the move fails there and the agent stays).
-pub fn memoryless_tree(entries: Vec<bt_synth::Entry>) -> Tree {
-    use bt_synth::{Action, Condition, MoveTable, Node};
+pub fn memoryless_tree(entries: Vec<bt_synth::tree::Entry>) -> Tree {
+    use bt_synth::tree::{Action, Condition, MoveTable, Node};
     let states = entries.len();
     Tree {
         nodes: vec![
@@ -310,6 +316,6 @@ pub fn memoryless_tree(entries: Vec<bt_synth::Entry>) -> Tree {
             value: vec![0; states],
         }],
         regions: Vec::new(),
-        guards: vec![bt_synth::BoolExpr::Const(true)],
+        guards: vec![bt_synth::ltl::BoolExpr::Const(true)],
     }
 }

@@ -2,11 +2,12 @@
 //! fallbacks with memory, empty and one-child memory nodes, cleared flags, regions,
 //! arbitrary formulas and guards, steps under any parent. Used by `build.rs`.
 
+use bt_synth::ltl::{BoolExpr, Prop};
+use bt_synth::tree::{Action, Condition, Entry, Flag, MoveTable, Node, NodeId, Region};
 use bt_synth::Spec;
-use bt_synth::{Action, Condition, Entry, Flag, MoveTable, Node, NodeId, Region, Tree};
-use bt_synth::{BoolExpr, Prop};
+use bt_synth::Tree;
 
-use bt_synth::internals::Rng;
+use bt_synth::simulate::Rng;
 
 /// True with probability `percent` / 100.
 fn chance(rng: &mut Rng, percent: u64) -> bool {

@@ -29,7 +29,7 @@
 //! Outer attributes (`#[allow(...)]`, doc comments) and any visibility may precede
 //! `mod`. The expansion is exactly the module that
 //! `bt_synth::build::Builder` writes for the same spec (both call
-//! `bt_synth::generate_module`); the README's "The generated module" lists its
+//! `bt_synth::codegen::generate_module`); the README's "The generated module" lists its
 //! public items.
 //! The generated code refers to `::bt_synth_runtime`, so the crate must depend on it.
 //!
@@ -56,7 +56,7 @@
 
 use std::path::PathBuf;
 
-use bt_synth::{CodegenOptions as Options, SpecInput};
+use bt_synth::codegen::{self, Options, SpecInput};
 use proc_macro::TokenStream;
 use quote::ToTokens;
 use syn::parse::{Parse, ParseStream};
@@ -170,9 +170,9 @@ fn expand(input: &Input) -> bt_synth::Result<proc_macro2::TokenStream> {
             .filter_map(|v| std::env::var_os(v).map(PathBuf::from))
             .collect();
         SpecInput::File {
-            path: bt_synth::internals::resolve(&written, &bases)?,
+            path: codegen::resolve_spec_path(&written, &bases)?,
             display: written,
         }
     };
-    bt_synth::generate_module(&spec, &opts)
+    codegen::generate_module(&spec, &opts)
 }

@@ -4,8 +4,8 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
+use bt_synth::codegen::{self, Options};
 use bt_synth::synthesize;
-use bt_synth::CodegenOptions as Options;
 use bt_synth::{Source, Spec};
 
 mod common;
@@ -24,8 +24,8 @@ fn codegen(c: &mut Criterion) {
         group.bench_function(format!("generate and format {size}x{size} grid"), |b| {
             b.iter(|| {
                 let tokens =
-                    bt_synth::generate(&spec, &syn, &Options::new("grid")).expect("generates");
-                bt_synth::format_module(tokens).expect("formats")
+                    codegen::generate(&spec, &syn, &Options::new("grid")).expect("generates");
+                codegen::format(tokens).expect("formats")
             })
         });
     }

@@ -25,79 +25,79 @@ use std::collections::{HashMap, HashSet};
 use std::hash::{BuildHasherDefault, Hasher};
 
 /// A variable index, 0 = top of the order (smaller index = closer to the root).
-pub type Var = u32;
+pub(crate) type Var = u32;
 
 /// Most variables a manager may have (a [`VarSet`] is one `u128`).
-pub const MAX_VARS: u32 = 128;
+pub(crate) const MAX_VARS: u32 = 128;
 
 /// A set of variables (at most 128 variables in a manager).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct VarSet(pub u128);
+pub(crate) struct VarSet(pub u128);
 
 impl VarSet {
     /// The empty set.
-    pub const EMPTY: VarSet = VarSet(0);
+    pub(crate) const EMPTY: VarSet = VarSet(0);
 
     /// The set `{v}`.
     #[inline]
-    pub fn single(v: Var) -> VarSet {
+    pub(crate) fn single(v: Var) -> VarSet {
         debug_assert!(v < MAX_VARS, "variable {v} out of range");
         VarSet(1u128 << v)
     }
 
     /// Whether `v` is in the set.
     #[inline]
-    pub fn contains(self, v: Var) -> bool {
+    pub(crate) fn contains(self, v: Var) -> bool {
         v < MAX_VARS && (self.0 >> v) & 1 == 1
     }
 
     /// The set with `v` added.
     #[inline]
-    pub fn with(self, v: Var) -> VarSet {
+    pub(crate) fn with(self, v: Var) -> VarSet {
         debug_assert!(v < MAX_VARS, "variable {v} out of range");
         VarSet(self.0 | 1u128 << v)
     }
 
     /// The set with `v` removed.
     #[inline]
-    pub fn without(self, v: Var) -> VarSet {
+    pub(crate) fn without(self, v: Var) -> VarSet {
         debug_assert!(v < MAX_VARS, "variable {v} out of range");
         VarSet(self.0 & !(1u128 << v))
     }
 
     /// The variables in either set.
     #[inline]
-    pub fn union(self, other: VarSet) -> VarSet {
+    pub(crate) fn union(self, other: VarSet) -> VarSet {
         VarSet(self.0 | other.0)
     }
 
     /// The variables in both sets.
     #[inline]
-    pub fn intersection(self, other: VarSet) -> VarSet {
+    pub(crate) fn intersection(self, other: VarSet) -> VarSet {
         VarSet(self.0 & other.0)
     }
 
     /// The variables of `self` not in `other`.
     #[inline]
-    pub fn difference(self, other: VarSet) -> VarSet {
+    pub(crate) fn difference(self, other: VarSet) -> VarSet {
         VarSet(self.0 & !other.0)
     }
 
     /// Whether the set has no variable.
     #[inline]
-    pub fn is_empty(self) -> bool {
+    pub(crate) fn is_empty(self) -> bool {
         self.0 == 0
     }
 
     /// Number of variables in the set.
     #[inline]
-    pub fn len(self) -> u32 {
+    pub(crate) fn len(self) -> u32 {
         self.0.count_ones()
     }
 
     /// The variables, ascending.
     #[inline]
-    pub fn iter(self) -> VarSetIter {
+    pub(crate) fn iter(self) -> VarSetIter {
         VarSetIter(self.0)
     }
 }
@@ -118,7 +118,7 @@ impl IntoIterator for VarSet {
 
 /// The variables of a [`VarSet`], ascending.
 #[derive(Clone, Debug)]
-pub struct VarSetIter(u128);
+pub(crate) struct VarSetIter(u128);
 
 impl Iterator for VarSetIter {
     type Item = Var;
@@ -143,36 +143,36 @@ impl ExactSizeIterator for VarSetIter {}
 ///
 /// A handle means something only in the manager that made it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct Bdd(u32);
+pub(crate) struct Bdd(u32);
 
 impl Bdd {
     /// The constant false.
-    pub const FALSE: Bdd = Bdd(0);
+    pub(crate) const FALSE: Bdd = Bdd(0);
     /// The constant true.
-    pub const TRUE: Bdd = Bdd(1);
+    pub(crate) const TRUE: Bdd = Bdd(1);
 
     /// Whether this is one of the two constants.
     #[inline]
-    pub fn is_const(self) -> bool {
+    pub(crate) fn is_const(self) -> bool {
         self.0 < 2
     }
 
     /// Whether this is the constant false.
     #[inline]
-    pub fn is_false(self) -> bool {
+    pub(crate) fn is_false(self) -> bool {
         self.0 == 0
     }
 
     /// Whether this is the constant true.
     #[inline]
-    pub fn is_true(self) -> bool {
+    pub(crate) fn is_true(self) -> bool {
         self.0 == 1
     }
 
     /// The node's index in its manager (0 and 1 are the constants, others are below
     /// [`Bdds::len`]), for callers that keep side tables per node.
     #[inline]
-    pub fn index(self) -> u32 {
+    pub(crate) fn index(self) -> u32 {
         self.0
     }
 }
@@ -336,10 +336,10 @@ impl Quant {
 
 /// A cube as (care mask, values): variable `v` is a literal iff bit `v` of the mask is
 /// set, positive iff bit `v` of the values is set too.
-pub type Cube = (u128, u128);
+pub(crate) type Cube = (u128, u128);
 
 /// The manager: owns the nodes of all its functions, and the caches.
-pub struct Bdds {
+pub(crate) struct Bdds {
     nvars: u32,
     /// Index 0 is FALSE, 1 is TRUE; every other node has `lo != hi` and a variable
     /// smaller than its children's.
@@ -378,7 +378,7 @@ impl std::fmt::Debug for Bdds {
 impl Bdds {
     /// A manager for variables `0..nvars`. Panics in debug builds if `nvars > 128`:
     /// callers check.
-    pub fn new(nvars: u32) -> Bdds {
+    pub(crate) fn new(nvars: u32) -> Bdds {
         debug_assert!(nvars <= MAX_VARS, "{nvars} variables, at most {MAX_VARS}");
         let terminal = |b| Node {
             var: TERMINAL_VAR,
@@ -403,18 +403,18 @@ impl Bdds {
     }
 
     /// Number of variables of the manager.
-    pub fn num_vars(&self) -> u32 {
+    pub(crate) fn num_vars(&self) -> u32 {
         self.nvars
     }
 
     /// Total nodes allocated in the manager, the two terminals included.
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.nodes.len()
     }
 
     /// The top variable and the low (variable false) and high (variable true)
     /// cofactors of `a`, or `None` for a constant.
-    pub fn node(&self, a: Bdd) -> Option<(Var, Bdd, Bdd)> {
+    pub(crate) fn node(&self, a: Bdd) -> Option<(Var, Bdd, Bdd)> {
         if a.is_const() {
             None
         } else {
@@ -495,7 +495,7 @@ impl Bdds {
 
     /// Drop all operation caches (keeps nodes), for memory control: the tables are
     /// reallocated zeroed, which gives their pages back until they are used again.
-    pub fn clear_caches(&mut self) {
+    pub(crate) fn clear_caches(&mut self) {
         let bits = 64 - self.apply_cache.shift;
         self.apply_cache = Cache::new(bits);
         self.ite_cache = Cache::new(bits);
@@ -508,7 +508,7 @@ impl Bdds {
 
     /// The function "v".
     #[inline]
-    pub fn var(&mut self, v: Var) -> Bdd {
+    pub(crate) fn var(&mut self, v: Var) -> Bdd {
         debug_assert!(v < self.nvars, "variable {v} of {}", self.nvars);
         match self.var_nodes.get(v as usize) {
             Some(&x) if !x.is_false() => x,
@@ -524,14 +524,14 @@ impl Bdds {
 
     /// The function "!v".
     #[inline]
-    pub fn nvar(&mut self, v: Var) -> Bdd {
+    pub(crate) fn nvar(&mut self, v: Var) -> Bdd {
         debug_assert!(v < self.nvars, "variable {v} of {}", self.nvars);
         self.mk(v, Bdd::TRUE, Bdd::FALSE)
     }
 
     /// The literal `v` if `value`, else `!v`.
     #[inline]
-    pub fn lit(&mut self, v: Var, value: bool) -> Bdd {
+    pub(crate) fn lit(&mut self, v: Var, value: bool) -> Bdd {
         if value {
             self.var(v)
         } else {
@@ -540,7 +540,7 @@ impl Bdds {
     }
 
     /// Negation.
-    pub fn not(&mut self, a: Bdd) -> Bdd {
+    pub(crate) fn not(&mut self, a: Bdd) -> Bdd {
         if a.is_const() {
             return Bdd(a.0 ^ 1);
         }
@@ -557,43 +557,43 @@ impl Bdds {
 
     /// Conjunction.
     #[inline]
-    pub fn and(&mut self, a: Bdd, b: Bdd) -> Bdd {
+    pub(crate) fn and(&mut self, a: Bdd, b: Bdd) -> Bdd {
         self.apply::<OP_AND>(a, b)
     }
 
     /// Disjunction.
     #[inline]
-    pub fn or(&mut self, a: Bdd, b: Bdd) -> Bdd {
+    pub(crate) fn or(&mut self, a: Bdd, b: Bdd) -> Bdd {
         self.apply::<OP_OR>(a, b)
     }
 
     /// Exclusive or.
     #[inline]
-    pub fn xor(&mut self, a: Bdd, b: Bdd) -> Bdd {
+    pub(crate) fn xor(&mut self, a: Bdd, b: Bdd) -> Bdd {
         self.apply::<OP_XOR>(a, b)
     }
 
     /// Implication `a -> b`.
     #[inline]
-    pub fn imp(&mut self, a: Bdd, b: Bdd) -> Bdd {
+    pub(crate) fn imp(&mut self, a: Bdd, b: Bdd) -> Bdd {
         self.apply::<OP_IMP>(a, b)
     }
 
     /// Equivalence `a <-> b`.
     #[inline]
-    pub fn iff(&mut self, a: Bdd, b: Bdd) -> Bdd {
+    pub(crate) fn iff(&mut self, a: Bdd, b: Bdd) -> Bdd {
         let x = self.xor(a, b);
         self.not(x)
     }
 
     /// `a & !b`.
     #[inline]
-    pub fn and_not(&mut self, a: Bdd, b: Bdd) -> Bdd {
+    pub(crate) fn and_not(&mut self, a: Bdd, b: Bdd) -> Bdd {
         self.apply::<OP_AND_NOT>(a, b)
     }
 
     /// Whether `a` implies `b` (`a <= b` as sets); builds `a & !b`.
-    pub fn implies(&mut self, a: Bdd, b: Bdd) -> bool {
+    pub(crate) fn implies(&mut self, a: Bdd, b: Bdd) -> bool {
         self.and_not(a, b).is_false()
     }
 
@@ -693,7 +693,7 @@ impl Bdds {
     }
 
     /// If-then-else: `(f & g) | (!f & h)`.
-    pub fn ite(&mut self, f: Bdd, g: Bdd, h: Bdd) -> Bdd {
+    pub(crate) fn ite(&mut self, f: Bdd, g: Bdd, h: Bdd) -> Bdd {
         if f.is_true() {
             return g;
         }
@@ -745,7 +745,7 @@ impl Bdds {
 
     /// The conjunction of the literals `(v, value)`; FALSE if a variable appears with
     /// both values.
-    pub fn cube(&mut self, lits: &[(Var, bool)]) -> Bdd {
+    pub(crate) fn cube(&mut self, lits: &[(Var, bool)]) -> Bdd {
         let (mut pos, mut neg) = (0u128, 0u128);
         for &(v, value) in lits {
             debug_assert!(v < self.nvars, "variable {v} of {}", self.nvars);
@@ -762,7 +762,7 @@ impl Bdds {
     }
 
     /// The conjunction of the literals of a cube given as (care mask, values).
-    pub fn cube_of(&mut self, care: u128, values: u128) -> Bdd {
+    pub(crate) fn cube_of(&mut self, care: u128, values: u128) -> Bdd {
         // Bottom-up, from the last variable, so that each step is one node.
         let mut r = Bdd::TRUE;
         let mut rest = care;
@@ -808,7 +808,7 @@ impl Bdds {
     }
 
     /// Existential quantification of `vars`.
-    pub fn exists(&mut self, a: Bdd, vars: VarSet) -> Bdd {
+    pub(crate) fn exists(&mut self, a: Bdd, vars: VarSet) -> Bdd {
         match self.quant(vars) {
             None => a,
             Some(q) => self.quant_rec::<true>(a, q),
@@ -816,7 +816,7 @@ impl Bdds {
     }
 
     /// Universal quantification of `vars`.
-    pub fn forall(&mut self, a: Bdd, vars: VarSet) -> Bdd {
+    pub(crate) fn forall(&mut self, a: Bdd, vars: VarSet) -> Bdd {
         match self.quant(vars) {
             None => a,
             Some(q) => self.quant_rec::<false>(a, q),
@@ -858,7 +858,7 @@ impl Bdds {
     }
 
     /// `exists vars. (a & b)`, without building `a & b` (relational product).
-    pub fn and_exists(&mut self, a: Bdd, b: Bdd, vars: VarSet) -> Bdd {
+    pub(crate) fn and_exists(&mut self, a: Bdd, b: Bdd, vars: VarSet) -> Bdd {
         match self.quant(vars) {
             None => self.and(a, b),
             Some(q) => self.and_exists_rec(a, b, q),
@@ -905,7 +905,7 @@ impl Bdds {
 
     /// `forall vars. (a -> b)` (i.e. `!exists vars. (a & !b)`), without building the
     /// implication.
-    pub fn imp_forall(&mut self, a: Bdd, b: Bdd, vars: VarSet) -> Bdd {
+    pub(crate) fn imp_forall(&mut self, a: Bdd, b: Bdd, vars: VarSet) -> Bdd {
         match self.quant(vars) {
             None => self.imp(a, b),
             Some(q) => self.imp_forall_rec(a, b, q),
@@ -951,7 +951,7 @@ impl Bdds {
     }
 
     /// The cofactor of `a` with variable `v` fixed to `value`.
-    pub fn restrict(&mut self, a: Bdd, v: Var, value: bool) -> Bdd {
+    pub(crate) fn restrict(&mut self, a: Bdd, v: Var, value: bool) -> Bdd {
         debug_assert!(v < MAX_VARS, "variable {v} out of range");
         let key = (v * 2 + u32::from(value)) << 3 | Q_RESTRICT;
         self.restrict_rec(a, v, value, key)
@@ -981,7 +981,7 @@ impl Bdds {
     /// Simultaneous substitution: every variable v with `subst[v] = Some(f)` replaced by
     /// f (all at once, not one after another). `subst.len()` may be shorter than
     /// `num_vars` (missing = unchanged).
-    pub fn compose(&mut self, a: Bdd, subst: &[Option<Bdd>]) -> Bdd {
+    pub(crate) fn compose(&mut self, a: Bdd, subst: &[Option<Bdd>]) -> Bdd {
         // Nodes below the last variable really substituted are unchanged.
         let mut last = None;
         for (v, s) in subst.iter().enumerate() {
@@ -1029,7 +1029,7 @@ impl Bdds {
     }
 
     /// The variables `a` depends on.
-    pub fn support(&self, a: Bdd) -> VarSet {
+    pub(crate) fn support(&self, a: Bdd) -> VarSet {
         let mut vs = 0u128;
         self.visit(a, |n| vs |= 1u128 << n.var);
         VarSet(vs)
@@ -1055,14 +1055,14 @@ impl Bdds {
     }
 
     /// Number of nodes reachable from a (excluding terminals).
-    pub fn node_count(&self, a: Bdd) -> usize {
+    pub(crate) fn node_count(&self, a: Bdd) -> usize {
         let mut count = 0;
         self.visit(a, |_| count += 1);
         count
     }
 
     /// The value of `a` where bit v of `assignment` is the value of variable v.
-    pub fn eval(&self, a: Bdd, assignment: u128) -> bool {
+    pub(crate) fn eval(&self, a: Bdd, assignment: u128) -> bool {
         let mut x = a;
         while !x.is_const() {
             let n = self.at(x);
@@ -1077,7 +1077,7 @@ impl Bdds {
 
     /// Number of satisfying assignments over the variables `over` (a must depend only on
     /// them), as f64 (may be up to 2^128).
-    pub fn sat_count(&self, a: Bdd, over: VarSet) -> f64 {
+    pub(crate) fn sat_count(&self, a: Bdd, over: VarSet) -> f64 {
         debug_assert!(
             self.support(a).difference(over).is_empty(),
             "sat_count: the function depends on variables outside `over`"
@@ -1106,7 +1106,7 @@ impl Bdds {
 
     /// One satisfying assignment (variables not on the path are false), or None for
     /// FALSE. It follows low branches where it can, so it is the least in a sense.
-    pub fn any_sat(&self, a: Bdd) -> Option<u128> {
+    pub(crate) fn any_sat(&self, a: Bdd) -> Option<u128> {
         if a.is_false() {
             return None;
         }
@@ -1128,7 +1128,7 @@ impl Bdds {
 
     /// A cover of `a` by disjoint cubes (paths to TRUE): each cube as (care mask,
     /// values) over variables. Deterministic order (low branch first).
-    pub fn cubes(&self, a: Bdd) -> Vec<Cube> {
+    pub(crate) fn cubes(&self, a: Bdd) -> Vec<Cube> {
         let mut out = Vec::new();
         self.cubes_rec(a, 0, 0, &mut out);
         out
@@ -1152,12 +1152,12 @@ impl Bdds {
     /// (Minato-Morreale ISOP), as cubes (care mask, values). Used to print guards as
     /// short formulas where some assignments do not matter (upper = lower | dont_care).
     /// A `lower` not below `upper` is taken as `lower & upper`.
-    pub fn isop(&mut self, lower: Bdd, upper: Bdd) -> Vec<Cube> {
+    pub(crate) fn isop(&mut self, lower: Bdd, upper: Bdd) -> Vec<Cube> {
         self.isop_with_cover(lower, upper).1
     }
 
     /// [`Bdds::isop`], with the function the cubes cover.
-    pub fn isop_with_cover(&mut self, lower: Bdd, upper: Bdd) -> (Bdd, Vec<Cube>) {
+    pub(crate) fn isop_with_cover(&mut self, lower: Bdd, upper: Bdd) -> (Bdd, Vec<Cube>) {
         let lower = self.and(lower, upper);
         let mut memo = FxMap::default();
         self.isop_rec(lower, upper, &mut memo)

@@ -159,7 +159,7 @@ impl Builder {
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default();
-            codegen::snake_name(&stem)
+            codegen::module_name(&stem)
         })
     }
 
@@ -170,7 +170,7 @@ impl Builder {
             .map(PathBuf::from)
             .or_else(|| std::env::current_dir().ok())
             .unwrap_or_default();
-        let path = codegen::resolve(written, &[base])?;
+        let path = codegen::resolve_spec_path(written, &[base])?;
         let mut opts = Options::new(self.module_name(written));
         opts.visibility = parse::<syn::Visibility>(&self.visibility, "visibility")?;
         if let Some(runtime) = &self.runtime {
@@ -196,7 +196,7 @@ impl Builder {
     pub fn compile(&self) -> Result<PathBuf> {
         let written = self.written_spec()?;
         if self.emit_rerun {
-            if let Ok(path) = codegen::resolve(
+            if let Ok(path) = codegen::resolve_spec_path(
                 written,
                 &[std::env::var_os("CARGO_MANIFEST_DIR")
                     .map(PathBuf::from)
@@ -218,7 +218,7 @@ impl Builder {
         let file = dir.join(format!("{}.rs", self.module_name(written)));
         if std::fs::read_to_string(&file).ok().as_deref() != Some(source.as_str()) {
             // OUT_DIR is the build's own: replacing the file there is expected.
-            crate::fsio::write_file(&file, source.as_bytes(), true, &[&path]).map_err(|e| {
+            crate::files::write_file(&file, source.as_bytes(), true, &[&path]).map_err(|e| {
                 BuildError(Error::new(
                     ErrorKind::Codegen,
                     format!(

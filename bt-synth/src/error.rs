@@ -1,7 +1,7 @@
 //! The library's one error type.
 //!
 //! Every error that comes from a spec carries a [`Location`]: the spec's display name
-//! (see [`crate::fsio::display_name`]), a 1-based line and column, and the source line
+//! (see [`crate::files::display_name`]), a 1-based line and column, and the source line
 //! with a caret under the offending bytes, so the message reads like a compiler's.
 
 use std::fmt;

@@ -59,105 +59,46 @@
 //! ```
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+#![warn(unreachable_pub)]
 
-// The pipeline, by phase; private: what users need is re-exported below.
+// The pipeline's inner phases: what users need is in the public modules below.
 mod bdd;
-mod codegen;
-mod error;
-mod export;
-mod fsio;
 mod game;
-mod ltl;
-mod progress;
-mod render;
-mod simulate;
 mod source;
 mod spec;
 mod synth;
-mod tree;
-mod verify;
-mod world;
 
 pub mod build;
+pub mod codegen;
+pub mod error;
+pub mod export;
+pub mod files;
 pub mod limits;
+pub mod ltl;
+pub mod render;
+pub mod simulate;
+pub mod tree;
+pub mod verify;
+pub mod world;
 
-// The spec: world, propositions, assumptions, task.
-pub use ltl::{
-    parse_assumptions, parse_task, AssumptionPart, BoolExpr, Conjunct, Prop, Symbols, TaskPart,
-};
-pub use source::Source;
-pub use spec::{Mode, Spec};
-pub use world::{draw_path, Layout, World, STAY};
-
-// Synthesis, and what it says when there is no solution.
-pub use error::{Error, ErrorKind, Explanation, Label, Location, PlayStep, Result};
-pub use synth::{synthesize, Derived, Stats, Synthesis};
-
-// The tree IR and its interpreter (`bt-synth-runtime`'s node semantics).
-pub use bt_runtime::{Status, TreeError};
-pub use tree::{
-    Action, Condition, Entry, Flag, Machine, Memory, MoveTable, Node, NodeId, Region, TickOutcome,
-    Tree,
-};
-
-// The verifier.
-pub use verify::{
-    assumption_text, assumptions_of, verify, verify_synthesis, Counterexample,
-    Stats as VerifyStats, Step as TraceStep, Vacuity, VacuityKind, Verdict, ViolationKind,
-};
-
-// Code generation (the module `synthesize!` and the build script's `Builder` write).
-pub use codegen::{
-    format as format_module, generate, generate_module, Options as CodegenOptions, SpecInput,
-};
-
-// Exports to other tools, pictures, simulation.
-#[cfg(feature = "json")]
-pub use export::btcpp::btcpp as export_btcpp;
-#[cfg(feature = "json")]
-pub use export::btcpp::{
-    tree_id as btcpp_tree_id, Btcpp, Options as BtcppOptions, Sidecar as BtcppSidecar,
-};
-pub use export::dot::dot as export_dot;
-#[cfg(feature = "json")]
-pub use export::json::{tree_from_json, tree_to_json, TreeJson, SCHEMA as JSON_SCHEMA};
-pub use export::promela::{promela as export_promela, promela_tree as export_promela_tree};
-pub use render::{tree as render_tree, world as render_world};
-pub use render::{Overlay, PathKind};
-pub use simulate::{simulate, Run, Step as SimStep, Strategy};
-
-/// Unstable plumbing for this workspace's own crates (the `bt-synth` command, the
-/// `synthesize!` macro, the tests): not part of the API, may change in any release.
-///
-/// It holds the command's file handling (display names, capped reads, atomic writes),
-/// its progress line and self-check switch, its JSON envelope, the macro's spec-path
-/// resolution and module naming, and the simulator's seeded generator, which the tests
-/// use to draw random cases.
-#[doc(hidden)]
-pub mod internals {
-    pub use crate::codegen::{resolve, snake_name};
-    #[cfg(feature = "json")]
-    pub use crate::export::json::document as json_document;
-    #[cfg(feature = "json")]
-    pub use crate::export::json::document_with_tree as json_document_with_tree;
-    #[cfg(feature = "json")]
-    pub use crate::export::json::TreeDocument;
-    pub use crate::fsio::{display_name, read_capped, write_file};
-    pub use crate::progress::{enable as enable_progress, Progress};
-    pub use crate::simulate::Rng;
-    pub use crate::verify::{self_check_requested, synthesize_verified, unverified_error};
+/// Synthesis: [`synthesize`] a spec's tree, with the environment assumptions it needs
+/// beyond the declared ones ([`Derived`]) and what it cost ([`Stats`]). Every tree is
+/// verified before it is returned; [`verify`](crate::verify) checks trees from elsewhere.
+pub mod synthesis {
+    pub use crate::synth::{synthesize, Derived, Stats, Synthesis};
 }
 
-// The command's module (`src/bin/bt-synth/cli.rs`) names the library `bt_synth::`; it is
-// compiled here too for the unit tests of the export and render commands.
-extern crate self as bt_synth;
+pub use error::{Error, ErrorKind, Result};
+pub use source::Source;
+pub use spec::{Mode, Spec};
+pub use synthesis::{synthesize, Derived, Synthesis};
+pub use tree::Tree;
 
-// The property tests' random specs, for the unit tests that compare on them.
+// The property tests' random specs, for the unit tests that compare on them: the file
+// names the library `bt_synth::`, as the tests crate that shares it does.
 #[cfg(test)]
-#[allow(dead_code)]
-#[path = "bin/bt-synth/cli.rs"]
-mod cli;
+extern crate self as bt_synth;
 #[cfg(test)]
-#[allow(dead_code)]
+#[allow(dead_code, unreachable_pub)]
 #[path = "../../tests/gen.rs"]
 mod gen;

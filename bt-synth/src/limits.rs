@@ -30,17 +30,22 @@ pub const MAX_FORMULA_BYTES: usize = 1 << 20;
 pub const MAX_CONJUNCTS: usize = 10_000;
 
 /// The deepest nesting of operators in one formula (longer `&`/`|` chains are
-/// regrouped and do not count against it).
-pub use crate::ltl::MAX_DEPTH as MAX_FORMULA_DEPTH;
+/// regrouped and do not count against it): it bounds every later recursion over the
+/// formula.
+pub const MAX_FORMULA_DEPTH: usize = 256;
 
-/// The most nodes of a tree: node ids are `u16`.
-pub use bt_runtime::MAX_NODES as MAX_TREE_NODES;
+/// The most nodes of a tree: node ids are `u16` (`bt-synth-runtime`'s `MAX_NODES`).
+pub const MAX_TREE_NODES: usize = bt_runtime::MAX_NODES;
 
-/// The deepest tree accepted, in levels (the interpreter recurses once per level).
-pub use crate::tree::MAX_TREE_DEPTH;
+/// The deepest tree accepted, in levels: the interpreter and the runtime's check
+/// recurse once per level, so depth is bounded to keep the stack bounded (synthesized
+/// trees are about six levels deep).
+pub const MAX_TREE_DEPTH: usize = 256;
 
-/// The most cells of a grid (2048 x 2048).
-pub use crate::world::MAX_GRID_CELLS;
+/// The most cells of a grid (2048 x 2048). The world's tables take a few dozen bytes
+/// per cell and synthesis is far slower than loading, so a larger map is almost
+/// certainly a mistake; failing early beats exhausting memory.
+pub const MAX_GRID_CELLS: usize = 1 << 22;
 
 /// The most agent propositions of a spec: a state's labels are a `u64` bitset.
 pub const MAX_AGENT_PROPS: usize = 64;
@@ -59,14 +64,19 @@ pub const MAX_MONITOR_BITS: usize = 64;
 /// game: which of them a step triggers is a `u32` bitset.
 pub const MAX_TRANSITION_ASSUMPTIONS: usize = 32;
 
-/// The most environment propositions the verifier reads.
-pub use crate::verify::env::MAX_ENV_PROPS as MAX_VERIFY_ENV_PROPS;
+/// The most environment propositions the verifier reads: a spec has at most 64, and a
+/// valuation is a `u64`.
+pub const MAX_VERIFY_ENV_PROPS: usize = 64;
 
-/// The most monitor bits of the verifier's closed loop.
-pub use crate::verify::monitor::MAX_MONITORS as MAX_VERIFY_MONITORS;
+/// The most monitor bits of the verifier's closed loop (a product state carries them).
+pub const MAX_VERIFY_MONITORS: usize = 64;
 
-/// The most states, and edges, of the verifier's closed loop.
-pub use crate::verify::product::{MAX_PRODUCT_EDGES, MAX_PRODUCT_STATES};
+/// The most states of the verifier's closed loop explored before giving up (about 1 GB
+/// of tables).
+pub const MAX_PRODUCT_STATES: usize = 1 << 23;
+
+/// The most edges of the verifier's closed loop stored (1 GB of successor lists).
+pub const MAX_PRODUCT_EDGES: usize = 1 << 28;
 
 /// The most ticks of one `bt-synth simulate` run.
 pub const MAX_SIM_STEPS: u64 = 100_000_000;

@@ -86,7 +86,9 @@ const MAX_CLASSES: usize = 1 << 8;
 /// depend on node ids).
 const MAX_DIAGRAM_NODES: usize = 1 << 18;
 
-/// A small deterministic generator (splitmix64), so runs repeat for a seed.
+/// A small deterministic generator (splitmix64), so runs repeat for a seed: the one the
+/// simulator draws from, for callers (tests, benchmarks) that want cases that repeat
+/// without a dependency.
 pub struct Rng(u64);
 
 impl Rng {

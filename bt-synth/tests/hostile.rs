@@ -187,16 +187,16 @@ fn the_streamed_simulation_is_the_collected_run() {
     let streamed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let spec = bt_synth::Spec::load(&path).unwrap();
     let syn = bt_synth::synthesize(&spec).unwrap();
-    let assumptions = bt_synth::assumptions_of(&spec, &syn);
-    let trace = bt_synth::simulate(
+    let assumptions = bt_synth::verify::assumptions_of(&spec, &syn);
+    let trace = bt_synth::simulate::simulate(
         &spec,
         &syn.tree,
         &assumptions,
-        bt_synth::Strategy::Random,
+        bt_synth::simulate::Strategy::Random,
         40,
         3,
     );
-    let whole = bt_synth::internals::json_document(
+    let whole = bt_synth::export::json::document(
         serde_json::json!({ "ok": true, "derived_assumptions": syn.derived, "trace": trace }),
     );
     assert_eq!(streamed, whole);
@@ -395,8 +395,9 @@ fn generated_modules_take_a_few_bytes_per_cell() {
     let spec = bt_synth::Spec::parse(bt_synth::Source::new("big.toml", text)).unwrap();
     assert_eq!(spec.world.num_states(), n * n);
     let syn = bt_synth::synthesize(&spec).unwrap();
-    let opts = bt_synth::CodegenOptions::new("big");
-    let code = bt_synth::format_module(bt_synth::generate(&spec, &syn, &opts).unwrap()).unwrap();
+    let opts = bt_synth::codegen::Options::new("big");
+    let code = bt_synth::codegen::format(bt_synth::codegen::generate(&spec, &syn, &opts).unwrap())
+        .unwrap();
     let per_cell = code.len() / (n * n);
     assert!(per_cell < 32, "{per_cell} bytes per cell");
 }

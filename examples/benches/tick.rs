@@ -1,5 +1,5 @@
 //! Ticks per second on the paper's Example 1: the code `synthesize!` generates against
-//! `bt-synth-runtime`'s interpreter running the same tree (through `bt_synth::Machine`),
+//! `bt-synth-runtime`'s interpreter running the same tree (through `bt_synth::tree::Machine`),
 //! in one run. Each iteration is one tick plus the world's step, in a closed loop over a
 //! fixed stream of environment inputs, so both walk the same states.
 
@@ -8,9 +8,8 @@ use std::path::Path;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
-use bt_synth::synthesize;
-use bt_synth::Machine;
-use bt_synth::Spec;
+use bt_synth::tree::Machine;
+use bt_synth::{synthesize, Spec};
 
 bt_synth_runtime::synthesize!(mod example_1 from "specs/paper-example-1.toml");
 

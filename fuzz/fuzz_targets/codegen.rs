@@ -2,7 +2,7 @@
 //! formats and its text parses with syn.
 #![no_main]
 
-use bt_synth::CodegenOptions as Options;
+use bt_synth::codegen::{self, Options};
 use bt_synth::synthesize;
 use bt_synth::Spec;
 use libfuzzer_sys::fuzz_target;
@@ -20,8 +20,8 @@ fuzz_target!(|data: &[u8]| {
     let Ok(synthesis) = synthesize(&spec) else {
         return;
     };
-    let tokens = bt_synth::generate(&spec, &synthesis, &Options::new("fuzzed"))
+    let tokens = codegen::generate(&spec, &synthesis, &Options::new("fuzzed"))
         .expect("a synthesized tree generates");
-    let text = bt_synth::format_module(tokens).expect("the generated module parses");
+    let text = codegen::format(tokens).expect("the generated module parses");
     syn::parse_file(&text).expect("the formatted module parses again");
 });

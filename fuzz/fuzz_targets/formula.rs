@@ -2,7 +2,7 @@
 //! error's span lies within the text.
 #![no_main]
 
-use bt_synth::{parse_assumptions, parse_task, Symbols};
+use bt_synth::ltl::{parse_assumptions, parse_task, Symbols};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

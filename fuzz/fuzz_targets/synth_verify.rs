@@ -12,7 +12,7 @@
 use std::ffi::OsString;
 
 use bt_synth::synthesize;
-use bt_synth::{verify_synthesis, Verdict};
+use bt_synth::verify::{verify_synthesis, Verdict};
 use bt_synth::{ErrorKind, Spec};
 use libfuzzer_sys::fuzz_target;
 

@@ -5,7 +5,7 @@
 
 use std::sync::OnceLock;
 
-use bt_synth::Machine;
+use bt_synth::tree::Machine;
 use bt_synth::{Source, Spec};
 use libfuzzer_sys::fuzz_target;
 
@@ -56,5 +56,5 @@ fuzz_target!(|data: &[u8]| {
     }
     let mut assumptions: Vec<_> = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
     assumptions.extend(derived);
-    let _ = bt_synth::verify(spec, &tree, &assumptions);
+    let _ = bt_synth::verify::verify(spec, &tree, &assumptions);
 });

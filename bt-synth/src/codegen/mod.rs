@@ -6,8 +6,8 @@
 //! the two produce the same module. [`format()`] writes tokens as a source file
 //! (pretty-printed with the `format` feature, on by default).
 //!
-//! The generated module (see [`module`]; the README's "The generated module" lists its
-//! public items) holds `State` (with `StateName` and `Display`), `Label`, `Action`,
+//! The generated module (the README's "The generated module" lists its public items)
+//! holds `State` (with `StateName` and `Display`), `Label`, `Action`,
 //! `Env`, `tau`, the spec's conjuncts as text and as `CONJUNCTS`, and `Tree`, whose
 //! memory is private and whose `tick` is one private function per control node of the
 //! IR, each ticking its children in turn and calling `bt-runtime`'s node semantics
@@ -23,7 +23,7 @@
 //! has no `unsafe`, and is deterministic: the same spec gives byte-identical output.
 
 mod model;
-pub mod module;
+mod module;
 mod names;
 mod tables;
 mod tick;
@@ -156,8 +156,10 @@ pub fn format(tokens: TokenStream) -> Result<String> {
 
 /// Resolve a spec path as the user wrote it against the first of `bases` (crate
 /// directories) under which the file exists; an absolute path stands for itself. The
-/// error names the path as written, never a base.
-pub fn resolve(written: &str, bases: &[PathBuf]) -> Result<PathBuf> {
+/// error names the path as written, never a base. The `synthesize!` macro and
+/// [`Builder`](crate::build::Builder) resolve their spec paths with it, for a
+/// [`SpecInput::File`].
+pub fn resolve_spec_path(written: &str, bases: &[PathBuf]) -> Result<PathBuf> {
     let path = Path::new(written);
     if path.is_absolute() {
         return Ok(path.to_path_buf());
@@ -180,9 +182,10 @@ pub fn resolve(written: &str, bases: &[PathBuf]) -> Result<PathBuf> {
     .with_help("spec paths are relative to the crate's directory (where its Cargo.toml is)"))
 }
 
-/// `name` as a snake-case identifier (a spec file's stem as a module name).
+/// `name` as a snake-case identifier: a spec file's stem as the module's name, as
+/// [`Builder`](crate::build::Builder) and `bt-synth codegen` name it by default.
 #[must_use]
-pub fn snake_name(name: &str) -> String {
+pub fn module_name(name: &str) -> String {
     names::snake(name, "spec")
 }
 

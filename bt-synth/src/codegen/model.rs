@@ -13,7 +13,7 @@ use crate::world::{Layout, World};
 
 /// How a move-table entry is packed into one unsigned integer: bits `0..action_bits`
 /// hold the action index plus one (0 for an empty slot), the bits above the guard index.
-pub struct EntryCode {
+pub(super) struct EntryCode {
     /// The integer type.
     pub ty: Ident,
     /// Bits for the action.
@@ -22,7 +22,7 @@ pub struct EntryCode {
 
 impl EntryCode {
     /// The packed value of `entry`.
-    pub fn pack(&self, entry: &Entry) -> u64 {
+    pub(super) fn pack(&self, entry: &Entry) -> u64 {
         if entry.action == Entry::NONE {
             0
         } else {
@@ -31,13 +31,13 @@ impl EntryCode {
     }
 
     /// The mask of the action bits.
-    pub fn mask(&self) -> u64 {
+    pub(super) fn mask(&self) -> u64 {
         (1u64 << self.action_bits) - 1
     }
 }
 
 /// Everything generation decides up front.
-pub struct Model<'a> {
+pub(super) struct Model<'a> {
     /// The spec.
     pub spec: &'a Spec,
     /// The synthesis result.
@@ -85,7 +85,7 @@ pub struct Model<'a> {
 }
 
 /// The smallest unsigned integer type holding `max`.
-pub fn uint_for(max: u64) -> Ident {
+pub(super) fn uint_for(max: u64) -> Ident {
     let name = if max <= u64::from(u8::MAX) {
         "u8"
     } else if max <= u64::from(u16::MAX) {
@@ -112,7 +112,7 @@ fn internal(message: String) -> Error {
 
 impl<'a> Model<'a> {
     /// Validate the inputs and choose every name.
-    pub fn new(spec: &'a Spec, syn: &'a Synthesis, opts: &'a Options) -> Result<Model<'a>> {
+    pub(super) fn new(spec: &'a Spec, syn: &'a Synthesis, opts: &'a Options) -> Result<Model<'a>> {
         let world = &spec.world;
         let tree = &syn.tree;
         if !is_plain_ident(&opts.module) {
@@ -257,22 +257,22 @@ impl<'a> Model<'a> {
     }
 
     /// The tree.
-    pub fn tree(&self) -> &Tree {
+    pub(super) fn tree(&self) -> &Tree {
         &self.syn.tree
     }
 
     /// The world.
-    pub fn world(&self) -> &World {
+    pub(super) fn world(&self) -> &World {
         &self.spec.world
     }
 
     /// Bytes of one `LABELS` entry.
-    pub fn label_width(&self) -> usize {
+    pub(super) fn label_width(&self) -> usize {
         tables::width_for(bit_max(self.spec.symbols.agent.len()))
     }
 
     /// Bytes of one state index in a table.
-    pub fn state_width(&self) -> usize {
+    pub(super) fn state_width(&self) -> usize {
         tables::width_for(self.world().num_states().saturating_sub(1) as u64)
     }
 }

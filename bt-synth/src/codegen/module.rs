@@ -12,7 +12,7 @@ use crate::ltl::{AssumptionPart, Symbols, TaskPart};
 use crate::world::Layout;
 
 /// The whole module item.
-pub fn module(m: &Model) -> TokenStream {
+pub(super) fn module(m: &Model) -> TokenStream {
     let attrs = &m.opts.attributes;
     let vis = &m.opts.visibility;
     let name = &m.module;

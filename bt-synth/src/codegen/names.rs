@@ -57,7 +57,7 @@ fn words(name: &str) -> Vec<String> {
 
 /// `name` in snake case (`alarmOn` is `alarm_on`), or `fallback` when it has no letters
 /// or digits. Starts with a letter or `_`.
-pub fn snake(name: &str, fallback: &str) -> String {
+pub(super) fn snake(name: &str, fallback: &str) -> String {
     let w: Vec<String> = words(name).iter().map(|w| w.to_ascii_lowercase()).collect();
     let s = if w.is_empty() {
         fallback.to_string()
@@ -73,7 +73,7 @@ pub fn snake(name: &str, fallback: &str) -> String {
 
 /// `name` in camel case (`go_home` is `GoHome`), or `fallback` when it has no letters or
 /// digits. Starts with a letter.
-pub fn camel(name: &str, fallback: &str) -> String {
+pub(super) fn camel(name: &str, fallback: &str) -> String {
     let mut s = String::new();
     for w in words(name) {
         let mut cs = w.chars();
@@ -93,13 +93,13 @@ pub fn camel(name: &str, fallback: &str) -> String {
 }
 
 /// `name` in upper snake case, for statics.
-pub fn upper(name: &str, fallback: &str) -> String {
+pub(super) fn upper(name: &str, fallback: &str) -> String {
     snake(name, &fallback.to_ascii_lowercase()).to_ascii_uppercase()
 }
 
 /// An identifier for `name`, which must already be made of ASCII letters, digits and
 /// `_`: raw for keywords, with a trailing `_` for keywords that cannot be raw.
-pub fn ident(name: &str) -> Ident {
+pub(super) fn ident(name: &str) -> Ident {
     if NOT_RAW.contains(&name) {
         Ident::new(&format!("{name}_"), Span::call_site())
     } else if KEYWORDS.contains(&name) || RESERVED.contains(&name) {
@@ -112,20 +112,20 @@ pub fn ident(name: &str) -> Ident {
 /// Hands out distinct names within one namespace: a clash gets `_2`, `_3`, ... (or `2`,
 /// `3` for camel case), in the order names are asked for, so output is deterministic.
 #[derive(Default)]
-pub struct Namespace {
+pub(super) struct Namespace {
     taken: BTreeSet<String>,
 }
 
 impl Namespace {
     /// A namespace where `reserved` are already taken.
-    pub fn with_reserved(reserved: &[&str]) -> Namespace {
+    pub(super) fn with_reserved(reserved: &[&str]) -> Namespace {
         Namespace {
             taken: reserved.iter().map(|s| s.to_string()).collect(),
         }
     }
 
     /// `base` if free, else the first free `base{sep}{n}`, n = 2, 3, ...
-    pub fn claim(&mut self, base: String, sep: &str) -> String {
+    pub(super) fn claim(&mut self, base: String, sep: &str) -> String {
         let mut name = base.clone();
         let mut n = 2;
         while self.taken.contains(&name) {

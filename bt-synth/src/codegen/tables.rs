@@ -20,7 +20,7 @@ use crate::tree::{Condition, Entry, MoveTable, Node};
 use crate::world::{Layout, World};
 
 /// Bytes of the smallest unsigned integer holding `max`.
-pub fn width_for(max: u64) -> usize {
+pub(super) fn width_for(max: u64) -> usize {
     match max {
         0..=0xFF => 1,
         0x100..=0xFFFF => 2,
@@ -57,7 +57,7 @@ fn entry_fn() -> TokenStream {
 
 /// For a grid whose every move either stays or steps to the neighbouring cell, the
 /// step of each action (`0` for stay, `-cols`, `+cols`, `+1`, `-1`).
-pub fn grid_steps(world: &World) -> Option<Vec<i64>> {
+pub(super) fn grid_steps(world: &World) -> Option<Vec<i64>> {
     let Layout::Grid { cols, .. } = world.layout() else {
         return None;
     };
@@ -84,7 +84,7 @@ pub fn grid_steps(world: &World) -> Option<Vec<i64>> {
 }
 
 /// Every table the module's code refers to, and the functions reading them.
-pub fn tables(m: &Model) -> TokenStream {
+pub(super) fn tables(m: &Model) -> TokenStream {
     let mut out = TokenStream::new();
     out.extend(labels(m));
     out.extend(next(m));
@@ -266,7 +266,7 @@ fn dedup_rows(m: &Model, i: usize) -> (Vec<Vec<u64>>, Vec<u64>) {
 }
 
 /// The number of distinct rows of move table `i` (at least one).
-pub fn distinct_rows(table: &MoveTable, pack: impl Fn(&Entry) -> u64) -> usize {
+pub(super) fn distinct_rows(table: &MoveTable, pack: impl Fn(&Entry) -> u64) -> usize {
     let ranks = table.ranks as usize;
     let rows: HashSet<Vec<u64>> = table
         .entries
@@ -283,7 +283,7 @@ pub fn distinct_rows(table: &MoveTable, pack: impl Fn(&Entry) -> u64) -> usize {
 }
 
 /// The expression for slot `rank` of move table `mov` in `state`.
-pub fn slot(m: &Model, mov: usize, rank: usize) -> TokenStream {
+pub(super) fn slot(m: &Model, mov: usize, rank: usize) -> TokenStream {
     let (rows, index) = (&m.tables[mov], &m.table_index[mov]);
     let width = ulit(m.table_index_width[mov]);
     let r = ulit(rank);

@@ -70,12 +70,12 @@ fn rejects_malformed_trees() {
 #[test]
 fn resolve_names_the_path_as_written() {
     let base = std::env::temp_dir();
-    let e = resolve("specs/none.toml", std::slice::from_ref(&base)).unwrap_err();
+    let e = resolve_spec_path("specs/none.toml", std::slice::from_ref(&base)).unwrap_err();
     assert_eq!(e.kind, ErrorKind::Io);
     assert!(e.message.contains("`specs/none.toml`"), "{e}");
     assert!(!e.to_string().contains(&*base.to_string_lossy()), "{e}");
     let abs = PathBuf::from("/x/y.toml");
-    assert_eq!(resolve("/x/y.toml", &[]).unwrap(), abs);
+    assert_eq!(resolve_spec_path("/x/y.toml", &[]).unwrap(), abs);
 }
 
 #[test]

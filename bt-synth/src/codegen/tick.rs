@@ -41,7 +41,7 @@ impl Uses {
 
 /// A Boolean formula as a Rust expression over `state` and `env`, and whether it reads
 /// each. Constants are folded first, so no `x == true` or `!!x` appears.
-pub fn formula(m: &Model, e: &BoolExpr) -> (TokenStream, bool, bool) {
+pub(super) fn formula(m: &Model, e: &BoolExpr) -> (TokenStream, bool, bool) {
     let e = fold(e);
     let (mut s, mut v) = (false, false);
     e.any_prop(&mut |p| {
@@ -359,7 +359,7 @@ fn control(m: &Model, id: NodeId) -> TokenStream {
 }
 
 /// `Tree`: its fields, `new`, `tick` and the node functions.
-pub fn tree(m: &Model) -> TokenStream {
+pub(super) fn tree(m: &Model) -> TokenStream {
     let tree = m.tree();
     let symbols = &m.spec.symbols;
     let mut fields = Vec::new();

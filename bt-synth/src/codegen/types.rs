@@ -8,7 +8,7 @@ use super::model::Model;
 use crate::world::Layout;
 
 /// `#[doc = " text"]`, the attribute a `/// text` comment is.
-pub fn doc(text: &str) -> TokenStream {
+pub(super) fn doc(text: &str) -> TokenStream {
     let lines: Vec<TokenStream> = text
         .lines()
         .map(|l| {
@@ -24,17 +24,17 @@ pub fn doc(text: &str) -> TokenStream {
 }
 
 /// An unsuffixed integer literal.
-pub fn lit(v: u64) -> Literal {
+pub(super) fn lit(v: u64) -> Literal {
     Literal::u64_unsuffixed(v)
 }
 
 /// A `usize` literal without suffix.
-pub fn ulit(v: usize) -> Literal {
+pub(super) fn ulit(v: usize) -> Literal {
     Literal::usize_unsuffixed(v)
 }
 
 /// `State` and its queries, its name, and `Label`.
-pub fn state(m: &Model) -> TokenStream {
+pub(super) fn state(m: &Model) -> TokenStream {
     let world = m.world();
     let ty = &m.state_ty;
     let count = ulit(world.num_states());
@@ -316,7 +316,7 @@ fn label(m: &Model) -> TokenStream {
 }
 
 /// `Action`.
-pub fn action(m: &Model) -> TokenStream {
+pub(super) fn action(m: &Model) -> TokenStream {
     let world = m.world();
     let count = ulit(world.num_actions());
     let variants = m
@@ -377,7 +377,7 @@ pub fn action(m: &Model) -> TokenStream {
 }
 
 /// `tau`.
-pub fn tau(m: &Model) -> TokenStream {
+pub(super) fn tau(m: &Model) -> TokenStream {
     let text = match m.world().layout() {
         Layout::Grid { .. } => {
             "The world's transition function: where `action` leads from `state`.\n\n\
@@ -431,7 +431,7 @@ pub fn tau(m: &Model) -> TokenStream {
 }
 
 /// `Env`.
-pub fn env(m: &Model) -> TokenStream {
+pub(super) fn env(m: &Model) -> TokenStream {
     let names = &m.spec.symbols.env;
     let ty = &m.env_ty;
     let n = names.len();

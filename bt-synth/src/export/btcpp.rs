@@ -185,7 +185,7 @@ const LEAVES: [(&str, &str, &str); 4] = [
 ];
 
 /// The BehaviorTree.CPP v4 XML of `tree` in `spec`'s world, and its sidecar.
-pub fn btcpp<'a>(spec: &'a Spec, tree: &'a Tree, options: &Options) -> Result<Btcpp<'a>> {
+pub fn export<'a>(spec: &'a Spec, tree: &'a Tree, options: &Options) -> Result<Btcpp<'a>> {
     Machine::new(tree).check().map_err(|e| {
         Error::new(
             ErrorKind::Tree,

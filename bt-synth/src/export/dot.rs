@@ -48,7 +48,7 @@ pub(crate) fn drawn_children(tree: &Tree, id: NodeId) -> &[NodeId] {
 }
 
 /// The tree as a DOT digraph named `name`.
-pub fn dot(tree: &Tree, symbols: &Symbols, name: &str) -> Result<String> {
+pub fn export(tree: &Tree, symbols: &Symbols, name: &str) -> Result<String> {
     checked(tree)?;
     let mut out = String::new();
     let _ = writeln!(out, "digraph {} {{", quote(name));

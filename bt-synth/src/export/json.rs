@@ -41,11 +41,11 @@ fn document_map(fields: Value) -> Map<String, Value> {
 }
 
 /// A tree as schema-1 JSON.
-pub fn tree_to_json(tree: &Tree) -> Value {
+pub fn export(tree: &Tree) -> Value {
     serde_json::to_value(TreeJson(tree)).unwrap_or(Value::Null)
 }
 
-/// A tree as schema-1 JSON for `serde`: what [`tree_to_json`] gives, written out as it
+/// A tree as schema-1 JSON for `serde`: what [`export`] gives, written out as it
 /// goes (`serde_json::to_writer(w, &TreeJson(&tree))`). A large world's move tables
 /// hold millions of entries; built as a [`Value`] first, those of a 1000 x 1000 map took
 /// 8 GB.
@@ -109,7 +109,7 @@ impl Serialize for Table<'_> {
 }
 
 /// [`document`] with a tree under `"tree"`, for `serde`: the same text as
-/// `document(fields)` with [`tree_to_json`] inserted, without building the tree's
+/// `document(fields)` with [`export`] inserted, without building the tree's
 /// [`Value`].
 pub struct DocumentWithTree<'a> {
     fields: Map<String, Value>,
@@ -117,7 +117,7 @@ pub struct DocumentWithTree<'a> {
 }
 
 /// `fields` and `tree` as a schema-1 document, for `serde`: the text [`document`] prints
-/// with [`tree_to_json`] under `"tree"`, the tree written as it goes ([`TreeJson`]).
+/// with [`export`] under `"tree"`, the tree written as it goes ([`TreeJson`]).
 #[must_use]
 pub fn document_with_tree(fields: Value, tree: &Tree) -> DocumentWithTree<'_> {
     let mut fields = document_map(fields);
@@ -150,7 +150,7 @@ impl Serialize for DocumentWithTree<'_> {
 
 /// A tree from schema-1 JSON (or the unversioned form), not yet validated against a
 /// world.
-pub fn tree_from_json(value: Value) -> Result<Tree, serde_json::Error> {
+pub fn import(value: Value) -> Result<Tree, serde_json::Error> {
     TreeIn::deserialize(value).map(Tree::from)
 }
 
@@ -311,7 +311,7 @@ mod tests {
     #[test]
     fn sentinels_become_null_and_back() {
         let tree = example_tree("paper-example-1");
-        let value = tree_to_json(&tree);
+        let value = export(&tree);
         for m in value["moves"].as_array().unwrap() {
             for e in m["entries"].as_array().unwrap() {
                 assert!(e.is_null() || e["action"].as_u64() < Some(255), "{e}");
@@ -323,12 +323,9 @@ mod tests {
         let m = &value["moves"][0];
         assert!(m["entries"].as_array().unwrap().iter().any(Value::is_null));
         assert!(m["value"].as_array().unwrap().iter().any(Value::is_null));
-        assert_eq!(tree_from_json(value).unwrap(), tree);
+        assert_eq!(import(value).unwrap(), tree);
         // The unversioned form still reads.
-        assert_eq!(
-            tree_from_json(serde_json::to_value(&tree).unwrap()).unwrap(),
-            tree
-        );
+        assert_eq!(import(serde_json::to_value(&tree).unwrap()).unwrap(), tree);
         assert_eq!(document(json!({ "ok": true }))["schema"], 1);
     }
 
@@ -387,7 +384,7 @@ mod tests {
                 }
             }
         }
-        assert_eq!(tree_to_json(&tree), expected);
+        assert_eq!(export(&tree), expected);
         assert_eq!(pretty(&TreeJson(&tree)), pretty(&expected));
         let fields = json!({ "ok": true, "stats": { "nodes": 1 }, "alternatives": [] });
         let mut whole = fields.clone();

@@ -40,19 +40,19 @@ const INIT_CHUNK: usize = 1500;
 
 /// The closed loop of `syn`'s tree in `spec`'s world, under the declared and the
 /// derived assumptions.
-pub fn promela(spec: &Spec, syn: &Synthesis) -> Result<String> {
+pub fn export(spec: &Spec, syn: &Synthesis) -> Result<String> {
     let assumptions: Vec<AssumptionPart> = spec
         .assumptions
         .iter()
         .map(|a| a.kind.clone())
         .chain(syn.derived.iter().map(|d| d.kind.clone()))
         .collect();
-    promela_tree(spec, &syn.tree, &assumptions)
+    export_tree(spec, &syn.tree, &assumptions)
 }
 
 /// The closed loop of any `tree` (a hand-edited or mutated one) in `spec`'s world,
 /// checked against `spec`'s task under `assumptions`.
-pub fn promela_tree(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> Result<String> {
+pub fn export_tree(spec: &Spec, tree: &Tree, assumptions: &[AssumptionPart]) -> Result<String> {
     Machine::new(tree).check().map_err(|e| {
         Error::new(
             ErrorKind::Spec,

@@ -4,8 +4,6 @@
 
 use std::path::PathBuf;
 
-use super::btcpp::btcpp;
-use super::promela::{promela, promela_tree};
 use super::*;
 use crate::synth::synthesize;
 use crate::tree::{wide, Node};
@@ -21,7 +19,7 @@ fn example_spec(file: &str) -> Spec {
 fn example(file: &str) -> (Spec, String) {
     let spec = example_spec(file);
     let syn = synthesize(&spec).unwrap();
-    let text = promela(&spec, &syn).unwrap();
+    let text = promela::export(&spec, &syn).unwrap();
     (spec, text)
 }
 
@@ -141,7 +139,7 @@ map = """
     ))
     .unwrap();
     let syn = synthesize(&spec).unwrap();
-    let text = promela(&spec, &syn).unwrap();
+    let text = promela::export(&spec, &syn).unwrap();
     assert!(text.contains("bit env_a;"));
     assert!(!text.contains("env_b"));
     assert_eq!(env_choices(&text), 1);
@@ -160,7 +158,7 @@ fn wide(props: usize) -> (Spec, crate::tree::Tree) {
 fn a_model_of_64_environment_propositions_chooses_each_one_alone() {
     for props in [40, 64] {
         let (spec, tree) = wide(props);
-        let text = promela_tree(&spec, &tree, &[]).unwrap();
+        let text = promela::export_tree(&spec, &tree, &[]).unwrap();
         assert_eq!(env_choices(&text), props, "{props}");
         let last = props - 1;
         assert!(text.contains(&format!("bit env_e{last};\n")), "{props}");
@@ -173,7 +171,11 @@ fn a_model_of_64_environment_propositions_chooses_each_one_alone() {
         );
         // Linear in the propositions (the tree has six nodes for each), not 2^props.
         assert!(text.lines().count() < 100 * props, "{props}");
-        assert_eq!(promela_tree(&spec, &tree, &[]).unwrap(), text, "{props}");
+        assert_eq!(
+            promela::export_tree(&spec, &tree, &[]).unwrap(),
+            text,
+            "{props}"
+        );
     }
 }
 
@@ -186,7 +188,7 @@ fn btcpp_dot_and_json_take_64_environment_propositions_and_flags() {
             main_tree: btcpp::tree_id(&spec),
             ports: true,
         };
-        let out = btcpp(&spec, &tree, &options).unwrap();
+        let out = btcpp::export(&spec, &tree, &options).unwrap();
         let sidecar = out.sidecar.to_value();
         assert_eq!(sidecar["environment"].as_array().unwrap().len(), props);
         assert_eq!(sidecar["flags"].as_array().unwrap().len(), props);
@@ -200,17 +202,17 @@ fn btcpp_dot_and_json_take_64_environment_propositions_and_flags() {
                 .contains(&format!("\"e{last}\"")),
             "{props}"
         );
-        assert_eq!(btcpp(&spec, &tree, &options).unwrap().xml, out.xml);
+        assert_eq!(btcpp::export(&spec, &tree, &options).unwrap().xml, out.xml);
 
-        let text = dot::dot(&tree, &spec.symbols, "wide").unwrap();
+        let text = dot::export(&tree, &spec.symbols, "wide").unwrap();
         assert!(text.contains(&format!("[label=\"(!e{last})\"")), "{props}");
         assert!(
             text.contains(&format!("[label=\"[set e{last}*]\"")),
             "{props}"
         );
 
-        let json = json::tree_to_json(&tree);
-        assert_eq!(json::tree_from_json(json).unwrap(), tree, "{props}");
+        let json = json::export(&tree);
+        assert_eq!(json::import(json).unwrap(), tree, "{props}");
     }
 }
 
@@ -222,30 +224,8 @@ fn a_malformed_tree_is_an_error() {
     if let Node::Sequence { children, .. } = &mut syn.tree.nodes[root as usize] {
         children.push(root);
     }
-    let e = promela(&spec, &syn).unwrap_err();
+    let e = promela::export(&spec, &syn).unwrap_err();
     assert!(e.message.contains("malformed tree"), "{e}");
-}
-
-#[test]
-fn the_export_command_prints_or_writes_the_model() {
-    let spec = PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../examples/specs/paper-example-2.toml"
-    ));
-    let Ok(printed) = crate::cli::export(&spec, crate::cli::ExportFormat::Promela, None, false)
-    else {
-        panic!("export failed");
-    };
-    assert!(printed.starts_with("/* bt-synth: the closed loop of"));
-    let file = std::env::temp_dir().join(format!("bt-synth-export-{}.pml", std::process::id()));
-    let Ok(nothing) =
-        crate::cli::export(&spec, crate::cli::ExportFormat::Promela, Some(&file), true)
-    else {
-        panic!("export -o failed");
-    };
-    assert_eq!(nothing, "");
-    assert_eq!(std::fs::read_to_string(&file).unwrap(), printed);
-    let _ = std::fs::remove_file(&file);
 }
 
 /// An example's BT.CPP export: its world's number of states, the XML, and the sidecar
@@ -257,7 +237,7 @@ fn btcpp_example(file: &str, ports: bool) -> (usize, String, serde_json::Value) 
         main_tree: btcpp::tree_id(&spec),
         ports,
     };
-    let out = btcpp(&spec, &syn.tree, &options).unwrap();
+    let out = btcpp::export(&spec, &syn.tree, &options).unwrap();
     (spec.world.num_states(), out.xml, out.sidecar.to_value())
 }
 
@@ -355,7 +335,7 @@ fn btcpp_sidecar_streams_the_text_its_value_prints() {
         main_tree: btcpp::tree_id(&spec),
         ports: false,
     };
-    let out = btcpp(&spec, &tree, &options).unwrap();
+    let out = btcpp::export(&spec, &tree, &options).unwrap();
     let value = out.sidecar.to_value();
     for part in ["flags", "moves", "regions", "memory_keys", "leaves"] {
         assert!(
@@ -386,34 +366,8 @@ fn btcpp_rejects_a_malformed_tree() {
         main_tree: "T".into(),
         ports: false,
     };
-    let e = btcpp(&spec, &tree, &options).unwrap_err();
+    let e = btcpp::export(&spec, &tree, &options).unwrap_err();
     assert!(e.message.contains("malformed tree"), "{e}");
-}
-
-#[test]
-fn the_btcpp_export_writes_its_sidecar_beside_the_xml() {
-    let spec = PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../examples/specs/paper-example-2.toml"
-    ));
-    let dir = std::env::temp_dir().join(format!("bt-synth-btcpp-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let xml = dir.join("tree.xml");
-    let opts = crate::cli::ExportOptions::default();
-    let Ok(nothing) =
-        crate::cli::export_with(&spec, crate::cli::ExportFormat::Btcpp, Some(&xml), &opts)
-    else {
-        panic!("export failed");
-    };
-    assert_eq!(nothing, "");
-    let sidecar: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("tree.sidecar.json")).unwrap())
-            .unwrap();
-    assert_eq!(sidecar["main_tree"], "paper-example-2");
-    assert!(std::fs::read_to_string(&xml)
-        .unwrap()
-        .contains("<TreeNodesModel>"));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -422,7 +376,7 @@ fn dot_draws_the_tree_in_py_trees_conventions() {
         .join("paper-example-1.toml");
     let spec = Spec::load(&path).unwrap();
     let tree = synthesize(&spec).unwrap().tree;
-    let text = dot::dot(&tree, &spec.symbols, "ex1").unwrap();
+    let text = dot::export(&tree, &spec.symbols, "ex1").unwrap();
     assert!(text.starts_with("digraph \"ex1\" {"));
     let nodes = text.lines().filter(|l| l.contains("[label=")).count();
     let edges = text.lines().filter(|l| l.contains(" -> ")).count();
@@ -438,5 +392,5 @@ fn dot_draws_the_tree_in_py_trees_conventions() {
     assert!(!text.contains("guard 0 of"));
     let mut bad = tree.clone();
     bad.root = 999;
-    assert!(dot::dot(&bad, &spec.symbols, "x").is_err());
+    assert!(dot::export(&bad, &spec.symbols, "x").is_err());
 }

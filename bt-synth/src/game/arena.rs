@@ -15,14 +15,14 @@ use crate::spec::Spec;
 use crate::world::{prefetch, InMove, LabelClasses, World};
 
 /// Most monitor bits a game may need (positions grow as `2^bits`).
-pub const MAX_BITS: usize = 16;
+pub(crate) const MAX_BITS: usize = 16;
 
 /// Most positions a game may have.
-pub const MAX_POSITIONS: usize = 1 << 27;
+pub(crate) const MAX_POSITIONS: usize = 1 << 27;
 
 /// What a monitor bit records.
 #[derive(Clone, Debug, PartialEq)]
-pub enum BitKind {
+pub(crate) enum BitKind {
     /// `F p` has been met (task conjunct index).
     Done(usize),
     /// `G(q -> F p)` has an unmet trigger.
@@ -39,7 +39,7 @@ pub enum BitKind {
 /// A condition on positions: holds where the state-and-valuation part holds, or where a
 /// bit of `any` is set, or (when `none` is not 0) where no bit of `none` is set.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Cond {
+pub(crate) struct Cond {
     /// Per label class: the valuations at which the formula part holds.
     pub ce: Vec<u64>,
     /// Holds when one of these bits is set.
@@ -51,14 +51,14 @@ pub struct Cond {
 impl Cond {
     /// Whether it holds at label class `c`, valuation `e`, bits `m`.
     #[inline]
-    pub fn holds(&self, c: usize, e: usize, m: u32) -> bool {
+    pub(crate) fn holds(&self, c: usize, e: usize, m: u32) -> bool {
         self.ce[c] >> e & 1 == 1 || m & self.any != 0 || (self.none != 0 && m & self.none == 0)
     }
 }
 
 /// A Büchi goal of the agent, with the task conjunct it comes from.
 #[derive(Clone, Debug)]
-pub struct Goal {
+pub(crate) struct Goal {
     /// The task conjunct, or for an obligation toward a declared `GF b`,
     /// [`Goal::OBLIGE`] plus the assumption's index.
     pub conjunct: usize,
@@ -68,11 +68,11 @@ pub struct Goal {
 
 impl Goal {
     /// Where obligations toward assumptions start in [`Goal::conjunct`].
-    pub const OBLIGE: usize = 1 << 30;
+    pub(crate) const OBLIGE: usize = 1 << 30;
 }
 
 /// The game of one spec under a list of assumptions.
-pub struct Arena<'a> {
+pub(crate) struct Arena<'a> {
     /// The world.
     pub world: &'a World,
     /// The relevant environment valuations.
@@ -203,13 +203,13 @@ fn mask(space: &EnvSpace, f: &BoolExpr, label: u64) -> u64 {
 
 impl<'a> Arena<'a> {
     /// The game of `spec` under `assumptions` (declared and any extra ones).
-    pub fn new(spec: &'a Spec, assumptions: &[AssumptionPart]) -> Result<Arena<'a>> {
+    pub(crate) fn new(spec: &'a Spec, assumptions: &[AssumptionPart]) -> Result<Arena<'a>> {
         Arena::for_task(spec, &spec.task, assumptions)
     }
 
     /// The game of `spec` with `task` (some of its conjuncts) in place of its task: the
     /// part games of derive mode and of explanations, without a copy of the world.
-    pub fn for_task(
+    pub(crate) fn for_task(
         spec: &'a Spec,
         task: &[Conjunct<TaskPart>],
         assumptions: &[AssumptionPart],
@@ -688,24 +688,24 @@ impl<'a> Arena<'a> {
     }
 
     /// Number of positions.
-    pub fn num_positions(&self) -> usize {
+    pub(crate) fn num_positions(&self) -> usize {
         self.nm * self.ns * self.nv
     }
 
     /// Number of environment nodes.
-    pub fn num_nodes(&self) -> usize {
+    pub(crate) fn num_nodes(&self) -> usize {
         self.nm * self.ns * self.ntrig
     }
 
     /// The position `(m, s, e)`.
     #[inline]
-    pub fn pos(&self, m: u32, s: u32, e: usize) -> usize {
+    pub(crate) fn pos(&self, m: u32, s: u32, e: usize) -> usize {
         (m as usize * self.ns + s as usize) * self.nv + e
     }
 
     /// `(m, s, e)` of position `p`.
     #[inline]
-    pub fn decode(&self, p: usize) -> (u32, u32, usize) {
+    pub(crate) fn decode(&self, p: usize) -> (u32, u32, usize) {
         let e = p & (self.nv - 1);
         let (m, s) = self.by_ns.divmod(p >> self.nv_shift);
         (m as u32, s as u32, e)
@@ -719,12 +719,12 @@ impl<'a> Arena<'a> {
 
     /// The label class of position `p`'s state.
     #[inline]
-    pub fn class(&self, s: u32) -> usize {
+    pub(crate) fn class(&self, s: u32) -> usize {
         self.class_of.of(s)
     }
 
     /// Whether a safety conjunct fails at `p`.
-    pub fn is_bad(&self, p: usize) -> bool {
+    pub(crate) fn is_bad(&self, p: usize) -> bool {
         let (m, s, e) = self.decode(p);
         let c = self.class(s);
         self.bad_ce[c * self.nv + e] || m & self.inv_fail[c] != 0
@@ -733,7 +733,7 @@ impl<'a> Arena<'a> {
     /// The environment node reached from `(m, s, e)` by moving to `t`, if the move keeps
     /// the `G(q -> X p)` conjuncts and leaves the environment a legal answer.
     #[inline]
-    pub fn node_after(&self, m: u32, s: u32, e: usize, t: u32) -> Option<usize> {
+    pub(crate) fn node_after(&self, m: u32, s: u32, e: usize, t: u32) -> Option<usize> {
         let at = self.class(s) * self.nv + e;
         let n = self.enter(m, self.nr_trig[at], self.trig_of[at] as usize, t)?;
         Some(self.node_id(n))
@@ -756,7 +756,7 @@ impl<'a> Arena<'a> {
 
     /// The agent's legal actions at `p` with the environment node each leads to.
     #[inline]
-    pub fn actions(&self, p: usize, mut f: impl FnMut(u8, usize)) {
+    pub(crate) fn actions(&self, p: usize, mut f: impl FnMut(u8, usize)) {
         self.legal_moves(p, |a, n| f(a, self.node_id(n)));
     }
 
@@ -796,7 +796,7 @@ impl<'a> Arena<'a> {
 
     /// The positions the environment may answer with at node `n`.
     #[inline]
-    pub fn answers(&self, n: usize, mut f: impl FnMut(usize)) {
+    pub(crate) fn answers(&self, n: usize, mut f: impl FnMut(usize)) {
         let (m, t, tr) = self.node_parts(n);
         let ct = self.class(t);
         let parts = NodeParts {
@@ -829,13 +829,13 @@ impl<'a> Arena<'a> {
 
     /// Number of answers at the nodes of state `t` and trigger pattern `tr`.
     #[inline]
-    pub fn answers_at(&self, t: u32, tr: usize) -> u32 {
+    pub(crate) fn answers_at(&self, t: u32, tr: usize) -> u32 {
         self.allowed[self.class(t) * self.ntrig + tr].count_ones()
     }
 
     /// Every `(p, a)` whose action `a` at position `p` leads to node `n`.
     #[inline]
-    pub fn node_preds(&self, n: usize, f: impl FnMut(usize, u8)) {
+    pub(crate) fn node_preds(&self, n: usize, f: impl FnMut(usize, u8)) {
         self.preds_of(n, true, f);
     }
 
@@ -914,7 +914,7 @@ impl<'a> Arena<'a> {
     /// world whatever the task or the assumptions' spirit say (only moves that leave the
     /// environment no answer at all are left out): what "whatever the agent does" means.
     #[inline]
-    pub fn any_actions(&self, p: usize, mut f: impl FnMut(u8, usize)) {
+    pub(crate) fn any_actions(&self, p: usize, mut f: impl FnMut(u8, usize)) {
         let (m, s, e) = self.decode(p);
         let tr = self.trig_of[self.class(s) * self.nv + e] as usize;
         for (a, t) in self.world.moves(s) {
@@ -926,7 +926,7 @@ impl<'a> Arena<'a> {
 
     /// Every `(p, a)` whose action leads to node `n`, as [`Arena::any_actions`] counts them.
     #[inline]
-    pub fn any_node_preds(&self, n: usize, f: impl FnMut(usize, u8)) {
+    pub(crate) fn any_node_preds(&self, n: usize, f: impl FnMut(usize, u8)) {
         self.preds_of(n, false, f);
     }
 
@@ -958,7 +958,7 @@ impl<'a> Arena<'a> {
     /// Every node at which the environment may answer with position `q`, with the node's
     /// monitor value (so that a pass over some monitor values need not decode it).
     #[inline]
-    pub fn position_preds(&self, q: usize, mut f: impl FnMut(usize, u32)) {
+    pub(crate) fn position_preds(&self, q: usize, mut f: impl FnMut(usize, u32)) {
         self.position_preds_parts(q, |n, parts| f(n, parts.m));
     }
 

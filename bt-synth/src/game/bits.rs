@@ -10,7 +10,7 @@ use std::ops::{Index, Range};
 
 /// A set of positions `0..len`.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub struct Bits {
+pub(crate) struct Bits {
     words: Vec<u64>,
     len: usize,
 }
@@ -36,7 +36,10 @@ fn words_of(range: Range<usize>) -> impl Iterator<Item = (usize, u64)> {
 /// The positions inside `range` whose bit is set in `word(w)`, the `w`-th word of a set
 /// computed on the fly (say, one set minus another), in order.
 #[inline]
-pub fn ones_of(range: Range<usize>, word: impl Fn(usize) -> u64) -> impl Iterator<Item = usize> {
+pub(crate) fn ones_of(
+    range: Range<usize>,
+    word: impl Fn(usize) -> u64,
+) -> impl Iterator<Item = usize> {
     words_of(range).flat_map(move |(w, mask)| {
         let mut rest = word(w) & mask;
         std::iter::from_fn(move || {
@@ -51,7 +54,7 @@ pub fn ones_of(range: Range<usize>, word: impl Fn(usize) -> u64) -> impl Iterato
 
 impl Bits {
     /// The empty set over `len` positions.
-    pub fn new(len: usize) -> Bits {
+    pub(crate) fn new(len: usize) -> Bits {
         Bits {
             words: vec![0; len.div_ceil(64)],
             len,
@@ -59,7 +62,7 @@ impl Bits {
     }
 
     /// The set of the positions where `f` holds.
-    pub fn from_fn(len: usize, mut f: impl FnMut(usize) -> bool) -> Bits {
+    pub(crate) fn from_fn(len: usize, mut f: impl FnMut(usize) -> bool) -> Bits {
         let mut out = Bits::new(len);
         for (w, word) in out.words.iter_mut().enumerate() {
             let base = w << 6;
@@ -73,7 +76,7 @@ impl Bits {
     /// The set over `len` positions, in groups of `group` (a power of two up to 64 that
     /// divides `len`), whose group `i` holds the bits of `f(i)`: a word at a time, for
     /// sets given per state over each state's valuations.
-    pub fn from_groups(len: usize, group: usize, mut f: impl FnMut(usize) -> u64) -> Bits {
+    pub(crate) fn from_groups(len: usize, group: usize, mut f: impl FnMut(usize) -> u64) -> Bits {
         debug_assert!(group.is_power_of_two() && group <= 64 && len % group == 0);
         let mut out = Bits::new(len);
         let per = 64 / group;
@@ -93,47 +96,47 @@ impl Bits {
     }
 
     /// The set of the positions marked in `marks`.
-    pub fn from_bools(marks: &[bool]) -> Bits {
+    pub(crate) fn from_bools(marks: &[bool]) -> Bits {
         Bits::from_fn(marks.len(), |p| marks[p])
     }
 
     /// Number of positions the set ranges over.
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.len
     }
 
     /// Whether `p` is in the set.
     #[inline]
-    pub fn get(&self, p: usize) -> bool {
+    pub(crate) fn get(&self, p: usize) -> bool {
         self.words[p >> 6] >> (p & 63) & 1 == 1
     }
 
     /// Add `p`.
     #[inline]
-    pub fn insert(&mut self, p: usize) {
+    pub(crate) fn insert(&mut self, p: usize) {
         self.words[p >> 6] |= 1 << (p & 63);
     }
 
     /// Remove `p`.
     #[inline]
-    pub fn remove(&mut self, p: usize) {
+    pub(crate) fn remove(&mut self, p: usize) {
         self.words[p >> 6] &= !(1 << (p & 63));
     }
 
     /// The positions of the set inside `range`, in order.
-    pub fn ones_in(&self, range: Range<usize>) -> impl Iterator<Item = usize> + '_ {
+    pub(crate) fn ones_in(&self, range: Range<usize>) -> impl Iterator<Item = usize> + '_ {
         ones_of(range, |w| self.words[w])
     }
 
     /// The positions of the set, in order.
-    pub fn ones(&self) -> impl Iterator<Item = usize> + '_ {
+    pub(crate) fn ones(&self) -> impl Iterator<Item = usize> + '_ {
         self.ones_in(0..self.len)
     }
 
     /// Inside `range`, set each word to `f(word index, word)`; the set is unchanged
     /// outside.
     #[inline]
-    pub fn assign_in(&mut self, range: Range<usize>, mut f: impl FnMut(usize, u64) -> u64) {
+    pub(crate) fn assign_in(&mut self, range: Range<usize>, mut f: impl FnMut(usize, u64) -> u64) {
         for (w, mask) in words_of(range) {
             let old = self.words[w];
             self.words[w] = (old & !mask) | (f(w, old) & mask);
@@ -141,7 +144,7 @@ impl Bits {
     }
 
     /// Add the positions of `src` shifted up by `at` (they must fit).
-    pub fn or_shifted(&mut self, src: &Bits, at: usize) {
+    pub(crate) fn or_shifted(&mut self, src: &Bits, at: usize) {
         let (q, r) = (at >> 6, at & 63);
         for (i, &w) in src.words.iter().enumerate().filter(|(_, &w)| w != 0) {
             self.words[q + i] |= w << r;
@@ -155,7 +158,7 @@ impl Bits {
 
     /// The set's words.
     #[inline]
-    pub fn words(&self) -> &[u64] {
+    pub(crate) fn words(&self) -> &[u64] {
         &self.words
     }
 }

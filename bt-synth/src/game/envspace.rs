@@ -6,11 +6,11 @@
 use crate::ltl::{BoolExpr, Prop};
 
 /// Most environment propositions one spec's formulas may mention together.
-pub const MAX_ENV: usize = 6;
+pub(crate) const MAX_ENV: usize = 6;
 
 /// The environment bitset (bit `i` = env proposition `i`) of valuation number `v` over
 /// the propositions `props`: bit `k` of `v` is the value of `props[k]`.
-pub fn valuation_of(props: &[u16], v: u64) -> u64 {
+pub(crate) fn valuation_of(props: &[u16], v: u64) -> u64 {
     props
         .iter()
         .enumerate()
@@ -19,18 +19,18 @@ pub fn valuation_of(props: &[u16], v: u64) -> u64 {
 }
 
 /// A set of environment valuations: bit `v` stands for valuation number `v`.
-pub type EnvMask = u64;
+pub(crate) type EnvMask = u64;
 
 /// The relevant environment propositions and their valuations.
 #[derive(Clone, Debug)]
-pub struct EnvSpace {
+pub(crate) struct EnvSpace {
     /// Environment proposition indices, in declaration order.
     props: Vec<u16>,
 }
 
 impl EnvSpace {
     /// The space over `props` (at most [`MAX_ENV`]).
-    pub fn new(mut props: Vec<u16>) -> EnvSpace {
+    pub(crate) fn new(mut props: Vec<u16>) -> EnvSpace {
         props.sort_unstable();
         props.dedup();
         debug_assert!(props.len() <= MAX_ENV);
@@ -38,12 +38,12 @@ impl EnvSpace {
     }
 
     /// Number of valuations.
-    pub fn size(&self) -> usize {
+    pub(crate) fn size(&self) -> usize {
         1 << self.props.len()
     }
 
     /// Every valuation.
-    pub fn full(&self) -> EnvMask {
+    pub(crate) fn full(&self) -> EnvMask {
         if self.size() == 64 {
             u64::MAX
         } else {
@@ -52,12 +52,12 @@ impl EnvSpace {
     }
 
     /// The environment bitset (bit `i` = env proposition `i`) of valuation number `v`.
-    pub fn valuation(&self, v: usize) -> u64 {
+    pub(crate) fn valuation(&self, v: usize) -> u64 {
         valuation_of(&self.props, v as u64)
     }
 
     /// The valuations at which `f` holds, with the agent's labels fixed to `label`.
-    pub fn mask(&self, f: &BoolExpr, label: u64) -> EnvMask {
+    pub(crate) fn mask(&self, f: &BoolExpr, label: u64) -> EnvMask {
         (0..self.size())
             .filter(|&v| f.eval(label, self.valuation(v)))
             .fold(0, |m, v| m | 1 << v)
@@ -65,7 +65,7 @@ impl EnvSpace {
 
     /// A small formula over the environment propositions true exactly on `on`, free
     /// to be true or false on `dont_care`.
-    pub fn formula(&self, on: EnvMask, dont_care: EnvMask) -> BoolExpr {
+    pub(crate) fn formula(&self, on: EnvMask, dont_care: EnvMask) -> BoolExpr {
         let n = self.props.len();
         let care_on = on & !dont_care;
         let allowed = (on | dont_care) & self.full();

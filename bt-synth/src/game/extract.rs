@@ -112,7 +112,12 @@ struct Explicit<'b, 'a> {
 }
 
 /// The tree implementing `sol` (which must win).
-pub fn extract(spec: &Spec, g: &Arena<'_>, sol: &Solution, assumptions: &[AssumptionPart]) -> Tree {
+pub(crate) fn extract(
+    spec: &Spec,
+    g: &Arena<'_>,
+    sol: &Solution,
+    assumptions: &[AssumptionPart],
+) -> Tree {
     let mut game = Explicit {
         g,
         sol,

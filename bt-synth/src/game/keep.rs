@@ -107,7 +107,7 @@ impl<'g, 'a> View<'g, 'a> {
 
 /// The positions from which the environment can keep its liveness assumptions against
 /// every strategy the game allows the agent.
-pub fn env_wins(g: &Arena<'_>) -> Vec<bool> {
+pub(crate) fn env_wins(g: &Arena<'_>) -> Vec<bool> {
     let v = View::new(g, false);
     let w = env_wins_in(&v);
     v.lift(w)
@@ -181,7 +181,7 @@ fn env_wins_in(v: &View<'_, '_>) -> Vec<bool> {
 /// some initial valuation (the start's valuation is the environment's to pick), it has
 /// a strategy that keeps them whatever moves of the world the agent makes. Where it
 /// answers into a position it cannot keep them from, that is its own doing.
-pub fn keepable(g: &Arena<'_>) -> bool {
+pub(crate) fn keepable(g: &Arena<'_>) -> bool {
     if g.initial.is_empty() {
         return false;
     }
@@ -259,7 +259,7 @@ fn env_safe(v: &View<'_, '_>, cand: &[bool]) -> Vec<bool> {
 /// Per `s * V + e`: whether the environment has doomed itself there: no run, whatever
 /// the agent does, keeps the `G b`, `G(b -> X c)` and `GF b` assumptions for ever (the
 /// `FG` forms are left to the game's winning condition).
-pub fn doomed(g: &Arena<'_>) -> Vec<bool> {
+pub(crate) fn doomed(g: &Arena<'_>) -> Vec<bool> {
     let nv = g.nv;
     let n = g.ns * nv;
     let any_dead = g.allowed.contains(&0);

@@ -18,11 +18,11 @@
 //! after which the declared assumptions allow no `e'` is not an action the agent may
 //! take (a tree that wins that way only meets the task vacuously).
 
-pub mod arena;
-pub mod bits;
-pub mod envspace;
-pub mod extract;
-pub mod keep;
-pub mod monitors;
-pub mod solve;
-pub mod symbolic;
+pub(crate) mod arena;
+pub(crate) mod bits;
+pub(crate) mod envspace;
+pub(crate) mod extract;
+pub(crate) mod keep;
+pub(crate) mod monitors;
+pub(crate) mod solve;
+pub(crate) mod symbolic;

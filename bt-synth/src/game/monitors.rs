@@ -7,7 +7,7 @@ use super::arena::BitKind;
 use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, Prop, TaskPart};
 
 /// Per conjunct: whether an earlier conjunct is the same obligation (one bit, one goal).
-pub fn repeated(task: &[Conjunct<TaskPart>]) -> Vec<bool> {
+pub(crate) fn repeated(task: &[Conjunct<TaskPart>]) -> Vec<bool> {
     let mut seen: HashSet<(&str, Vec<&BoolExpr>)> = HashSet::new();
     task.iter()
         .map(|c| !seen.insert((c.kind.part_name(), c.kind.formulas())))
@@ -17,7 +17,10 @@ pub fn repeated(task: &[Conjunct<TaskPart>]) -> Vec<bool> {
 /// The monitor bits the task and the `FG(b -> X c)` assumptions need, in task order
 /// then assumption order. `Offered` bits are not among them: whether a `GF b` needs one
 /// depends on the environment's answers, which each game decides.
-pub fn monitor_bits(task: &[Conjunct<TaskPart>], assumptions: &[AssumptionPart]) -> Vec<BitKind> {
+pub(crate) fn monitor_bits(
+    task: &[Conjunct<TaskPart>],
+    assumptions: &[AssumptionPart],
+) -> Vec<BitKind> {
     let repeated = repeated(task);
     let mut bits = Vec::new();
     for (i, c) in task.iter().enumerate() {
@@ -47,7 +50,10 @@ pub fn monitor_bits(task: &[Conjunct<TaskPart>], assumptions: &[AssumptionPart])
 
 /// The environment propositions the formulas of `task` and `assumptions` mention,
 /// ascending.
-pub fn mentioned_env(task: &[Conjunct<TaskPart>], assumptions: &[AssumptionPart]) -> Vec<u16> {
+pub(crate) fn mentioned_env(
+    task: &[Conjunct<TaskPart>],
+    assumptions: &[AssumptionPart],
+) -> Vec<u16> {
     let mut props = Vec::new();
     let mut note = |e: &BoolExpr| {
         e.any_prop(&mut |p| {

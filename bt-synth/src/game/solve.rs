@@ -23,7 +23,7 @@ use super::bits::{ones_of, Bits};
 use crate::world::{prefetch, prefetch_write};
 
 /// No action recorded.
-pub const NO_ACTION: u8 = u8::MAX;
+pub(crate) const NO_ACTION: u8 = u8::MAX;
 
 /// How many queue places ahead a backward search prefetches what it will read
 /// ([`Arena::prefetch_preds`]); the index of incoming moves twice as far, the origins'
@@ -52,7 +52,7 @@ const UNCOUNTED: u8 = u8::MAX;
 /// A solve that asks only who wins ([`wins`]) keeps no tables: nothing is recorded and
 /// every entry reads as missing.
 #[derive(Clone, Debug, Default)]
-pub struct Strategy {
+pub(crate) struct Strategy {
     /// Whether entries are recorded.
     on: bool,
     act: Vec<Vec<u8>>,
@@ -79,7 +79,7 @@ impl Strategy {
     }
 
     /// Number of goal tables.
-    pub fn goals(&self) -> usize {
+    pub(crate) fn goals(&self) -> usize {
         self.act.len()
     }
 
@@ -101,7 +101,7 @@ impl Strategy {
 
     /// The action for goal `k` at position `p`, or [`NO_ACTION`].
     #[inline]
-    pub fn act(&self, k: usize, p: usize) -> u8 {
+    pub(crate) fn act(&self, k: usize, p: usize) -> u8 {
         if !self.on {
             return NO_ACTION;
         }
@@ -110,7 +110,7 @@ impl Strategy {
 
     /// When `p` was won for goal `k` (`u32::MAX`: never).
     #[inline]
-    pub fn rank(&self, k: usize, p: usize) -> u32 {
+    pub(crate) fn rank(&self, k: usize, p: usize) -> u32 {
         if !self.on {
             return u32::MAX;
         }
@@ -190,7 +190,7 @@ impl Waits {
 
 /// The solved game.
 #[derive(Clone, Debug)]
-pub struct Solution {
+pub(crate) struct Solution {
     /// The winning region.
     pub win: Bits,
     /// Whether every initial position is winning (and there is one).
@@ -246,18 +246,18 @@ struct Solver<'a, 'b> {
 }
 
 /// Solve the game.
-pub fn solve(g: &Arena<'_>) -> Solution {
+pub(crate) fn solve(g: &Arena<'_>) -> Solution {
     solve_within(g, None)
 }
 
 /// Whether every initial position is winning: [`solve`] without the strategy, for the
 /// questions that need only the verdict (a part game, a drop test of derive mode).
-pub fn wins(g: &Arena<'_>) -> bool {
+pub(crate) fn wins(g: &Arena<'_>) -> bool {
     run(g, None, false).wins
 }
 
 /// The winning region, without the strategy.
-pub fn winning_region(g: &Arena<'_>) -> Bits {
+pub(crate) fn winning_region(g: &Arena<'_>) -> Bits {
     run(g, None, false).win
 }
 
@@ -266,7 +266,7 @@ pub fn winning_region(g: &Arena<'_>) -> Bits {
 /// [`super::keep::env_wins`] is the region to pass when a strategy found without it
 /// wins only vacuously: inside it the environment can keep its assumptions whatever
 /// the agent does.
-pub fn solve_within(g: &Arena<'_>, allowed: Option<&Bits>) -> Solution {
+pub(crate) fn solve_within(g: &Arena<'_>, allowed: Option<&Bits>) -> Solution {
     run(g, allowed, true)
 }
 

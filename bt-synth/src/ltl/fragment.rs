@@ -8,12 +8,13 @@
 
 use std::ops::Range;
 
-use super::parser::{parse, too_deep, Ast, Node, NodeId, MAX_DEPTH};
+use super::parser::{parse, too_deep, Ast, Node, NodeId};
 use super::{
     AssumptionPart, BoolExpr, Conjunct, FormulaError, Prop, Symbols, TaskPart, ASSUMPTION_SHAPES,
     TASK_SHAPES,
 };
 use crate::error::ErrorKind;
+use crate::limits::MAX_FORMULA_DEPTH;
 
 /// Parse and classify a task formula.
 pub fn parse_task(text: &str, symbols: &Symbols) -> Result<Vec<Conjunct<TaskPart>>, FormulaError> {
@@ -255,10 +256,10 @@ impl<'a> Classifier<'a> {
     }
 
     /// `BoolExpr` of `id` placed at `level` (the root is 1), with its depth. The tree
-    /// is at most `MAX_DEPTH` deep, so this recursion is bounded; chains are folded to
+    /// is at most `MAX_FORMULA_DEPTH` deep, so this recursion is bounded; chains are folded to
     /// the left like the parse, or balanced when that would be too deep.
     fn to_bool(&self, id: NodeId, level: usize) -> Result<(BoolExpr, usize), FormulaError> {
-        if level > MAX_DEPTH {
+        if level > MAX_FORMULA_DEPTH {
             return Err(too_deep(self.ast.span(id)));
         }
         let sub = |n: NodeId| self.to_bool(n, level + 1);
@@ -287,11 +288,11 @@ impl<'a> Classifier<'a> {
                     .iter()
                     .map(|&n| sub(n))
                     .collect::<Result<Vec<_>, _>>()?;
-                fold_chain(and, items, MAX_DEPTH + 1 - level)
+                fold_chain(and, items, MAX_FORMULA_DEPTH + 1 - level)
             }
             _ => return Err(self.connective(id)),
         };
-        if level + depth - 1 > MAX_DEPTH {
+        if level + depth - 1 > MAX_FORMULA_DEPTH {
             return Err(too_deep(self.ast.span(id)));
         }
         Ok((expr, depth))
@@ -694,7 +695,7 @@ mod tests {
         let [TaskPart::Reach { p }] = &task(&long)[..] else {
             panic!()
         };
-        assert!(depth(p) <= MAX_DEPTH);
+        assert!(depth(p) <= MAX_FORMULA_DEPTH);
         assert!(p.eval(1 << 1, 0) && !p.eval(0, 0));
     }
 

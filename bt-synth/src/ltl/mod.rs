@@ -11,7 +11,6 @@ use std::ops::Range;
 
 pub use boolexpr::{BoolExpr, Prop, Symbols};
 pub use fragment::{parse_assumptions, parse_task};
-pub use parser::MAX_DEPTH;
 
 use crate::error::ErrorKind;
 

@@ -3,7 +3,7 @@
 //! The parser is an operator-precedence (shunting-yard) loop with explicit stacks, and
 //! the tree lives in a `Vec` indexed by [`NodeId`], so neither parsing nor dropping a
 //! tree recurses: 100,000 nested parentheses are fine. Nesting of *operators* is capped
-//! at [`MAX_DEPTH`], which bounds every later recursion over the tree (and the depth of
+//! at [`MAX_FORMULA_DEPTH`], which bounds every later recursion over the tree (and the depth of
 //! the [`BoolExpr`](super::BoolExpr)s built from it).
 //!
 //! Precedence, tightest first: unary (`!` `G` `F` `X`), `U` (right), `&`, `|`,
@@ -15,9 +15,7 @@ use std::ops::Range;
 use super::lexer::{tokenize, Tok, Token};
 use super::{FormulaError, Prop, Symbols};
 use crate::error::ErrorKind;
-
-/// Most levels of operator nesting a formula may have.
-pub const MAX_DEPTH: usize = 256;
+use crate::limits::MAX_FORMULA_DEPTH;
 
 /// Index of a node in [`Ast::nodes`].
 pub(super) type NodeId = usize;
@@ -50,16 +48,16 @@ pub(super) struct Ast {
 }
 
 impl Ast {
-    pub fn node(&self, id: NodeId) -> &Node {
+    pub(super) fn node(&self, id: NodeId) -> &Node {
         &self.nodes[id]
     }
 
-    pub fn span(&self, id: NodeId) -> Range<usize> {
+    pub(super) fn span(&self, id: NodeId) -> Range<usize> {
         self.spans[id].clone()
     }
 
     /// The direct subformulas of `id`, left to right.
-    pub fn children(&self, id: NodeId) -> Vec<NodeId> {
+    pub(super) fn children(&self, id: NodeId) -> Vec<NodeId> {
         match &self.nodes[id] {
             Node::Const(_) | Node::Prop(_) => Vec::new(),
             Node::Not(a) | Node::Always(a) | Node::Eventually(a) | Node::Next(a) => vec![*a],
@@ -69,7 +67,7 @@ impl Ast {
     }
 
     /// `id` and all nodes below it in source (pre-)order, without recursion.
-    pub fn subtree(&self, id: NodeId) -> Vec<NodeId> {
+    pub(super) fn subtree(&self, id: NodeId) -> Vec<NodeId> {
         let mut out = Vec::new();
         let mut stack = vec![id];
         while let Some(n) = stack.pop() {
@@ -381,7 +379,7 @@ impl Parser<'_> {
     /// Depth of a node over `children`, or the too-deep error at operator `token`.
     fn depth_above(&self, children: &[NodeId], token: Range<usize>) -> Result<usize, FormulaError> {
         let depth = 1 + children.iter().map(|&c| self.depths[c]).max().unwrap_or(0);
-        if depth > MAX_DEPTH {
+        if depth > MAX_FORMULA_DEPTH {
             return Err(too_deep(token));
         }
         Ok(depth)
@@ -443,12 +441,12 @@ fn formula_error(span: Range<usize>, message: String) -> FormulaError {
     }
 }
 
-/// The error for more than [`MAX_DEPTH`] levels; shared with the conversion to
+/// The error for more than [`MAX_FORMULA_DEPTH`] levels; shared with the conversion to
 /// `BoolExpr`, which enforces the same bound.
 pub(super) fn too_deep(span: Range<usize>) -> FormulaError {
     let mut err = formula_error(
         span,
-        format!("formula nested too deeply (more than {MAX_DEPTH} levels)"),
+        format!("formula nested too deeply (more than {MAX_FORMULA_DEPTH} levels)"),
     );
     err.kind = ErrorKind::Limit;
     err.help = Some("simplify the formula, e.g. drop double negations".to_string());

@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 /// An SVG document being written.
-pub struct Svg {
+pub(super) struct Svg {
     body: String,
     width: f64,
     height: f64,
@@ -13,7 +13,7 @@ pub struct Svg {
 
 impl Svg {
     /// An empty picture of `width` x `height` pixels.
-    pub fn new(width: f64, height: f64) -> Svg {
+    pub(super) fn new(width: f64, height: f64) -> Svg {
         Svg {
             body: String::new(),
             width,
@@ -22,7 +22,7 @@ impl Svg {
     }
 
     /// Appends `<name attrs.../>`, or `<name attrs...>text</name>` with `text` escaped.
-    pub fn element(&mut self, name: &str, attrs: &[(&str, String)], text: Option<&str>) {
+    pub(super) fn element(&mut self, name: &str, attrs: &[(&str, String)], text: Option<&str>) {
         let _ = write!(self.body, "<{name}");
         for (k, v) in attrs {
             let _ = write!(self.body, " {k}=\"{}\"", escape(v));
@@ -36,7 +36,7 @@ impl Svg {
     }
 
     /// Opens a group `<g attrs...>`; close it with [`Svg::end_group`].
-    pub fn group(&mut self, attrs: &[(&str, String)]) {
+    pub(super) fn group(&mut self, attrs: &[(&str, String)]) {
         self.body.push_str("<g");
         for (k, v) in attrs {
             let _ = write!(self.body, " {k}=\"{}\"", escape(v));
@@ -45,12 +45,20 @@ impl Svg {
     }
 
     /// Closes the innermost group.
-    pub fn end_group(&mut self) {
+    pub(super) fn end_group(&mut self) {
         self.body.push_str("</g>\n");
     }
 
     /// A rectangle.
-    pub fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, fill: &str, extra: &[(&str, String)]) {
+    pub(super) fn rect(
+        &mut self,
+        x: f64,
+        y: f64,
+        w: f64,
+        h: f64,
+        fill: &str,
+        extra: &[(&str, String)],
+    ) {
         let mut attrs = vec![
             ("x", num(x)),
             ("y", num(y)),
@@ -63,7 +71,7 @@ impl Svg {
     }
 
     /// A text label centred at (`x`, `y`).
-    pub fn text(&mut self, x: f64, y: f64, size: f64, text: &str, extra: &[(&str, String)]) {
+    pub(super) fn text(&mut self, x: f64, y: f64, size: f64, text: &str, extra: &[(&str, String)]) {
         let mut attrs = vec![
             ("x", num(x)),
             ("y", num(y)),
@@ -76,7 +84,7 @@ impl Svg {
     }
 
     /// The document.
-    pub fn finish(self) -> String {
+    pub(super) fn finish(self) -> String {
         format!(
             "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
              <svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" \
@@ -93,7 +101,7 @@ impl Svg {
 }
 
 /// A coordinate with at most two decimals, so pictures are byte-stable and small.
-pub fn num(v: f64) -> String {
+pub(super) fn num(v: f64) -> String {
     let r = (v * 100.0).round() / 100.0;
     if r == r.trunc() {
         format!("{}", r as i64)
@@ -102,4 +110,4 @@ pub fn num(v: f64) -> String {
     }
 }
 
-pub use super::xml_escape as escape;
+pub(super) use super::xml_escape as escape;

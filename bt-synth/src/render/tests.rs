@@ -274,7 +274,7 @@ fn the_tree_draws_every_node_once_top_down() {
     ids.dedup();
     assert_eq!(ids.len(), drawn.len(), "no node drawn twice");
     // Every node outside the moves' slots, i.e. what the DOT export draws.
-    let dot = crate::export::dot::dot(&tree_ir, &spec.symbols, "t").unwrap();
+    let dot = crate::export::dot::export(&tree_ir, &spec.symbols, "t").unwrap();
     assert_eq!(
         drawn.len(),
         dot.lines().filter(|l| l.contains("[label=")).count()
@@ -307,49 +307,6 @@ fn xml_escapes_markup_and_quotes() {
         xml_escape("a & \"b\" <c> 'd'\n"),
         "a &amp; &quot;b&quot; &lt;c&gt; &apos;d&apos;&#10;"
     );
-}
-
-#[test]
-fn the_render_command_writes_or_prints_and_refuses_what_it_cannot_draw() {
-    use crate::cli::{render, CheckOptions, RenderOptions, RenderWhat, SimulateOptions};
-    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/specs"))
-        .join("paper-example-2.toml");
-    let opts = |what| RenderOptions {
-        what,
-        run: SimulateOptions {
-            steps: 10,
-            strategy: Strategy::Cooperative,
-            seed: 0,
-            map: false,
-            map_every_tick: false,
-        },
-        check: CheckOptions::default(),
-    };
-    for what in [RenderWhat::World, RenderWhat::Run, RenderWhat::Tree] {
-        let Ok(svg) = render(&path, &opts(what), None, false) else {
-            panic!("{what:?} fails");
-        };
-        assert!(roxmltree::Document::parse(&svg).is_ok(), "{what:?}");
-    }
-    let file = std::env::temp_dir().join(format!("bt-synth-render-{}.svg", std::process::id()));
-    let Ok(nothing) = render(&path, &opts(RenderWhat::Run), Some(&file), false) else {
-        panic!("render -o fails");
-    };
-    assert_eq!(nothing, "");
-    assert!(std::fs::read_to_string(&file)
-        .unwrap()
-        .contains("class=\"tick\""));
-    let _ = std::fs::remove_file(&file);
-    // The synthesized tree verifies: there is no counterexample to draw.
-    let Err(failure) = render(&path, &opts(RenderWhat::Counterexample), None, false) else {
-        panic!("a verified tree has no counterexample");
-    };
-    assert!(
-        failure.error.message.contains("is verified"),
-        "{}",
-        failure.error
-    );
-    assert_eq!(failure.code, 2);
 }
 
 #[test]

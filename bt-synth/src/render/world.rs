@@ -32,7 +32,7 @@ const LEGEND_WIDTH: f64 = 230.0;
 const MARGIN: f64 = 10.0;
 
 /// Where each state is drawn, and how big a cell or node is.
-pub struct Geometry {
+pub(super) struct Geometry {
     /// Centre of each state.
     pub centres: Vec<(f64, f64)>,
     /// The size path marks scale with: the cell on grids, less than a node on graphs.
@@ -113,7 +113,7 @@ fn one_way(world: &World, rows: usize, cols: usize, t: u32) -> Option<Vec<Direct
 
 /// Draws the world; returns the picture, where each state is, and where the legend
 /// goes.
-pub fn draw(spec: &Spec) -> (Svg, Geometry, f64) {
+pub(super) fn draw(spec: &Spec) -> (Svg, Geometry, f64) {
     match spec.world.layout() {
         Layout::Grid { rows, cols, cells } => {
             let (rows, cols) = (*rows, *cols);
@@ -351,7 +351,7 @@ fn legend_height(spec: &Spec) -> f64 {
 
 /// The legend on the right: label colours, obstacles, the start, one-way cells, and
 /// what the overlay's marks mean.
-pub fn legend(svg: &mut Svg, spec: &Spec, left: f64, overlay: Option<&Overlay>) {
+pub(super) fn legend(svg: &mut Svg, spec: &Spec, left: f64, overlay: Option<&Overlay>) {
     let x = left + 12.0;
     let mut y = MARGIN + 10.0;
     let mut row = |svg: &mut Svg, swatch: &dyn Fn(&mut Svg, f64, f64), text: &str| {
@@ -500,7 +500,7 @@ fn env_mark(svg: &mut Svg, x: f64, y: f64, r: f64, colour: &str, extra: &[(&str,
 /// `polyline` per part, `class` `path`, `stem` or `cycle`, with a `data-states` list),
 /// a dot per tick (`class="tick"`, `data-tick`, `data-state`), tick numbers, and a
 /// diamond where each environment proposition held.
-pub fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<()> {
+pub(super) fn overlay(svg: &mut Svg, spec: &Spec, g: &Geometry, o: &Overlay) -> Result<()> {
     let n = o.states.len();
     if let Some(&bad) = o.states.iter().find(|&&s| s as usize >= g.centres.len()) {
         return Err(Error::new(

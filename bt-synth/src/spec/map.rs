@@ -10,7 +10,8 @@ use std::ops::Range;
 
 use crate::error::ErrorKind;
 
-use crate::world::{DirectionSet, MAX_GRID_CELLS};
+use crate::limits::MAX_GRID_CELLS;
+use crate::world::DirectionSet;
 
 /// What a legend character means.
 #[derive(Clone, Copy, Debug)]
@@ -26,14 +27,14 @@ pub(super) struct Legend {
 }
 
 impl Legend {
-    pub fn new() -> Self {
+    pub(super) fn new() -> Self {
         Legend {
             ascii: [None; 128],
             other: HashMap::new(),
         }
     }
 
-    pub fn insert(&mut self, c: char, kind: CellKind) {
+    pub(super) fn insert(&mut self, c: char, kind: CellKind) {
         match self.ascii.get_mut(c as usize) {
             Some(slot) => *slot = Some(kind),
             None => {
@@ -42,7 +43,7 @@ impl Legend {
         }
     }
 
-    pub fn get(&self, c: char) -> Option<CellKind> {
+    pub(super) fn get(&self, c: char) -> Option<CellKind> {
         match self.ascii.get(c as usize) {
             Some(k) => *k,
             None => self.other.get(&c).copied(),

@@ -47,7 +47,7 @@ mod grid;
 mod map;
 mod names;
 mod raw;
-pub mod strings;
+pub(crate) mod strings;
 
 use std::ops::Range;
 use std::path::Path;
@@ -55,7 +55,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use crate::error::{Error, ErrorKind, Result};
-pub use crate::fsio::display_name;
+use crate::files::display_name;
 use crate::limits::{MAX_CONJUNCTS, MAX_SPEC_BYTES};
 use crate::ltl::{self, AssumptionPart, Conjunct, Symbols, TaskPart};
 use crate::source::Source;
@@ -109,7 +109,7 @@ impl Spec {
     /// Read and check the spec file at `path`, naming it `display_name` in errors (the
     /// macro passes the path as the user wrote it, relative to their crate).
     pub fn load_named(path: &Path, display_name: &str) -> Result<Spec> {
-        let bytes = crate::fsio::read_capped(path, display_name, "spec", MAX_SPEC_BYTES)?;
+        let bytes = crate::files::read_capped(path, display_name, "spec", MAX_SPEC_BYTES)?;
         Spec::parse_bytes(display_name, bytes)
     }
 

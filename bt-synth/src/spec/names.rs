@@ -30,7 +30,7 @@ pub(super) fn error_at(
 
 /// Whether `name` can be written in a formula (and in generated code): an ASCII
 /// identifier other than the constants `true` and `false`.
-pub fn is_proposition_name(name: &str) -> bool {
+pub(super) fn is_proposition_name(name: &str) -> bool {
     let mut chars = name.chars();
     chars
         .next()
@@ -66,7 +66,7 @@ pub(super) struct AgentProps {
 
 impl AgentProps {
     /// The bit of label `name`, declaring it on first sight.
-    pub fn bit(&mut self, source: &Source, name: &Spanned<String>) -> Result<u64> {
+    pub(super) fn bit(&mut self, source: &Source, name: &Spanned<String>) -> Result<u64> {
         if let Some(&i) = self.index.get(name.get_ref()) {
             return Ok(1 << i);
         }
@@ -90,7 +90,7 @@ impl AgentProps {
     }
 
     /// The union of the bits of `labels`, rejecting a label listed twice in the same list.
-    pub fn bits(
+    pub(super) fn bits(
         &mut self,
         source: &Source,
         labels: &[Spanned<String>],
@@ -112,12 +112,12 @@ impl AgentProps {
     }
 
     /// Declare the extra propositions of `propositions = [...]` (names no cell carries).
-    pub fn declare(&mut self, source: &Source, list: &[Spanned<String>]) -> Result<()> {
+    pub(super) fn declare(&mut self, source: &Source, list: &[Spanned<String>]) -> Result<()> {
         self.bits(source, list, "`propositions`").map(|_| ())
     }
 
     /// The names, bit order.
-    pub fn into_names(self) -> Vec<String> {
+    pub(super) fn into_names(self) -> Vec<String> {
         self.names
     }
 }

@@ -89,7 +89,7 @@ pub(crate) enum Formulas {
 
 impl Formulas {
     /// Each formula with its span; `span` is the span of the whole value.
-    pub fn into_list(self, span: std::ops::Range<usize>) -> Vec<Spanned<String>> {
+    pub(super) fn into_list(self, span: std::ops::Range<usize>) -> Vec<Spanned<String>> {
         match self {
             Formulas::One(s) => vec![Spanned::new(span, s)],
             Formulas::Many(list) => list,

@@ -120,14 +120,14 @@ fn escape(after: &str, kind: Kind) -> (usize, usize) {
 /// `span` (quotes included) in `text`. An offset at or past the value's end maps to the
 /// closing delimiter; an offset inside an escape maps to the escape's backslash.
 #[cfg(test)]
-pub fn file_offset(text: &str, span: Range<usize>, offset: usize) -> usize {
+pub(crate) fn file_offset(text: &str, span: Range<usize>, offset: usize) -> usize {
     file_range(text, span, offset..offset).start
 }
 
 /// The file byte range of the decoded byte range `range` of the string literal at `span`
 /// in `text`: from the start of the unit holding `range.start` to the end of the unit
 /// holding the last byte of `range`.
-pub fn file_range(text: &str, span: Range<usize>, range: Range<usize>) -> Range<usize> {
+pub(crate) fn file_range(text: &str, span: Range<usize>, range: Range<usize>) -> Range<usize> {
     let start = range.start;
     file_ranges(text, span.clone(), std::slice::from_ref(&range))
         .pop()
@@ -136,7 +136,11 @@ pub fn file_range(text: &str, span: Range<usize>, range: Range<usize>) -> Range<
 
 /// [`file_range`] of each of `ranges`, in one walk over the literal when they are sorted
 /// and do not overlap (a formula's conjuncts), so that mapping them all is linear.
-pub fn file_ranges(text: &str, span: Range<usize>, ranges: &[Range<usize>]) -> Vec<Range<usize>> {
+pub(crate) fn file_ranges(
+    text: &str,
+    span: Range<usize>,
+    ranges: &[Range<usize>],
+) -> Vec<Range<usize>> {
     let in_order = ranges.windows(2).all(|w| w[0].end <= w[1].start);
     if !in_order && ranges.len() > 1 {
         return ranges

@@ -10,13 +10,13 @@ use crate::spec::Spec;
 use super::Derived;
 
 /// Why a `GF b` may be needed.
-pub const WAIT_REASON: &str =
+pub(super) const WAIT_REASON: &str =
     "the agent may have to wait for it before it can move on toward a goal";
 
 /// The safety candidates: per conjunct the environment can break at once, and per class
 /// of the world's labels (over the agent propositions of its trigger) where the agent
 /// cannot meet it, that the environment does not raise the trigger there.
-pub fn safety(spec: &Spec) -> Vec<Derived> {
+pub(super) fn safety(spec: &Spec) -> Vec<Derived> {
     let labels = world_labels(spec);
     let mut out = Vec::new();
     for (i, c) in spec.task.iter().enumerate() {
@@ -43,7 +43,7 @@ pub fn safety(spec: &Spec) -> Vec<Derived> {
 
 /// That the environment never raises a trigger at all (weakened by literals, where a
 /// part of it is needed). Apart from [`safety`]: two of them may contradict each other.
-pub fn never(spec: &Spec) -> Vec<Derived> {
+pub(super) fn never(spec: &Spec) -> Vec<Derived> {
     let mut out = Vec::new();
     for c in &spec.task {
         if let Some(q) = trigger(&c.kind) {
@@ -80,7 +80,7 @@ fn trigger(kind: &TaskPart) -> Option<&BoolExpr> {
 /// The fairness candidates tried first: per class of labels where some race fails, that
 /// every trigger racing there is low infinitely often, and the negation of every
 /// environment-only trigger of a goal.
-pub fn waits(spec: &Spec) -> Vec<Derived> {
+pub(super) fn waits(spec: &Spec) -> Vec<Derived> {
     let mut out = Vec::new();
     for label in world_labels(spec) {
         let mut clear = BoolExpr::Const(true);
@@ -106,7 +106,7 @@ pub fn waits(spec: &Spec) -> Vec<Derived> {
 }
 
 /// `GF e` and `GF !e` for every environment proposition the formulas mention.
-pub fn literal_waits(spec: &Spec, declared: &[AssumptionPart]) -> Vec<Derived> {
+pub(super) fn literal_waits(spec: &Spec, declared: &[AssumptionPart]) -> Vec<Derived> {
     let mut out = Vec::new();
     for i in crate::game::monitors::mentioned_env(&spec.task, declared) {
         for positive in [false, true] {
@@ -128,7 +128,7 @@ fn recurrent(spec: &Spec, b: BoolExpr) -> Derived {
 }
 
 /// An assumption in the spec's ASCII syntax.
-pub fn formula(spec: &Spec, kind: &AssumptionPart) -> String {
+pub(super) fn formula(spec: &Spec, kind: &AssumptionPart) -> String {
     let sym = &spec.symbols;
     match kind {
         AssumptionPart::Always { b } => format!("G({})", b.display(sym)),
@@ -153,7 +153,7 @@ fn wrap(s: &str) -> String {
 
 /// The distinct labels of the world's states, in increasing order (from the world's
 /// label classes, computed once per world: weakening asks for them at every try).
-pub fn world_labels(spec: &Spec) -> Vec<u64> {
+pub(super) fn world_labels(spec: &Spec) -> Vec<u64> {
     let mut labels = spec.world.label_classes().labels().to_vec();
     labels.sort_unstable();
     labels

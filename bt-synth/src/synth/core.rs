@@ -17,7 +17,7 @@ use crate::tree::{Machine, Memory, Tree};
 
 /// The `Unsatisfiable` error for `spec`, whose game under `declared` the agent loses.
 /// `strict`: no assumption may be derived (the error then says which would help).
-pub fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Result<Error> {
+pub(super) fn no_solution(spec: &Spec, declared: &[AssumptionPart], strict: bool) -> Result<Error> {
     let core = minimal_core(spec, declared)?;
     let names: Vec<String> = core
         .iter()

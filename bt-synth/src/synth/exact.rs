@@ -17,15 +17,15 @@ use crate::verify::Verdict;
 
 /// The environment variable that picks the game for every solve (`explicit` or
 /// `symbolic`), to compare the two on the same spec; unset, [`Engine::for_task`] picks.
-pub const GAME_ENV_VAR: &str = "BT_SYNTH_GAME";
+pub(crate) const GAME_ENV_VAR: &str = "BT_SYNTH_GAME";
 
 /// Valuation and monitor variables from which the symbolic game solves a spec: the
 /// explicit game has `2^vars` positions per world state.
-pub const SYMBOLIC_FROM_VARS: usize = 9;
+pub(crate) const SYMBOLIC_FROM_VARS: usize = 9;
 
 /// Which game solves a spec.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Engine {
+pub(crate) enum Engine {
     /// Positions enumerated ([`crate::game::arena`]).
     Explicit,
     /// Valuations and monitor bits as decision diagrams ([`crate::game::symbolic`]).
@@ -35,7 +35,7 @@ pub enum Engine {
 impl Engine {
     /// The game for `task` under `assumptions`: the explicit one while its positions per
     /// state stay few and within its limits, else the symbolic one.
-    pub fn for_task(
+    pub(crate) fn for_task(
         spec: &Spec,
         task: &[Conjunct<TaskPart>],
         assumptions: &[AssumptionPart],
@@ -62,7 +62,7 @@ impl Engine {
 
 /// The game's size, for [`super::Stats`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct GameSize {
+pub(crate) struct GameSize {
     /// Positions (state x valuation x monitor bits).
     pub positions: usize,
     /// Agent moves between positions and environment nodes, and environment answers
@@ -71,7 +71,7 @@ pub struct GameSize {
 }
 
 /// What one solve found.
-pub struct Solved {
+pub(crate) struct Solved {
     /// The tree, when the agent wins without the assumptions becoming vacuous; it
     /// has passed the verifier.
     pub tree: Option<Tree>,
@@ -86,7 +86,7 @@ pub struct Solved {
 /// and verify it. A strategy that wins only because no run keeps the assumptions is
 /// replaced by one that keeps to where the environment can keep them whatever the
 /// agent does. A tree that fails verification otherwise is an internal error.
-pub fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved> {
+pub(crate) fn solve_spec(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Solved> {
     if Engine::for_task(spec, &spec.task, assumptions) == Engine::Symbolic {
         return solve_symbolic(spec, assumptions);
     }
@@ -227,23 +227,27 @@ fn wins_task(
 
 /// Whether the agent wins `spec` with only the task conjuncts `keep` (by index) under
 /// `assumptions`.
-pub fn wins_with(spec: &Spec, keep: &[usize], assumptions: &[AssumptionPart]) -> Result<bool> {
+pub(crate) fn wins_with(
+    spec: &Spec,
+    keep: &[usize],
+    assumptions: &[AssumptionPart],
+) -> Result<bool> {
     wins_task(spec, &part(spec, keep), assumptions)
 }
 
 /// The task conjuncts `keep` (by index) of `spec`, for [`Arena::for_task`].
-pub fn part(spec: &Spec, keep: &[usize]) -> Vec<Conjunct<TaskPart>> {
+pub(crate) fn part(spec: &Spec, keep: &[usize]) -> Vec<Conjunct<TaskPart>> {
     keep.iter().map(|&i| spec.task[i].clone()).collect()
 }
 
 /// Whether the agent wins `spec` under `assumptions`.
-pub fn wins_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
+pub(crate) fn wins_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
     wins_task(spec, &spec.task, assumptions)
 }
 
 /// Whether the environment can keep `assumptions` from every position the agent can
 /// lead the play to, whatever it does.
-pub fn keepable_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
+pub(crate) fn keepable_under(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<bool> {
     match Engine::for_task(spec, &spec.task, assumptions) {
         Engine::Explicit => Ok(keepable(&Arena::new(spec, assumptions)?)),
         Engine::Symbolic => {
@@ -275,7 +279,7 @@ fn size(arena: &Arena<'_>) -> GameSize {
 /// The moves the agent can guarantee to its goals from the start, summed over its goal
 /// tables, when it wins `spec` under `assumptions`: derive mode's measure for
 /// preferring one assumption over another that serves as well.
-pub fn start_cost(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<u64>> {
+pub(crate) fn start_cost(spec: &Spec, assumptions: &[AssumptionPart]) -> Result<Option<u64>> {
     match Engine::for_task(spec, &spec.task, assumptions) {
         Engine::Explicit => {
             let arena = Arena::new(spec, assumptions)?;

@@ -29,7 +29,7 @@ const MAX_SINGLE_NEVER: usize = 3;
 const MAX_PAIRED_LITERALS: usize = 8;
 
 /// What derive mode found: the assumptions to add and the alternatives.
-pub struct Mined {
+pub(super) struct Mined {
     /// Each needed, no one weaker by a literal, keepable with the declared ones.
     pub derived: Vec<Derived>,
     /// `GF b` that would have served instead of a derived one.
@@ -41,7 +41,7 @@ pub struct Mined {
 }
 
 /// What [`Mined::tree`] cost.
-pub struct SolvedSize {
+pub(super) struct SolvedSize {
     /// The game's size.
     pub size: GameSize,
     /// Time the verifier took, in microseconds (every check of the tree).
@@ -49,7 +49,7 @@ pub struct SolvedSize {
 }
 
 /// The assumptions to add to `declared` so that the agent wins, or `None`.
-pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
+pub(super) fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
     let (races, never, waits) = (
         candidates::safety(spec),
         candidates::never(spec),

@@ -10,7 +10,7 @@
 
 mod candidates;
 mod core;
-pub mod exact;
+pub(crate) mod exact;
 mod labels;
 mod mine;
 #[cfg(test)]

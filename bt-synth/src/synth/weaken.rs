@@ -16,7 +16,7 @@ const MAX_COMPARED_ENV: usize = 12;
 /// The atoms whose literals may weaken `kind`: the agent propositions its formulas
 /// name (a guard may then say where the agent is) and the environment propositions of
 /// `env` (for `GF b`, only these: the agent alone could meet a label).
-pub fn atoms(kind: &AssumptionPart, env: &[u16]) -> Vec<Prop> {
+pub(super) fn atoms(kind: &AssumptionPart, env: &[u16]) -> Vec<Prop> {
     let mut out: Vec<Prop> = Vec::new();
     if !matches!(kind, AssumptionPart::Recurrent { .. }) {
         for f in kind.formulas() {
@@ -35,7 +35,11 @@ pub fn atoms(kind: &AssumptionPart, env: &[u16]) -> Vec<Prop> {
 /// The strictly weaker forms of `kind` by one literal over `atoms`, in the order to
 /// try them: literals that exclude where the conclusion's own antecedent holds first
 /// (a race assumption needed only on entry).
-pub fn weakenings(spec: &Spec, kind: &AssumptionPart, atoms: &[Prop]) -> Vec<AssumptionPart> {
+pub(super) fn weakenings(
+    spec: &Spec,
+    kind: &AssumptionPart,
+    atoms: &[Prop],
+) -> Vec<AssumptionPart> {
     let labels = world_labels(spec);
     let mut lits: Vec<BoolExpr> = Vec::new();
     for &a in atoms {

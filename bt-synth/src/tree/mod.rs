@@ -17,7 +17,6 @@ use crate::ltl::BoolExpr;
 
 pub use run::{Machine, Memory, TickOutcome};
 pub(crate) use validate::check_formula;
-pub use validate::MAX_TREE_DEPTH;
 
 /// Index of a node in [`Tree::nodes`].
 pub type NodeId = u16;

@@ -4,15 +4,11 @@
 
 use super::{Action, Condition, Machine, Node, Tree};
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_TREE_DEPTH;
 use crate::limits::MAX_TREE_NODES;
 use crate::ltl::{BoolExpr, Prop, Symbols};
 use crate::spec::Spec;
 use crate::world::World;
-
-/// The deepest tree accepted: the interpreter and the runtime's check recurse once per
-/// level, so depth is bounded to keep the stack bounded (synthesized trees are about
-/// six levels deep).
-pub const MAX_TREE_DEPTH: usize = 256;
 
 impl Tree {
     /// Check that the tree is well formed and fits `world` and `symbols`: a tree (no

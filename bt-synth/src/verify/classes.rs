@@ -13,9 +13,10 @@
 
 use super::env::{Assumptions, EnvSpace};
 use super::monitor::Monitors;
-use super::product::{FxMap, MAX_PRODUCT_STATES};
+use super::product::FxMap;
 use super::sets::{Set, Sets};
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_PRODUCT_STATES;
 use crate::ltl::BoolExpr;
 use crate::tree::Tree;
 use crate::world::World;
@@ -78,22 +79,22 @@ pub(super) struct Cells {
 
 impl Cells {
     /// Number of cells.
-    pub fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.rep.len()
     }
 
     /// Whether a fair cycle may pass through cell `c` (it meets every `FG b` at once).
-    pub fn fair(&self, c: u32) -> bool {
+    pub(super) fn fair(&self, c: u32) -> bool {
         self.fair[c as usize]
     }
 
     /// A valuation of cell `c` for a fair cycle: inside every `FG b` where it can be.
-    pub fn fair_rep(&self, c: u32) -> u64 {
+    pub(super) fn fair_rep(&self, c: u32) -> u64 {
         self.fair_rep[c as usize]
     }
 
     /// A valuation of cell `c` that meets the `i`-th `GF b` and every `FG b`, if any.
-    pub fn recurrent(&self, c: u32, i: usize) -> Option<u64> {
+    pub(super) fn recurrent(&self, c: u32, i: usize) -> Option<u64> {
         self.gf[c as usize * self.recurrent + i]
     }
 }
@@ -139,7 +140,7 @@ pub(super) struct Classes<'a> {
 impl<'a> Classes<'a> {
     /// The classes of the closed loop of `tree` in `world` with `monitors` under
     /// `assume`; nothing is built yet.
-    pub fn new(
+    pub(super) fn new(
         env: &'a EnvSpace,
         world: &'a World,
         tree: &'a Tree,
@@ -180,28 +181,28 @@ impl<'a> Classes<'a> {
     }
 
     /// The environment's propositions.
-    pub fn env(&self) -> &'a EnvSpace {
+    pub(super) fn env(&self) -> &'a EnvSpace {
         self.env
     }
 
     /// Partition `id`, as [`Self::build`] returned it.
-    pub fn part(&self, id: u32) -> &Cells {
+    pub(super) fn part(&self, id: u32) -> &Cells {
         &self.parts[id as usize]
     }
 
     /// The partition of world state `s`, which [`Self::build`] must have made.
-    pub fn cells(&self, s: u32) -> &Cells {
+    pub(super) fn cells(&self, s: u32) -> &Cells {
         self.part(self.of_state[&s])
     }
 
     /// Cells summed over the distinct partitions made.
-    pub fn cells_met(&self) -> usize {
+    pub(super) fn cells_met(&self) -> usize {
         self.parts.iter().map(Cells::len).sum()
     }
 
     /// Make the partition of world state `s` (once) and return its id; an error past
     /// [`MAX_PRODUCT_STATES`] cells.
-    pub fn build(&mut self, s: u32) -> Result<u32> {
+    pub(super) fn build(&mut self, s: u32) -> Result<u32> {
         if let Some(&id) = self.of_state.get(&s) {
             return Ok(id);
         }

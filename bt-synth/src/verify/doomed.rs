@@ -18,7 +18,7 @@ use super::sets::{Set, Sets};
 use crate::world::World;
 
 /// The most steps (positions x moves x next cells) the search looks at.
-pub const MAX_STEPS: usize = 1 << 26;
+pub(super) const MAX_STEPS: usize = 1 << 26;
 
 /// The doomed positions; empty when nothing is doomed.
 pub(super) struct Doomed<'a> {
@@ -49,19 +49,19 @@ impl Doomed<'_> {
     }
 
     /// Whether nothing is doomed (the search was not needed, or not made).
-    pub fn is_empty(&self) -> bool {
+    pub(super) fn is_empty(&self) -> bool {
         self.flags.is_empty()
     }
 
     /// Per position, whether it is doomed.
     #[cfg(test)]
-    pub fn iter(&self) -> std::slice::Iter<'_, bool> {
+    pub(crate) fn iter(&self) -> std::slice::Iter<'_, bool> {
         self.flags.iter()
     }
 
     /// The cell of `label`'s partition that holds valuation `bits` (0 when nothing
     /// is doomed).
-    pub fn cell(&self, label: u64, bits: u64) -> u32 {
+    pub(super) fn cell(&self, label: u64, bits: u64) -> u32 {
         let (Some(sets), Some(cells)) = (&self.sets, self.cells.get(&label)) else {
             return 0;
         };
@@ -72,7 +72,7 @@ impl Doomed<'_> {
     }
 
     /// Whether cell `cell` of state `s` is doomed.
-    pub fn at(&self, s: u32, cell: u32) -> bool {
+    pub(super) fn at(&self, s: u32, cell: u32) -> bool {
         self.offset
             .get(s as usize)
             .and_then(|&o| self.flags.get(o as usize + cell as usize))

@@ -3,11 +3,8 @@
 //! behaviour (`GF b`, `FG b`, `FG(b -> X c)`, as fairness).
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_VERIFY_ENV_PROPS;
 use crate::ltl::{AssumptionPart, BoolExpr, Prop, Symbols};
-
-/// The most environment propositions the verifier reads: a spec has at most 64, and a
-/// valuation is a `u64`.
-pub const MAX_ENV_PROPS: usize = 64;
 
 /// The environment propositions that anything reads. The closed loop is explored over
 /// classes of their valuations (`classes`, on the sets of `sets`), never over the `2^k`
@@ -27,15 +24,15 @@ impl EnvSpace {
     /// The space of `props` (indices into `symbols.env`). Propositions that no formula
     /// and no tree node reads are left out: the closed loop cannot tell their values
     /// apart.
-    pub fn new(mut props: Vec<u16>, symbols: &Symbols) -> Result<EnvSpace> {
+    pub(super) fn new(mut props: Vec<u16>, symbols: &Symbols) -> Result<EnvSpace> {
         props.sort_unstable();
         props.dedup();
-        if props.len() > MAX_ENV_PROPS || props.last().is_some_and(|&p| p >= 64) {
+        if props.len() > MAX_VERIFY_ENV_PROPS || props.last().is_some_and(|&p| p >= 64) {
             let names: Vec<&str> = props.iter().map(|&i| symbols.name(Prop::Env(i))).collect();
             return Err(Error::new(
                 ErrorKind::NotImplemented,
                 format!(
-                    "the closed loop reads {} environment propositions ({}); the verifier supports at most {MAX_ENV_PROPS}",
+                    "the closed loop reads {} environment propositions ({}); the verifier supports at most {MAX_VERIFY_ENV_PROPS}",
                     props.len(),
                     names.join(", ")
                 ),
@@ -53,21 +50,21 @@ impl EnvSpace {
     }
 
     /// Number of valuations the closed loop can tell apart, `2^k` (saturating).
-    pub fn valuations(&self) -> usize {
+    pub(super) fn valuations(&self) -> usize {
         1usize
             .checked_shl(self.props.len() as u32)
             .unwrap_or(usize::MAX)
     }
 
     /// The position of environment proposition `p` among those read.
-    pub fn index(&self, p: u16) -> Option<usize> {
+    pub(super) fn index(&self, p: u16) -> Option<usize> {
         self.index.get(p as usize).copied().flatten()
     }
 
     /// The valuation (a bitset over `Symbols::env`) of a decision diagram variable
     /// assignment: variable `k - 1 - j` is the `j`-th proposition read, so that the
     /// numerically least assignment is the least valuation.
-    pub fn bits(&self, assignment: u128) -> u64 {
+    pub(super) fn bits(&self, assignment: u128) -> u64 {
         let k = self.props.len();
         self.props
             .iter()
@@ -77,7 +74,7 @@ impl EnvSpace {
     }
 
     /// The variable assignment of a valuation.
-    pub fn assignment(&self, bits: u64) -> u128 {
+    pub(super) fn assignment(&self, bits: u64) -> u128 {
         let k = self.props.len();
         self.props
             .iter()
@@ -114,7 +111,7 @@ pub(super) struct Assumptions<'a> {
 
 impl<'a> Assumptions<'a> {
     /// Sort `parts` by how they act.
-    pub fn split(parts: &'a [AssumptionPart]) -> Assumptions<'a> {
+    pub(super) fn split(parts: &'a [AssumptionPart]) -> Assumptions<'a> {
         let mut a = Assumptions::default();
         for p in parts {
             match p {
@@ -129,13 +126,13 @@ impl<'a> Assumptions<'a> {
     }
 
     /// Whether the `G b` assumptions allow the state `(label, env)`.
-    pub fn allows_state(&self, label: u64, env: u64) -> bool {
+    pub(super) fn allows_state(&self, label: u64, env: u64) -> bool {
         self.always.iter().all(|b| b.eval(label, env))
     }
 
     /// Whether the assumptions allow the environment to answer the step from `(l, e)`
     /// to the agent's next state with valuation `e2` (`l2` is that state's label).
-    pub fn allows_step(&self, l: u64, e: u64, l2: u64, e2: u64) -> bool {
+    pub(super) fn allows_step(&self, l: u64, e: u64, l2: u64, e2: u64) -> bool {
         self.allows_state(l2, e2)
             && self
                 .step
@@ -145,7 +142,7 @@ impl<'a> Assumptions<'a> {
 
     /// Whether a fair cycle may take the step from `(l, e)` to `(l2, e2)` (the
     /// `FG(b -> X c)` assumptions).
-    pub fn fair_step(&self, l: u64, e: u64, l2: u64, e2: u64) -> bool {
+    pub(super) fn fair_step(&self, l: u64, e: u64, l2: u64, e2: u64) -> bool {
         self.eventual
             .iter()
             .all(|(b, c)| !b.eval(l, e) || c.eval(l2, e2))

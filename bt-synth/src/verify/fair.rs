@@ -10,7 +10,7 @@
 /// A directed graph in CSR form: the successors of `v` are
 /// `succ[start[v] as usize..start[v + 1] as usize]`.
 #[derive(Clone, Copy, Debug)]
-pub struct Graph<'a> {
+pub(super) struct Graph<'a> {
     /// Offsets into `succ`; one more entry than there are nodes.
     pub start: &'a [u32],
     /// Successor lists, concatenated.
@@ -19,12 +19,12 @@ pub struct Graph<'a> {
 
 impl Graph<'_> {
     /// Number of nodes.
-    pub fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.start.len().saturating_sub(1)
     }
 
     /// The successors of `v`.
-    pub fn succ(&self, v: u32) -> &[u32] {
+    pub(super) fn succ(&self, v: u32) -> &[u32] {
         let v = v as usize;
         &self.succ[self.start[v] as usize..self.start[v + 1] as usize]
     }
@@ -35,7 +35,7 @@ const UNVISITED: u32 = u32::MAX;
 /// The components of `graph` restricted to nodes with `node_ok` and edges with `edge_ok`
 /// (both ends allowed) that are non-trivial and contain, for each predicate of
 /// `required`, a node satisfying it. Each is returned as its member list.
-pub fn fair_sccs(
+pub(super) fn fair_sccs(
     graph: Graph<'_>,
     node_ok: impl Fn(u32) -> bool,
     edge_ok: impl Fn(u32, u32) -> bool,

@@ -128,7 +128,7 @@ pub(super) struct Namer<'a> {
 impl Namer<'_> {
     /// The steps of `ids`, numbered from tick `first`, each with its cell's
     /// representative valuation.
-    pub fn steps(&self, p: &Product, ids: &[u32], first: usize) -> Vec<Step> {
+    pub(super) fn steps(&self, p: &Product, ids: &[u32], first: usize) -> Vec<Step> {
         ids.iter()
             .enumerate()
             .map(|(k, &v)| self.step(p, v, first + k))
@@ -139,7 +139,7 @@ impl Namer<'_> {
     /// `FG b` assumptions, and, at the first state where a `GF b` not yet shown can
     /// hold, one where it does (any valuation of a cell has the same successors, so the
     /// run stays one the closed loop can take).
-    pub fn cycle_steps(&self, p: &Product, ids: &[u32], first: usize) -> Vec<Step> {
+    pub(super) fn cycle_steps(&self, p: &Product, ids: &[u32], first: usize) -> Vec<Step> {
         let recurrent = &self.classes.recurrent;
         let mut shown = vec![false; recurrent.len()];
         ids.iter()
@@ -160,7 +160,7 @@ impl Namer<'_> {
     }
 
     /// Product state `v` as the step at `tick`.
-    pub fn step(&self, p: &Product, v: u32, tick: usize) -> Step {
+    pub(super) fn step(&self, p: &Product, v: u32, tick: usize) -> Step {
         let (cells, c) = p.class(self.classes, v);
         self.step_with(p, v, tick, cells.rep[c as usize])
     }

@@ -27,7 +27,7 @@ mod check;
 mod classes;
 mod doomed;
 pub(crate) mod env;
-pub mod fair;
+mod fair;
 mod lasso;
 pub(crate) mod monitor;
 pub(crate) mod product;

@@ -6,10 +6,8 @@
 //! check is a function of one product state, or of one edge for `G(q -> X p)`.
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_VERIFY_MONITORS;
 use crate::ltl::{BoolExpr, Conjunct, TaskPart};
-
-/// The most monitor bits a product state carries.
-pub const MAX_MONITORS: usize = 64;
 
 /// How one task conjunct is checked.
 #[derive(Clone, Debug)]
@@ -60,8 +58,8 @@ pub(super) struct Monitors {
 }
 
 impl Monitors {
-    /// The observers of `task`; an error if it needs more than [`MAX_MONITORS`] bits.
-    pub fn new(task: &[Conjunct<TaskPart>]) -> Result<Monitors> {
+    /// The observers of `task`; an error if it needs more than [`MAX_VERIFY_MONITORS`] bits.
+    pub(super) fn new(task: &[Conjunct<TaskPart>]) -> Result<Monitors> {
         let mut updates: Vec<Update> = Vec::new();
         // Conjuncts written twice watch the same bit: it evolves identically.
         let bit = |u: Update, updates: &mut Vec<Update>| {
@@ -109,11 +107,11 @@ impl Monitors {
                 },
             };
             watches.push(w);
-            if updates.len() > MAX_MONITORS {
+            if updates.len() > MAX_VERIFY_MONITORS {
                 return Err(Error::new(
                     ErrorKind::NotImplemented,
                     format!(
-                        "the task needs more than {MAX_MONITORS} monitor bits (one per F, response and triggered conjunct); the verifier supports at most {MAX_MONITORS}"
+                        "the task needs more than {MAX_VERIFY_MONITORS} monitor bits (one per F, response and triggered conjunct); the verifier supports at most {MAX_VERIFY_MONITORS}"
                     ),
                 ));
             }
@@ -122,12 +120,12 @@ impl Monitors {
     }
 
     /// Number of monitor bits.
-    pub fn bits(&self) -> usize {
+    pub(super) fn bits(&self) -> usize {
         self.updates.len()
     }
 
     /// The monitor bit of conjunct `k`, if it has one.
-    pub fn bit(&self, k: usize) -> Option<u8> {
+    pub(super) fn bit(&self, k: usize) -> Option<u8> {
         match &self.watches[k] {
             Watch::Invariance { bit, .. } | Watch::Reach { bit } | Watch::Response { bit } => {
                 Some(*bit)
@@ -138,7 +136,7 @@ impl Monitors {
     }
 
     /// The bits after observing `w = (label, env)`, from `bits` before it (0 at tick 0).
-    pub fn update(&self, bits: u64, label: u64, env: u64) -> u64 {
+    pub(super) fn update(&self, bits: u64, label: u64, env: u64) -> u64 {
         let mut out = bits;
         for (i, u) in self.updates.iter().enumerate() {
             let on = match u {
@@ -153,7 +151,7 @@ impl Monitors {
     }
 
     /// Whether conjunct `k` is violated in the state with `bits`, `label`, `env`.
-    pub fn bad_state(&self, k: usize, bits: u64, label: u64, env: u64) -> bool {
+    pub(super) fn bad_state(&self, k: usize, bits: u64, label: u64, env: u64) -> bool {
         match &self.watches[k] {
             Watch::State(bad) => bad.eval(label, env),
             Watch::Invariance { bit, p } => bits >> bit & 1 == 1 && !p.eval(label, env),
@@ -163,7 +161,7 @@ impl Monitors {
 
     /// Whether conjunct `k` is violated by the step from `(label, env)` to
     /// `(label2, env2)`.
-    pub fn bad_edge(&self, k: usize, from: (u64, u64), to: (u64, u64)) -> bool {
+    pub(super) fn bad_edge(&self, k: usize, from: (u64, u64), to: (u64, u64)) -> bool {
         match &self.watches[k] {
             Watch::Edge { q, p } => q.eval(from.0, from.1) && !p.eval(to.0, to.1),
             _ => false,
@@ -174,7 +172,7 @@ impl Monitors {
     /// neighbours: the bit updates (applied at the state entered), the bad-state
     /// conditions, the `p` of `G(q -> X p)` (read at the step's target) and the cycle
     /// conditions of the liveness parts. The `q` of `G(q -> X p)` is in [`Self::edges`].
-    pub fn atoms(&self) -> Vec<&BoolExpr> {
+    pub(super) fn atoms(&self) -> Vec<&BoolExpr> {
         let mut out: Vec<&BoolExpr> = Vec::new();
         for u in &self.updates {
             match u {
@@ -197,7 +195,7 @@ impl Monitors {
 
     /// The `(q, p)` of every `G(q -> X p)`: `q` matters at a state only where a
     /// successor can violate `p`.
-    pub fn edges(&self) -> Vec<(&BoolExpr, &BoolExpr)> {
+    pub(super) fn edges(&self) -> Vec<(&BoolExpr, &BoolExpr)> {
         self.watches
             .iter()
             .filter_map(|w| match w {
@@ -208,7 +206,7 @@ impl Monitors {
     }
 
     /// Whether conjunct `k` is a safety part (checked by reachability).
-    pub fn is_safety(&self, k: usize) -> bool {
+    pub(super) fn is_safety(&self, k: usize) -> bool {
         matches!(
             self.watches[k],
             Watch::State(_) | Watch::Edge { .. } | Watch::Invariance { .. }
@@ -217,7 +215,7 @@ impl Monitors {
 
     /// For a liveness conjunct `k`, the cycles that violate it; predicates take
     /// `(bits, label, env)`.
-    pub fn cycle(&self, k: usize) -> Option<Cycle<'_>> {
+    pub(super) fn cycle(&self, k: usize) -> Option<Cycle<'_>> {
         let set = |bit: u8| move |bits: u64, _: u64, _: u64| bits >> bit & 1 == 1;
         let on = move |bit: Option<u8>, bits: u64| bit.is_none_or(|b| bits >> b & 1 == 1);
         Some(match &self.watches[k] {

@@ -19,14 +19,9 @@ use super::env::Assumptions;
 use super::fair::Graph;
 use super::monitor::Monitors;
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::{MAX_PRODUCT_EDGES, MAX_PRODUCT_STATES};
 use crate::tree::{Machine, Memory};
 use crate::world::World;
-
-/// The most product states explored before giving up (about 1 GB of tables).
-pub const MAX_PRODUCT_STATES: usize = 1 << 23;
-
-/// The most product edges stored (1 GB of successor lists).
-pub const MAX_PRODUCT_EDGES: usize = 1 << 28;
 
 /// No parent: an initial state.
 pub(super) const ROOT: u32 = u32::MAX;
@@ -117,7 +112,7 @@ pub(super) struct Loop<'a> {
 
 impl Product {
     /// The successor graph.
-    pub fn graph(&self) -> Graph<'_> {
+    pub(super) fn graph(&self) -> Graph<'_> {
         Graph {
             start: &self.start,
             succ: &self.succ,
@@ -125,25 +120,25 @@ impl Product {
     }
 
     /// Number of product states.
-    pub fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.state.len()
     }
 
     /// The trace letter of product state `v`: its world label and the environment
     /// bits of its cell's representative.
-    pub fn letter(&self, world: &World, classes: &Classes<'_>, v: u32) -> (u64, u64) {
+    pub(super) fn letter(&self, world: &World, classes: &Classes<'_>, v: u32) -> (u64, u64) {
         let (cells, c) = self.class(classes, v);
         (world.label(self.state[v as usize]), cells.rep[c as usize])
     }
 
     /// The partition of product state `v`'s world state and its cell there.
-    pub fn class<'c>(&self, classes: &'c Classes<'_>, v: u32) -> (&'c Cells, u32) {
+    pub(super) fn class<'c>(&self, classes: &'c Classes<'_>, v: u32) -> (&'c Cells, u32) {
         let v = v as usize;
         (classes.part(self.part[v]), self.cell[v])
     }
 
     /// Explore every product state reachable from the initial ones.
-    pub fn explore(l: &Loop<'_>, classes: &mut Classes<'_>) -> Result<Product> {
+    pub(super) fn explore(l: &Loop<'_>, classes: &mut Classes<'_>) -> Result<Product> {
         let n_task = l.monitors.watches.len();
         let mut p = Product {
             state: Vec::new(),
@@ -292,7 +287,7 @@ impl Product {
     }
 
     /// The predecessor graph (the successor graph reversed), in CSR form.
-    pub fn reversed(&self) -> (Vec<u32>, Vec<u32>) {
+    pub(super) fn reversed(&self) -> (Vec<u32>, Vec<u32>) {
         let n = self.len();
         let mut start = vec![0u32; n + 1];
         for &w in &self.succ {

@@ -30,7 +30,7 @@ pub(super) struct Sets<'a> {
 
 impl<'a> Sets<'a> {
     /// Sets over the valuations of `env`.
-    pub fn new(env: &'a EnvSpace) -> Sets<'a> {
+    pub(super) fn new(env: &'a EnvSpace) -> Sets<'a> {
         let k = env.props.len() as u32;
         if k <= MAX_TABLE_VARS {
             Sets {
@@ -48,12 +48,12 @@ impl<'a> Sets<'a> {
     }
 
     /// Every valuation.
-    pub fn all(&self) -> Set {
+    pub(super) fn all(&self) -> Set {
         self.constant(true)
     }
 
     /// Every valuation, or none.
-    pub fn constant(&self, v: bool) -> Set {
+    pub(super) fn constant(&self, v: bool) -> Set {
         match (&self.bdds, v) {
             (None, true) => Set::Table(self.full),
             (None, false) => Set::Table(0),
@@ -63,7 +63,7 @@ impl<'a> Sets<'a> {
     }
 
     /// Whether `a` is empty.
-    pub fn is_empty(&self, a: Set) -> bool {
+    pub(super) fn is_empty(&self, a: Set) -> bool {
         match a {
             Set::Table(t) => t == 0,
             Set::Node(b) => b.is_false(),
@@ -71,7 +71,7 @@ impl<'a> Sets<'a> {
     }
 
     /// Whether `a` is empty or every valuation.
-    pub fn is_const(&self, a: Set) -> bool {
+    pub(super) fn is_const(&self, a: Set) -> bool {
         match a {
             Set::Table(t) => t == 0 || t == self.full,
             Set::Node(b) => b.is_const(),
@@ -102,7 +102,7 @@ impl<'a> Sets<'a> {
     }
 
     /// The complement of `a`.
-    pub fn not(&mut self, a: Set) -> Set {
+    pub(super) fn not(&mut self, a: Set) -> Set {
         match (a, &mut self.bdds) {
             (Set::Table(t), _) => Set::Table(!t & self.full),
             (Set::Node(b), Some(bdds)) => Set::Node(bdds.not(b)),
@@ -111,7 +111,7 @@ impl<'a> Sets<'a> {
     }
 
     /// The intersection.
-    pub fn and(&mut self, a: Set, b: Set) -> Set {
+    pub(super) fn and(&mut self, a: Set, b: Set) -> Set {
         match (a, b, &mut self.bdds) {
             (Set::Table(x), Set::Table(y), _) => Set::Table(x & y),
             (Set::Node(x), Set::Node(y), Some(bdds)) => Set::Node(bdds.and(x, y)),
@@ -120,7 +120,7 @@ impl<'a> Sets<'a> {
     }
 
     /// The union.
-    pub fn or(&mut self, a: Set, b: Set) -> Set {
+    pub(super) fn or(&mut self, a: Set, b: Set) -> Set {
         match (a, b, &mut self.bdds) {
             (Set::Table(x), Set::Table(y), _) => Set::Table(x | y),
             (Set::Node(x), Set::Node(y), Some(bdds)) => Set::Node(bdds.or(x, y)),
@@ -139,7 +139,7 @@ impl<'a> Sets<'a> {
 
     /// One set per proposition read (where it holds) when every class must be one
     /// valuation (`EnvSpace::singletons`), else none.
-    pub fn singletons(&mut self) -> Vec<Set> {
+    pub(super) fn singletons(&mut self) -> Vec<Set> {
         if !self.env.singletons {
             return Vec::new();
         }
@@ -152,7 +152,7 @@ impl<'a> Sets<'a> {
     }
 
     /// The numerically least valuation of `a` (a bitset over `Symbols::env`), if any.
-    pub fn least(&self, a: Set) -> Option<u64> {
+    pub(super) fn least(&self, a: Set) -> Option<u64> {
         match (a, &self.bdds) {
             (Set::Table(t), _) => (t != 0).then(|| self.valuation(t.trailing_zeros())),
             (Set::Node(b), Some(bdds)) => bdds.any_sat(b).map(|x| self.env.bits(x)),
@@ -161,7 +161,7 @@ impl<'a> Sets<'a> {
     }
 
     /// Whether valuation `bits` (a bitset over `Symbols::env`) is in `a`.
-    pub fn contains(&self, a: Set, bits: u64) -> bool {
+    pub(super) fn contains(&self, a: Set, bits: u64) -> bool {
         match (a, &self.bdds) {
             (Set::Table(t), _) => {
                 let v = self
@@ -189,7 +189,7 @@ impl<'a> Sets<'a> {
     }
 
     /// The valuations where `e` holds at a state labelled `label`.
-    pub fn formula(&mut self, e: &BoolExpr, label: u64) -> Set {
+    pub(super) fn formula(&mut self, e: &BoolExpr, label: u64) -> Set {
         match e {
             BoolExpr::Const(v) => self.constant(*v),
             BoolExpr::Prop(Prop::Agent(i)) => {

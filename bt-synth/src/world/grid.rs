@@ -8,16 +8,12 @@
 // crate's interface; errors are cold and returned once per load, so boxing buys nothing.
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_GRID_CELLS;
 use crate::world::{Layout, World};
 
 /// The action names of every gridworld, in action-index order (`stay` is
 /// [`STAY`](crate::world::STAY), then the directions in [`Direction::ALL`] order).
 pub const GRID_ACTIONS: [&str; 5] = ["stay", "north", "south", "east", "west"];
-
-/// The largest grid accepted, in cells (2048 x 2048). The world's tables take a few
-/// dozen bytes per cell and synthesis is far slower than loading, so a larger map is
-/// almost certainly a mistake; failing early beats exhausting memory.
-pub const MAX_GRID_CELLS: usize = 1 << 22;
 
 /// A compass move on a grid. Row 0 is the top row, so `North` decreases the row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -14,7 +14,7 @@ pub(crate) use classes::LabelClasses;
 pub use draw::draw_path;
 
 pub use explicit::{ExplicitSpec, Transition, MAX_ACTIONS};
-pub use grid::{Direction, DirectionSet, GridSpec, GRID_ACTIONS, MAX_GRID_CELLS};
+pub use grid::{Direction, DirectionSet, GridSpec, GRID_ACTIONS};
 
 /// A hint that `x` will be read soon: the backward searches are chains of dependent
 /// loads at scattered states, and asking for an entry a few queue places ahead hides
@@ -74,7 +74,7 @@ pub(crate) struct InMove {
 
 impl InMove {
     /// A class id too large for [`InMove::class`]: read it from the label classes.
-    pub const LOOK_UP: u16 = u16::MAX;
+    pub(crate) const LOOK_UP: u16 = u16::MAX;
 }
 
 /// A finite transition system `T = <S, A, tau, s0, AP, lambda>`.

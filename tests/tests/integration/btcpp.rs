@@ -15,11 +15,12 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use bt_synth::export::btcpp::{export as btcpp, tree_id, Options};
+use bt_synth::ltl::{BoolExpr, Prop};
 use bt_synth::synthesize;
+use bt_synth::tree::{Action, Condition, Entry, MoveTable, Node};
 use bt_synth::Spec;
-use bt_synth::{btcpp_tree_id as tree_id, export_btcpp as btcpp, BtcppOptions as Options};
-use bt_synth::{Action, Condition, Entry, MoveTable, Node, Tree};
-use bt_synth::{BoolExpr, Prop};
+use bt_synth::Tree;
 use bt_synth_runtime::Status;
 use bt_tests::tools::Tool;
 use bt_tests::{env_inputs, first_difference, generated::CASES, machine_trace, Step, Trace};

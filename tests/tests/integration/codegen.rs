@@ -6,7 +6,7 @@ use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use bt_synth::build::Builder;
-use bt_synth::{CodegenOptions as Options, SpecInput};
+use bt_synth::codegen::{Options, SpecInput};
 use proc_macro2::{TokenStream, TokenTree};
 
 bt_synth_runtime::synthesize!(mod example_1 from "../examples/specs/paper-example-1.toml");
@@ -34,7 +34,8 @@ fn tokens(written: &str, module: &str) -> TokenStream {
         path,
         display: written.to_string(),
     };
-    bt_synth::generate_module(&input, &Options::new(module)).unwrap_or_else(|e| panic!("{e}"))
+    bt_synth::codegen::generate_module(&input, &Options::new(module))
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -61,9 +62,9 @@ fn builder_file_is_the_macro_expansion_formatted() {
         };
         let mut opts = Options::new(module);
         opts.include_spec = false;
-        let untracked = bt_synth::generate_module(&input, &opts).unwrap();
-        let expansion = bt_synth::format_module(untracked).unwrap();
-        assert!(bt_synth::format_module(tokens(written, module))
+        let untracked = bt_synth::codegen::generate_module(&input, &opts).unwrap();
+        let expansion = bt_synth::codegen::format(untracked).unwrap();
+        assert!(bt_synth::codegen::format(tokens(written, module))
             .unwrap()
             .contains("include_str!"));
         let file = out_file(module);

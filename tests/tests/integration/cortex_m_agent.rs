@@ -6,8 +6,8 @@ use std::fmt::Write;
 use std::path::Path;
 
 use bt_synth::synthesize;
-use bt_synth::Layout;
-use bt_synth::Machine;
+use bt_synth::tree::Machine;
+use bt_synth::world::Layout;
 use bt_synth::Spec;
 
 /// The agent's environment (see its `main.rs`): an LCG raising the alarm about one tick

@@ -8,7 +8,7 @@
 
 use std::path::Path;
 
-use bt_synth::{format_module, generate_module, CodegenOptions, SpecInput};
+use bt_synth::codegen::{self, generate_module, Options, SpecInput};
 
 /// The specs (relative to the repository) and their golden files' names: the paper's
 /// three examples (grids; derived assumptions; `FG` and transition assumptions), the
@@ -31,11 +31,11 @@ fn codegen_output(spec: &str, module: &str) -> String {
         path: repo().join(spec),
         display: spec.to_string(),
     };
-    let mut opts = CodegenOptions::new(module);
+    let mut opts = Options::new(module);
     // As the command: a printed file tracks no spec (no absolute path in it).
     opts.include_spec = false;
     generate_module(&input, &opts)
-        .and_then(format_module)
+        .and_then(codegen::format)
         .unwrap_or_else(|e| panic!("{spec}: {e}"))
 }
 

@@ -8,7 +8,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use bt_synth::Strategy;
+use bt_synth::simulate::Strategy;
 use bt_tests::cli::{self, CheckOptions, SimulateOptions};
 use bt_tests::tools::Tool;
 

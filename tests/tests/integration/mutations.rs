@@ -6,11 +6,12 @@
 
 use std::path::{Path, PathBuf};
 
+use bt_synth::ltl::{BoolExpr, Prop};
+use bt_synth::tree::{Action, Node, NodeId};
+use bt_synth::verify::Verdict;
 use bt_synth::Spec;
-use bt_synth::Verdict;
+use bt_synth::Tree;
 use bt_synth::{synthesize, Synthesis};
-use bt_synth::{Action, Node, NodeId, Tree};
-use bt_synth::{BoolExpr, Prop};
 
 fn example(name: &str) -> PathBuf {
     Path::new(bt_examples::SPEC_DIR).join(name)
@@ -26,7 +27,7 @@ fn test_spec(name: &str) -> PathBuf {
 fn synthesized(path: &Path) -> (Spec, Synthesis) {
     let spec = Spec::load(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let syn = synthesize(&spec).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let v = bt_synth::verify_synthesis(&spec, &syn).unwrap();
+    let v = bt_synth::verify::verify_synthesis(&spec, &syn).unwrap();
     assert!(
         v.is_verified(),
         "the unmutated tree must verify: {}",
@@ -38,7 +39,8 @@ fn synthesized(path: &Path) -> (Spec, Synthesis) {
 /// Verify `tree` (a mutation of `syn.tree`) and assert it violates `conjunct` first.
 fn assert_violates(spec: &Spec, syn: &Synthesis, tree: &Tree, conjunct: &str) {
     assert_ne!(tree, &syn.tree, "the mutation changed nothing");
-    let v = bt_synth::verify(spec, tree, &bt_synth::assumptions_of(spec, syn)).unwrap();
+    let v =
+        bt_synth::verify::verify(spec, tree, &bt_synth::verify::assumptions_of(spec, syn)).unwrap();
     println!("{}: {}", spec.source.name, v.summary());
     match &v {
         Verdict::Counterexample { counterexample, .. } => {
@@ -96,8 +98,8 @@ fn action_to(spec: &Spec, s: u32, prop: &str, labelled: bool) -> u8 {
 fn always_wait(t: &mut Tree, name: &str) {
     let m = move_named(t, name);
     for e in &mut t.moves[m].entries {
-        if e.action != bt_synth::Entry::NONE {
-            e.action = bt_synth::STAY;
+        if e.action != bt_synth::tree::Entry::NONE {
+            e.action = bt_synth::world::STAY;
         }
     }
 }

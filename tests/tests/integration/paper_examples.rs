@@ -28,7 +28,7 @@ fn example_1_reaches_a_and_b_then_cycles_c_e_f_never_in_b_or_c_under_alarm() {
                 .iter()
                 .filter(|t| t.env_true.iter().any(|e| e == "alarm"))
                 .count();
-            if strategy != bt_synth::Strategy::Cooperative {
+            if strategy != bt_synth::simulate::Strategy::Cooperative {
                 assert!(
                     alarm_hits > 0,
                     "{strategy:?}: the environment never raised the alarm"
@@ -175,7 +175,7 @@ fn example_3_run(name: &str, trap_col: usize, other_col: usize) {
                 trace
                     .iter()
                     .any(|t| t.state == sb && t.env_true.iter().any(|e| e == warning))
-                    || strategy != bt_synth::Strategy::Adversarial,
+                    || strategy != bt_synth::simulate::Strategy::Adversarial,
                 "{name}: the adversary never made the agent wait"
             );
         }

@@ -9,7 +9,7 @@
 //! it fails; `BT_PROPTEST_START=N` starts it at seed `N`, for seeds not run before.
 
 use bt_synth::synthesize;
-use bt_synth::{verify_synthesis, Verdict};
+use bt_synth::verify::{verify_synthesis, Verdict};
 use bt_synth::{ErrorKind, Source, Spec};
 use bt_tests::gen::{case, case_from, Case};
 use proptest::prelude::*;
@@ -19,7 +19,7 @@ fn memoryless(choice: &[u8]) -> bt_synth::Tree {
     bt_tests::memoryless_tree(
         choice
             .iter()
-            .map(|&action| bt_synth::Entry { action, guard: 0 })
+            .map(|&action| bt_synth::tree::Entry { action, guard: 0 })
             .collect(),
     )
 }
@@ -209,7 +209,7 @@ fn no_memoryless_tree_wins_where_synthesis_finds_no_solution() {
         let c = case(seed);
         let spec = Spec::parse(Source::new("case.toml", c.text.clone())).expect("loads");
         let world = &spec.world;
-        if !matches!(world.layout(), bt_synth::Layout::Explicit { .. })
+        if !matches!(world.layout(), bt_synth::world::Layout::Explicit { .. })
             || world.num_states() > 4
             || synthesize(&spec).is_ok()
         {
@@ -224,8 +224,8 @@ fn no_memoryless_tree_wins_where_synthesis_finds_no_solution() {
         loop {
             let choice: Vec<u8> = pick.iter().zip(&options).map(|(&i, o)| o[i]).collect();
             strategies += 1;
-            let verdict =
-                bt_synth::verify(&spec, &memoryless(&choice), &declared).expect("verifiable");
+            let verdict = bt_synth::verify::verify(&spec, &memoryless(&choice), &declared)
+                .expect("verifiable");
             if verdict.is_verified() {
                 misses.push(format!(
                     "seed {seed}: the memoryless strategy {choice:?} verifies\n{}",

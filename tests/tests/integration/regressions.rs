@@ -48,7 +48,7 @@ fn races_assumed_away_together_never_leave_the_environment_nothing() {
 fn a_response_the_steady_region_cannot_serve_is_served_on_the_way_in() {
     let spec = load("response-served-on-entry.toml");
     let syn = synthesize(&spec).expect("solvable: s0 -> s1 -> s3, then stay");
-    let verdict = bt_synth::verify_synthesis(&spec, &syn).expect("verifiable");
+    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
     assert!(verdict.is_verified(), "{verdict:?}");
     assert_eq!(syn.derived_formula(), "true");
 }
@@ -78,7 +78,7 @@ fn waiting_for_a_one_tick_event_then_stepping_in_and_out() {
 fn a_race_guard_is_evaluated_on_the_valuation_it_was_computed_for() {
     let spec = load("race-guard-on-the-target-valuation.toml");
     let syn = synthesize(&spec).expect("solvable with derived assumptions");
-    let verdict = bt_synth::verify_synthesis(&spec, &syn).expect("verifiable");
+    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
     assert!(verdict.is_verified(), "{verdict:?}");
     let mut strict = spec.clone();
     strict.mode = bt_synth::Mode::Strict;
@@ -134,7 +134,7 @@ fn both_games_give_a_verified_tree_when_no_step_has_triggered_yet() {
 fn derived(name: &str) -> String {
     let spec = load(name);
     let syn = synthesize(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
-    let verdict = bt_synth::verify_synthesis(&spec, &syn).expect("verifiable");
+    let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).expect("verifiable");
     assert!(verdict.is_verified(), "{name}: {verdict:?}");
     syn.derived_formula()
 }

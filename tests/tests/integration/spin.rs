@@ -14,10 +14,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use bt_synth::export_promela_tree as promela_tree;
+use bt_synth::export::promela::export_tree as promela_tree;
+use bt_synth::ltl::{AssumptionPart, BoolExpr};
 use bt_synth::synthesize;
-use bt_synth::{Action, Entry, Machine, MoveTable, Node, Tree};
-use bt_synth::{AssumptionPart, BoolExpr};
+use bt_synth::tree::{Action, Entry, Machine, MoveTable, Node};
+use bt_synth::Tree;
 use bt_synth::{Source, Spec};
 use bt_tests::tools::Tool;
 
@@ -377,7 +378,7 @@ fn spin_simulates_a_model_of_64_environment_propositions() {
     let names = numbered(64);
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
     let spec = swap_world("sixty-four", "p", &names, "GF P", "");
-    let env = |i: u16| BoolExpr::Prop(bt_synth::Prop::Env(i));
+    let env = |i: u16| BoolExpr::Prop(bt_synth::ltl::Prop::Env(i));
     // `(e0 & !e1) | (e2 & !e3) | ...`: reads every proposition.
     let guard = (0..32)
         .map(|j| env(2 * j).and(env(2 * j + 1).not()))
@@ -417,7 +418,7 @@ fn synthesized(file: &str) -> (Spec, Tree, Vec<AssumptionPart>) {
     let path = Path::new(bt_examples::SPEC_DIR).join(file);
     let spec = Spec::load(&path).unwrap_or_else(|e| panic!("{file}: {e}"));
     let syn = synthesize(&spec).unwrap_or_else(|e| panic!("{file}: {e}"));
-    let assumptions = bt_synth::assumptions_of(&spec, &syn);
+    let assumptions = bt_synth::verify::assumptions_of(&spec, &syn);
     (spec, syn.tree, assumptions)
 }
 
@@ -513,17 +514,17 @@ fn check(case: &Case) -> String {
 
     // Our verifier on the same closed loop must agree with SPIN, and a conjunct it
     // reports broken must be one SPIN refutes too.
-    let ours = bt_synth::verify(&case.spec, &case.tree, &case.assumptions)
+    let ours = bt_synth::verify::verify(&case.spec, &case.tree, &case.assumptions)
         .unwrap_or_else(|e| panic!("{}: our verifier fails: {e}", case.name));
     match &ours {
-        bt_synth::Verdict::Verified { .. } => {
+        bt_synth::verify::Verdict::Verified { .. } => {
             assert_eq!(
                 whole.errors, 0,
                 "{}: our verifier says verified, SPIN finds a violation",
                 case.name
             )
         }
-        bt_synth::Verdict::Counterexample { counterexample, .. } => {
+        bt_synth::verify::Verdict::Counterexample { counterexample, .. } => {
             assert!(
                 whole.errors >= 1,
                 "{}: our verifier breaks `{}`, SPIN finds nothing",
@@ -543,7 +544,7 @@ fn check(case: &Case) -> String {
                 counterexample.conjunct
             );
         }
-        bt_synth::Verdict::Vacuous { vacuity, .. } => {
+        bt_synth::verify::Verdict::Vacuous { vacuity, .. } => {
             panic!(
                 "{}: our verifier finds the assumptions vacuous: {}",
                 case.name, vacuity.reason

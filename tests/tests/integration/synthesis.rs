@@ -26,7 +26,7 @@ map = """
 "##;
 
 /// The tree's move table toward `goal`.
-fn move_to_goal(syn: &bt_synth::Synthesis) -> &bt_synth::MoveTable {
+fn move_to_goal(syn: &bt_synth::Synthesis) -> &bt_synth::tree::MoveTable {
     syn.tree
         .moves
         .iter()

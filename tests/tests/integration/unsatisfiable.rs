@@ -1,7 +1,8 @@
 //! "No solution" is a result: each class of unsatisfiable task names the conjunct, the
 //! state it was checked from and why, and points at the conjunct in the spec.
 
-use bt_synth::{synthesize, Error, ErrorKind, Explanation};
+use bt_synth::error::Explanation;
+use bt_synth::{synthesize, Error, ErrorKind};
 use bt_tests::inline;
 
 /// A one-row grid spec; `legend` adds to `"#" = ["obstacle"]` and `"." = []`.

@@ -5,9 +5,9 @@
 
 use std::path::{Path, PathBuf};
 
-use bt_synth::Entry;
+use bt_synth::tree::Entry;
+use bt_synth::verify::{VacuityKind, Verdict};
 use bt_synth::{ErrorKind, Spec};
-use bt_synth::{VacuityKind, Verdict};
 use bt_tests::cli::{self, CheckOptions};
 
 const EXAMPLES: [&str; 5] = [
@@ -52,7 +52,7 @@ fn check(path: &Path, opts: &CheckOptions) -> Result<String, (u8, String)> {
 /// Synthesize and verify `path`, print the figures, and return the verdict.
 fn verify_and_report(path: &Path) -> Verdict {
     let spec = Spec::load(path).unwrap();
-    let (syn, verdict) = bt_synth::internals::synthesize_verified(&spec)
+    let (syn, verdict) = bt_synth::verify::synthesize_verified(&spec)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let s = verdict.stats();
     println!(
@@ -104,7 +104,7 @@ fn every_shipped_spec_that_has_a_solution_verifies() {
                 continue;
             };
             if let Ok(syn) = bt_synth::synthesize(&spec) {
-                let verdict = bt_synth::verify_synthesis(&spec, &syn).unwrap();
+                let verdict = bt_synth::verify::verify_synthesis(&spec, &syn).unwrap();
                 assert!(
                     verdict.is_verified(),
                     "{}: {}",
@@ -145,11 +145,11 @@ fn a_hand_built_solution_verifies_and_synthesis_finds_one_too() {
         };
     }
     let tree = bt_tests::memoryless_tree(entries);
-    let v = bt_synth::verify(&spec, &tree, &[]).unwrap();
+    let v = bt_synth::verify::verify(&spec, &tree, &[]).unwrap();
     assert!(v.is_verified(), "{}", v.summary());
     // Synthesis must solve it too: `G(K -> G R)` is not `G R`.
     let syn = bt_synth::synthesize(&spec).expect("synthesis solves reach-then-invariance.toml");
-    assert!(bt_synth::verify_synthesis(&spec, &syn)
+    assert!(bt_synth::verify::verify_synthesis(&spec, &syn)
         .unwrap()
         .is_verified());
 }
@@ -336,14 +336,14 @@ fn vacuity_is_reported() {
     assert_eq!(v["verdict"]["vacuity"]["kind"], "dead_end");
     let spec = Spec::load(&spec_path).unwrap();
     let syn = bt_synth::synthesize(&spec).unwrap();
-    let mut all = bt_synth::assumptions_of(&spec, &syn);
+    let mut all = bt_synth::verify::assumptions_of(&spec, &syn);
     all.extend(
-        bt_synth::parse_assumptions("G alarm", &spec.symbols)
+        bt_synth::ltl::parse_assumptions("G alarm", &spec.symbols)
             .unwrap()
             .into_iter()
             .map(|c| c.kind),
     );
-    let v = bt_synth::verify(&spec, &syn.tree, &all).unwrap();
+    let v = bt_synth::verify::verify(&spec, &syn.tree, &all).unwrap();
     assert_eq!(
         v.vacuity().unwrap().kind,
         VacuityKind::NoFairRun,
@@ -358,13 +358,13 @@ fn synthesis_can_verify_itself() {
     let path = scratch("self-verify.toml");
     std::fs::write(&path, format!("verify = true\n{text}")).unwrap();
     let spec = Spec::load(&path).unwrap();
-    assert!(spec.verify && bt_synth::internals::self_check_requested(&spec));
+    assert!(spec.verify && bt_synth::verify::self_check_requested(&spec));
     cli::synth(&path, None, false).unwrap_or_else(|f| panic!("{}", f.error));
     cli::simulate(
         &path,
         cli::SimulateOptions {
             steps: 10,
-            strategy: bt_synth::Strategy::Random,
+            strategy: bt_synth::simulate::Strategy::Random,
             seed: 1,
             map: false,
             map_every_tick: false,

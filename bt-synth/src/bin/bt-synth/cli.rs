@@ -1,18 +1,25 @@
-//! The `bt-synth` command's subcommands as functions returning their output, so tests
-//! can run them without a process.
+//! The `bt-synth` command's subcommands as functions returning their output (or a
+//! [`Failure`] with its exit code), which `main` prints. The tests run the binary
+//! (`bt-synth/tests/`, `tests/tests/integration/cli.rs`).
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
 use serde_json::json;
 
-use bt_synth::internals::{self, Progress};
+use bt_synth::export::{btcpp, dot, json, promela};
+use bt_synth::files::{display_name, read_capped};
 use bt_synth::limits::{max_tree_bytes, MAX_SIM_STEPS};
-use bt_synth::{
-    assumption_text, assumptions_of, parse_assumptions, simulate as run, synthesize, verify,
-    AssumptionPart, Derived, Error, ErrorKind, Layout, Mode, Run, Spec, Strategy, Synthesis,
-    TraceStep as Step, Tree, Verdict,
+use bt_synth::ltl::{parse_assumptions, AssumptionPart};
+use bt_synth::simulate::{self, Run, Strategy};
+use bt_synth::verify::{
+    assumption_text, assumptions_of, self_check_requested, synthesize_verified, unverified_error,
+    verify, Step, Verdict,
 };
+use bt_synth::world::Layout;
+use bt_synth::{render, synthesize, Derived, Error, ErrorKind, Mode, Spec, Synthesis, Tree};
+
+use crate::progress::Progress;
 
 /// The formats `bt-synth export` writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -54,9 +61,9 @@ impl Failure {
 /// What a command returns: its standard output, or a [`Failure`].
 pub type Outcome = Result<String, Failure>;
 
-/// A JSON document as printed: schema 1 (see [`bt_synth::JSON_SCHEMA`]), pretty, one line feed.
+/// A JSON document as printed: schema 1 (see [`json::SCHEMA`]), pretty, one line feed.
 fn json_text(fields: serde_json::Value) -> String {
-    let doc = internals::json_document(fields);
+    let doc = json::document(fields);
     json_line(serde_json::to_string_pretty(&doc))
 }
 
@@ -158,8 +165,8 @@ fn synthesized(path: &Path, mode: Option<Mode>, json: bool) -> Result<(Spec, Syn
     let _progress = Progress::start(&format!("synthesizing {}", path.display()), !json);
     // Synthesis checks its own output when the spec or (debug builds) the environment
     // asks, so that a wrong tree never reaches the user silently.
-    let syn = if internals::self_check_requested(&spec) {
-        internals::synthesize_verified(&spec).map(|(syn, _)| syn)
+    let syn = if self_check_requested(&spec) {
+        synthesize_verified(&spec).map(|(syn, _)| syn)
     } else {
         synthesize(&spec)
     }
@@ -179,7 +186,7 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
         });
         // The tree is written as it goes: a large world's tables built as one `Value`
         // first took gigabytes.
-        let doc = internals::json_document_with_tree(fields, &syn.tree);
+        let doc = json::document_with_tree(fields, &syn.tree);
         return Ok(json_line(serde_json::to_string_pretty(&doc)));
     }
     let mut s = String::new();
@@ -206,12 +213,12 @@ pub fn synth(path: &Path, mode: Option<Mode>, json: bool) -> Outcome {
 /// `bt-synth codegen SPEC`: the module `synthesize!` would generate, formatted, without
 /// its `include_str!` of the spec (that tracks rebuilds inside a crate and would put
 /// this machine's absolute path into the printed file). The path is read relative to
-/// the current directory and named by [`internals::display_name`].
+/// the current directory and named by [`display_name`].
 pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
-    use bt_synth::{CodegenOptions as Options, SpecInput};
-    let written = internals::display_name(path);
+    use bt_synth::codegen::{self, Options, SpecInput};
+    let written = display_name(path);
     let module = module.map_or_else(
-        || internals::snake_name(&path.file_stem().unwrap_or_default().to_string_lossy()),
+        || codegen::module_name(&path.file_stem().unwrap_or_default().to_string_lossy()),
         str::to_string,
     );
     let input = SpecInput::File {
@@ -220,8 +227,8 @@ pub fn codegen(path: &Path, module: Option<&str>) -> Outcome {
     };
     let mut opts = Options::new(module);
     opts.include_spec = false;
-    bt_synth::generate_module(&input, &opts)
-        .and_then(bt_synth::format_module)
+    codegen::generate_module(&input, &opts)
+        .and_then(codegen::format)
         .map_err(|e| Failure::from_error(e, false))
 }
 
@@ -245,7 +252,7 @@ pub fn all_assumptions(spec: &Spec, syn: &Synthesis) -> Vec<AssumptionPart> {
 }
 
 /// `bt-synth simulate SPEC`, its output collected (see [`simulate_to`]).
-// The command itself calls the streaming/`_with` form; the tests call this.
+// The command itself streams; the tests crate (`bt_tests::cli`) calls this.
 #[allow(dead_code)]
 pub fn simulate(path: &Path, opts: SimulateOptions, json: bool) -> Outcome {
     let mut out = Vec::new();
@@ -295,10 +302,10 @@ pub fn simulate_to(
 /// as `serde_json` would print it whole, one step at a time.
 fn simulate_json(
     syn: &Synthesis,
-    trace: impl Iterator<Item = bt_synth::SimStep>,
+    trace: impl Iterator<Item = simulate::Step>,
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
-    let head = serde_json::to_string_pretty(&internals::json_document(
+    let head = serde_json::to_string_pretty(&json::document(
         json!({ "ok": true, "derived_assumptions": syn.derived }),
     ))
     .unwrap_or_default();
@@ -329,7 +336,7 @@ fn simulate_json(
 fn simulate_text(
     spec: &Spec,
     syn: &Synthesis,
-    trace: impl Iterator<Item = bt_synth::SimStep>,
+    trace: impl Iterator<Item = simulate::Step>,
     opts: &SimulateOptions,
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
@@ -363,7 +370,7 @@ fn simulate_text(
         let cells: Vec<u32> = (0..visited.len() as u32)
             .filter(|&s| visited[s as usize])
             .collect();
-        let map = bt_synth::draw_path(&spec.world, &cells, &[], last);
+        let map = bt_synth::world::draw_path(&spec.world, &cells, &[], last);
         if !map.is_empty() {
             writeln!(out, "map of the run (* visited, X where it ended):")?;
             out.write_all(map.as_bytes())?;
@@ -388,24 +395,6 @@ pub fn draw(spec: &Spec, at: u32) -> String {
     s
 }
 
-/// `bt-synth export SPEC --format FORMAT [-o FILE [--force]]`: synthesize, then write
-/// the result in `format`, to `out` if given (the output is then empty), else to the
-/// returned text. Files are written as [`internals::write_file`] does: never the spec, an
-/// existing file only if `force`.
-// The command itself calls the streaming/`_with` form; the tests call this.
-#[allow(dead_code)]
-pub fn export(path: &Path, format: ExportFormat, out: Option<&Path>, force: bool) -> Outcome {
-    export_with(
-        path,
-        format,
-        out,
-        &ExportOptions {
-            force,
-            ..ExportOptions::default()
-        },
-    )
-}
-
 /// Options of `bt-synth export` beyond the format and the output file.
 #[derive(Clone, Debug, Default)]
 pub struct ExportOptions {
@@ -418,8 +407,11 @@ pub struct ExportOptions {
     pub force: bool,
 }
 
-/// [`export()`] with [`ExportOptions`].
-pub fn export_with(
+/// `bt-synth export SPEC --format FORMAT [-o FILE [--force]]`: synthesize, then write
+/// the result in `format`, to `out` if given (the output is then empty), else to the
+/// returned text. Files are written as [`bt_synth::files::write_file`] does: never the
+/// spec, an existing file only if `opts.force`.
+pub fn export(
     path: &Path,
     format: ExportFormat,
     out: Option<&Path>,
@@ -428,13 +420,13 @@ pub fn export_with(
     let (spec, syn) = synthesized(path, None, false)?;
     let fail = |e: Error| Failure::from_error(e, false);
     let text = match format {
-        ExportFormat::Promela => bt_synth::export_promela(&spec, &syn).map_err(fail)?,
+        ExportFormat::Promela => promela::export(&spec, &syn).map_err(fail)?,
         ExportFormat::Btcpp => {
-            let options = bt_synth::BtcppOptions {
-                main_tree: bt_synth::btcpp_tree_id(&spec),
+            let options = btcpp::Options {
+                main_tree: btcpp::tree_id(&spec),
                 ports: opts.ports,
             };
-            let b = bt_synth::export_btcpp(&spec, &syn.tree, &options).map_err(fail)?;
+            let b = btcpp::export(&spec, &syn.tree, &options).map_err(fail)?;
             let sidecar = opts
                 .sidecar
                 .clone()
@@ -446,8 +438,7 @@ pub fn export_with(
             b.xml
         }
         ExportFormat::Dot => {
-            bt_synth::export_dot(&syn.tree, &spec.symbols, &bt_synth::btcpp_tree_id(&spec))
-                .map_err(fail)?
+            dot::export(&syn.tree, &spec.symbols, &btcpp::tree_id(&spec)).map_err(fail)?
         }
     };
     match out {
@@ -460,7 +451,7 @@ pub fn export_with(
 }
 
 fn write_file(file: &Path, text: &str, force: bool, spec: &Path) -> Result<(), Failure> {
-    internals::write_file(file, text.as_bytes(), force, &[spec])
+    bt_synth::files::write_file(file, text.as_bytes(), force, &[spec])
         .map_err(|e| Failure::from_error(e, false))
 }
 
@@ -487,7 +478,7 @@ fn checked_tree(spec: &Spec, opts: &CheckOptions, json: bool) -> Result<Checked,
             let mut all: Vec<AssumptionPart> =
                 spec.assumptions.iter().map(|a| a.kind.clone()).collect();
             all.extend(derived.iter().cloned());
-            (tree, all, Vec::new(), internals::display_name(file))
+            (tree, all, Vec::new(), display_name(file))
         }
         None => {
             let syn = synthesize(spec).map_err(fail)?;
@@ -531,15 +522,15 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
     let fail = |e: Error| Failure::from_error(e, false);
     let progress = Progress::start(&format!("drawing {}", path.display()), true);
     let svg = match opts.what {
-        RenderWhat::World => bt_synth::render_world(&spec, None),
+        RenderWhat::World => render::world(&spec, None),
         RenderWhat::Tree => {
             let syn = synthesize(&spec).map_err(fail)?;
-            bt_synth::render_tree(&syn.tree, &spec.symbols)
+            render::tree(&syn.tree, &spec.symbols)
         }
         RenderWhat::Run => {
             let syn = synthesize(&spec).map_err(fail)?;
             let r = &opts.run;
-            let steps = run(
+            let steps = simulate::simulate(
                 &spec,
                 &syn.tree,
                 &all_assumptions(&spec, &syn),
@@ -547,7 +538,7 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
                 r.steps,
                 r.seed,
             );
-            bt_synth::render_world(&spec, Some(&bt_synth::Overlay::run(&steps)))
+            render::world(&spec, Some(&render::Overlay::run(&steps)))
         }
         RenderWhat::Counterexample => {
             let (tree, assumptions, _, origin) = checked_tree(&spec, &opts.check, false)?;
@@ -563,7 +554,7 @@ pub fn render(path: &Path, opts: &RenderOptions, out: Option<&Path>, force: bool
                     format!("the tree ({origin}) {why}: there is no counterexample to draw"),
                 )));
             };
-            bt_synth::render_world(&spec, Some(&bt_synth::Overlay::lasso(c)))
+            render::world(&spec, Some(&render::Overlay::lasso(c)))
         }
     }
     .map_err(fail)?;
@@ -607,7 +598,7 @@ pub fn check(path: &Path, opts: &CheckOptions, json: bool) -> Outcome {
     if verdict.is_verified() {
         return Ok(out);
     }
-    let mut error = internals::unverified_error(&verdict, &format!("the tree ({origin})"));
+    let mut error = unverified_error(&verdict, &format!("the tree ({origin})"));
     // The report on standard output already shows the run.
     error.notes.clear();
     Err(Failure {
@@ -634,9 +625,9 @@ fn parse_formula(text: &str, spec: &Spec) -> Result<Vec<AssumptionPart>, Error> 
 /// --format json` (an object with `tree` and `derived_assumptions`), or a bare tree.
 /// Validated against the spec's world.
 pub fn read_tree(file: &Path, spec: &Spec) -> Result<(Tree, Vec<AssumptionPart>), Error> {
-    let name = internals::display_name(file);
+    let name = display_name(file);
     let cap = max_tree_bytes(spec.world.num_states());
-    let bytes = internals::read_capped(file, &name, "tree", cap)?;
+    let bytes = read_capped(file, &name, "tree", cap)?;
     let text = String::from_utf8(bytes).map_err(|e| {
         Error::new(
             ErrorKind::Tree,
@@ -660,16 +651,16 @@ pub fn parse_tree(
         .with_help("give the output of `bt-synth synth --format json`, or its `tree` field")
     };
     // Read without a `Value` of the tree: a large world's tables are millions of entries.
-    let doc = internals::TreeDocument::parse(text).map_err(bad)?;
+    let doc = json::TreeDocument::parse(text).map_err(bad)?;
     match &doc.schema {
         None => {}
-        Some(v) if v.as_u64() == Some(u64::from(bt_synth::JSON_SCHEMA)) => {}
+        Some(v) if v.as_u64() == Some(u64::from(json::SCHEMA)) => {}
         Some(v) => {
             return Err(Error::new(
                 ErrorKind::Tree,
                 format!(
                     "`{name}` has schema {v}; this bt-synth reads schema {}",
-                    bt_synth::JSON_SCHEMA
+                    json::SCHEMA
                 ),
             ))
         }
@@ -819,7 +810,7 @@ fn write_steps(s: &mut String, steps: &[Step], mark: Option<usize>, first: usize
     }
 }
 
-/// The grid with a run drawn on it (see [`bt_synth::draw_path`]).
+/// The grid with a run drawn on it (see [`bt_synth::world::draw_path`]).
 pub fn draw_path(spec: &Spec, prefix: &[u32], cycle: &[u32], mark: Option<u32>) -> String {
-    bt_synth::draw_path(&spec.world, prefix, cycle, mark)
+    bt_synth::world::draw_path(&spec.world, prefix, cycle, mark)
 }

@@ -10,6 +10,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 
 mod cli;
+mod progress;
 
 /// Synthesize correct-by-construction behavior trees from LTL specs.
 #[derive(Parser)]
@@ -185,11 +186,11 @@ enum Env {
     Cooperative,
 }
 
-fn strategy(env: Env) -> bt_synth::Strategy {
+fn strategy(env: Env) -> bt_synth::simulate::Strategy {
     match env {
-        Env::Random => bt_synth::Strategy::Random,
-        Env::Adversarial => bt_synth::Strategy::Adversarial,
-        Env::Cooperative => bt_synth::Strategy::Cooperative,
+        Env::Random => bt_synth::simulate::Strategy::Random,
+        Env::Adversarial => bt_synth::simulate::Strategy::Adversarial,
+        Env::Cooperative => bt_synth::simulate::Strategy::Cooperative,
     }
 }
 
@@ -203,7 +204,7 @@ fn main() -> ExitCode {
             return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
-    bt_synth::internals::enable_progress(!cli.quiet && std::io::stderr().is_terminal());
+    progress::enable(!cli.quiet && std::io::stderr().is_terminal());
     let outcome = match cli.command {
         Command::Parse { spec, format } => cli::parse(&spec, matches!(format, Format::Json)),
         Command::Synth { spec, mode, format } => cli::synth(
@@ -252,7 +253,7 @@ fn main() -> ExitCode {
             sidecar,
             ports,
             force,
-        } => cli::export_with(
+        } => cli::export(
             &spec,
             match format {
                 ExportFormat::Promela => cli::ExportFormat::Promela,

@@ -27,12 +27,12 @@ use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, TaskPart};
 use crate::spec::Spec;
 use crate::world::{LabelClasses, World};
 
-pub use crate::game::arena::{BitKind, Goal};
+pub(crate) use crate::game::arena::{BitKind, Goal};
 
 /// How one monitor bit updates at a node: set where `set` holds, cleared where `clear`
 /// holds (disjoint from `set`), kept elsewhere. Both are diagrams over the answer `e'`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Update {
+pub(crate) struct Update {
     /// Where the bit becomes 1.
     pub set: Bdd,
     /// Where the bit becomes 0.
@@ -43,7 +43,7 @@ pub struct Update {
 /// the triggered transition assumptions that matter there (those whose `c` is not
 /// `true` at it): the others allow every answer and record nothing.
 #[derive(Clone, Debug)]
-pub struct NodeKind {
+pub(crate) struct NodeKind {
     /// The class of the state the agent moved to.
     pub class: usize,
     /// The valuations the environment may answer with.
@@ -61,12 +61,12 @@ pub struct NodeKind {
 }
 
 /// A symbolic condition on positions, per label class: a diagram over `(e, m)`.
-pub type ClassCond = Vec<Bdd>;
+pub(crate) type ClassCond = Vec<Bdd>;
 
 /// The valuations at a state that trigger the same transition assumptions (among those
 /// that matter after its moves), with the moves from them.
 #[derive(Clone, Debug)]
-pub struct Split {
+pub(crate) struct Split {
     /// The triggered transition assumptions (bit `k`: the `k`-th).
     pub pattern: u32,
     /// The valuations.
@@ -77,7 +77,7 @@ pub struct Split {
 
 /// A move of the world from a part of a state's valuations.
 #[derive(Clone, Copy, Debug)]
-pub struct Move {
+pub(crate) struct Move {
     /// The world action.
     pub action: u8,
     /// The state it leads to.
@@ -92,7 +92,7 @@ pub struct Move {
 }
 
 /// The symbolic game of one spec under a list of assumptions.
-pub struct SymArena<'a> {
+pub(crate) struct SymArena<'a> {
     /// The world.
     pub world: &'a World,
     /// The decision diagrams.
@@ -147,7 +147,7 @@ pub struct SymArena<'a> {
 
 impl<'a> SymArena<'a> {
     /// The game of `spec` with `task` (some of its conjuncts) under `assumptions`.
-    pub fn for_task(
+    pub(crate) fn for_task(
         spec: &'a Spec,
         task: &[Conjunct<TaskPart>],
         assumptions: &[AssumptionPart],
@@ -711,35 +711,35 @@ impl<'a> SymArena<'a> {
 
     /// The label class of state `s`.
     #[inline]
-    pub fn class(&self, s: u32) -> usize {
+    pub(crate) fn class(&self, s: u32) -> usize {
         self.classes.of(s)
     }
 
     /// The valuations of state `s` split by the transition assumptions they trigger, with
     /// the moves from each part.
-    pub fn splits(&self, s: u32) -> &[Split] {
+    pub(crate) fn splits(&self, s: u32) -> &[Split] {
         &self.splits[s as usize]
     }
 
     /// The node kinds that occur.
-    pub fn nodes(&self) -> &[NodeKind] {
+    pub(crate) fn nodes(&self) -> &[NodeKind] {
         &self.nodes
     }
 
     /// Node kind `n`.
-    pub fn node(&self, n: usize) -> &NodeKind {
+    pub(crate) fn node(&self, n: usize) -> &NodeKind {
         &self.nodes[n]
     }
 
     /// The kind of the node after a move to a state of class `ct` from valuations that
     /// trigger `pattern`, if such a node occurs in the game.
-    pub fn kind_of(&self, ct: usize, pattern: u32) -> Option<usize> {
+    pub(crate) fn kind_of(&self, ct: usize, pattern: u32) -> Option<usize> {
         self.kind_of.get(&(ct, pattern & self.matters[ct])).copied()
     }
 
     /// Where the agent at a state of class `cs` may not move to a state of class `ct`:
     /// the valuations that fire a `G(q -> X p)` whose `p` fails at `ct`.
-    pub fn blocked(&mut self, cs: usize, ct: usize) -> Bdd {
+    pub(crate) fn blocked(&mut self, cs: usize, ct: usize) -> Bdd {
         let fail = self.nr_fail[ct];
         if fail == 0 {
             return Bdd::FALSE;
@@ -757,7 +757,7 @@ impl<'a> SymArena<'a> {
 
     /// The monitor values at which every answer of a node of kind `kind` lies in `x` (a
     /// diagram over `(e, m)` at the node's state): `forall e'. allowed -> x[m := upd]`.
-    pub fn node_all(&mut self, x: Bdd, kind: usize) -> Bdd {
+    pub(crate) fn node_all(&mut self, x: Bdd, kind: usize) -> Bdd {
         let n = &self.nodes[kind];
         let (allowed, subst) = (n.allowed, n.subst.clone());
         let after = self.bdd.compose(x, &subst);
@@ -765,7 +765,7 @@ impl<'a> SymArena<'a> {
     }
 
     /// The monitor values at which some answer of a node of kind `kind` lies in `x`.
-    pub fn node_some(&mut self, x: Bdd, kind: usize) -> Bdd {
+    pub(crate) fn node_some(&mut self, x: Bdd, kind: usize) -> Bdd {
         let n = &self.nodes[kind];
         let (allowed, subst) = (n.allowed, n.subst.clone());
         let after = self.bdd.compose(x, &subst);
@@ -774,7 +774,7 @@ impl<'a> SymArena<'a> {
 
     /// The positions the environment may answer with at a node of kind `kind` from the
     /// monitor values `m` (a diagram over the bits): `allowed & m'` updated bit by bit.
-    pub fn image(&mut self, m: Bdd, kind: usize) -> Bdd {
+    pub(crate) fn image(&mut self, m: Bdd, kind: usize) -> Bdd {
         let n = self.nodes[kind].clone();
         let mut r = self.bdd.and(m, n.allowed);
         for (j, u) in n.update.iter().enumerate() {
@@ -794,19 +794,19 @@ impl<'a> SymArena<'a> {
     }
 
     /// The variable of monitor bit `j`.
-    pub fn bit_var(&self, j: usize) -> Var {
+    pub(crate) fn bit_var(&self, j: usize) -> Var {
         (self.env.len() + j) as Var
     }
 
     /// `f` at a state labelled `label`, over the valuation variables (every environment
     /// proposition `f` names must be among the mentioned ones).
-    pub fn formula(&mut self, f: &BoolExpr, label: u64) -> Bdd {
+    pub(crate) fn formula(&mut self, f: &BoolExpr, label: u64) -> Bdd {
         let var_of = &self.var_of;
         f.to_bdd(&mut self.bdd, label, &|p| var_of.get(&p).copied())
     }
 
     /// The cube of monitor bits: those of `set` set and those of `clear` clear.
-    pub fn bit_cube(&mut self, set: u64, clear: u64) -> Bdd {
+    pub(crate) fn bit_cube(&mut self, set: u64, clear: u64) -> Bdd {
         let lits: Vec<(Var, bool)> = (0..self.bits.len())
             .filter(|j| (set | clear) >> j & 1 == 1)
             .map(|j| (self.bit_var(j), set >> j & 1 == 1))

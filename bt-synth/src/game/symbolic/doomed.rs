@@ -6,7 +6,7 @@ use super::arena::SymArena;
 use crate::bdd::Bdd;
 
 /// Per state, the valuations from which the environment has doomed itself.
-pub fn doomed(g: &mut SymArena<'_>) -> Vec<Bdd> {
+pub(crate) fn doomed(g: &mut SymArena<'_>) -> Vec<Bdd> {
     let ns = g.ns;
     let any_dead = g.nodes().iter().any(|n| n.allowed.is_false());
     let mut every_node_serves = true;

@@ -17,7 +17,7 @@ use crate::tree::{Entry, MoveTable, Tree};
 
 /// The most monitor bits one goal's strategy may read (one `Move` per reached pattern
 /// of them).
-pub const MAX_READ_BITS: usize = 12;
+pub(crate) const MAX_READ_BITS: usize = 12;
 
 struct Symbolic<'g, 'a> {
     g: &'g mut SymArena<'a>,
@@ -34,7 +34,7 @@ struct Symbolic<'g, 'a> {
 }
 
 /// The tree implementing `sol` (which must win).
-pub fn extract(
+pub(crate) fn extract(
     spec: &Spec,
     g: &mut SymArena<'_>,
     sol: &Solution,

@@ -8,14 +8,14 @@ use crate::bdd::Bdd;
 
 /// The positions from which the environment can meet every `GF b` and `FG` assumption
 /// whatever the agent does.
-pub fn env_wins(g: &mut SymArena<'_>) -> Set {
+pub(crate) fn env_wins(g: &mut SymArena<'_>) -> Set {
     env_wins_against(g, false)
 }
 
 /// Whether the environment can keep the assumptions from some initial valuation against
 /// every move of the world the agent makes (the symbolic form of
 /// [`crate::game::keep::keepable`]).
-pub fn keepable(g: &mut SymArena<'_>) -> bool {
+pub(crate) fn keepable(g: &mut SymArena<'_>) -> bool {
     if g.initial.is_false() {
         return false;
     }

@@ -4,11 +4,11 @@
 //! environment's self-doom ([`doomed`]), where it can keep its assumptions ([`keep`]) and the tree ([`extract`]) read off the same
 //! diagrams. Its cost grows with the diagrams' sizes, not with `2^|e| * 2^|m|`.
 
-pub mod arena;
-pub mod doomed;
-pub mod extract;
-pub mod keep;
-pub mod solve;
+pub(crate) mod arena;
+pub(crate) mod doomed;
+pub(crate) mod extract;
+pub(crate) mod keep;
+pub(crate) mod solve;
 
 #[cfg(test)]
 mod tests;

@@ -17,11 +17,11 @@ use crate::bdd::{Bdd, FxMap};
 use crate::world::STAY;
 
 /// A set of positions: per world state, a diagram over `(e, m)`.
-pub type Set = Vec<Bdd>;
+pub(crate) type Set = Vec<Bdd>;
 
 /// One entry of a strategy at a state: the action taken at the positions `guard`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Entry {
+pub(crate) struct Entry {
     /// When the positions were won (each action leads to lower ranks, or waits).
     pub rank: u32,
     /// The world action.
@@ -33,19 +33,19 @@ pub struct Entry {
 
 /// A winning strategy: per goal (at least one), per state, its entries.
 #[derive(Clone, Debug, Default)]
-pub struct Strategy {
+pub(crate) struct Strategy {
     on: bool,
     tables: Vec<Vec<Vec<Entry>>>,
 }
 
 impl Strategy {
     /// Number of goal tables.
-    pub fn goals(&self) -> usize {
+    pub(crate) fn goals(&self) -> usize {
         self.tables.len()
     }
 
     /// Goal `k`'s entries at state `s`.
-    pub fn at(&self, k: usize, s: u32) -> &[Entry] {
+    pub(crate) fn at(&self, k: usize, s: u32) -> &[Entry] {
         self.tables
             .get(k)
             .and_then(|t| t.get(s as usize))
@@ -55,7 +55,7 @@ impl Strategy {
 
 /// The solved game.
 #[derive(Clone, Debug)]
-pub struct Solution {
+pub(crate) struct Solution {
     /// The winning region.
     pub win: Set,
     /// Whether every initial position is winning (and there is one).
@@ -91,19 +91,19 @@ struct MoveOption {
 }
 
 /// Solve the game.
-pub fn solve(g: &mut SymArena<'_>) -> Solution {
+pub(crate) fn solve(g: &mut SymArena<'_>) -> Solution {
     run(g, None, true)
 }
 
 /// Whether every initial position is winning, without recording a strategy.
-pub fn wins(g: &mut SymArena<'_>) -> bool {
+pub(crate) fn wins(g: &mut SymArena<'_>) -> bool {
     run(g, None, false).wins
 }
 
 /// Solve the game with the agent kept inside `allowed` (everywhere when `None`):
 /// [`super::keep::env_wins`] is the region to pass when a strategy found without it wins
 /// only vacuously.
-pub fn solve_within(g: &mut SymArena<'_>, allowed: Option<&Set>) -> Solution {
+pub(crate) fn solve_within(g: &mut SymArena<'_>, allowed: Option<&Set>) -> Solution {
     run(g, allowed, true)
 }
 
