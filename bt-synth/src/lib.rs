@@ -2,20 +2,36 @@
 //! transition system, environment assumptions and a task in an LTL fragment
 //! (Colledanchise, Murray, Ögren).
 //!
-//! The API is flat: load a [`Spec`], [`synthesize`] a [`Tree`], [`verify`] it, then turn
-//! it into a typed Rust module ([`generate_module`], or [`build::Builder`] from a build
-//! script), export it for other tools ([`export_btcpp`], [`export_dot`],
-//! [`export_promela`], [`tree_to_json`]), draw it ([`render_world`], [`render_tree`]) or
-//! [`simulate`] it. Every size limit is a constant in [`limits`]. Any failure is an
-//! [`Error`]: its [`ErrorKind`], a message, where in the spec it points, secondary
-//! [`Label`]s, notes, a help line and, when there is no solution, an [`Explanation`].
+//! The root holds the pipeline's main path: load a [`Spec`] (from a file, or a
+//! [`Source`] string; its [`Mode`] says whether missing assumptions may be derived),
+//! [`synthesize`] it into a [`Synthesis`] (the [`Tree`] and the [`Derived`] assumptions),
+//! and read any failure as an [`Error`] with its [`ErrorKind`] ([`Result`] is its
+//! alias). Everything else lives in a module, under a name that needs no renaming:
+//!
+//! - [`synthesis`]: the same [`synthesize`], [`Synthesis`], [`Derived`], and its
+//!   [`Stats`](synthesis::Stats);
+//! - [`verify`]: the exhaustive checker of a closed loop ([`verify::verify`],
+//!   [`verify::verify_synthesis`]) and its [`Verdict`](verify::Verdict);
+//! - [`simulate`]: closed-loop runs against a simulated environment;
+//! - [`codegen`]: the typed Rust module `synthesize!` expands to; [`build`]: the same
+//!   from a build script;
+//! - [`export`]: one module per other tool's format ([`export::btcpp`],
+//!   [`export::dot`], [`export::json`], [`export::promela`]), each with an `export`
+//!   function; [`render`]: SVG pictures of the world, a run or the tree;
+//! - [`tree`], [`ltl`], [`world`]: the IR and its interpreter, formulas and their parts,
+//!   the transition system; [`error`]: the parts of an [`Error`] (locations, labels, the
+//!   explanation of no solution);
+//! - [`limits`]: every size limit; [`files`]: the capped reads and safe writes the
+//!   library and the `bt-synth` command share.
 //!
 //! Features: `format` (default) pretty-prints generated modules with prettyplease;
 //! `json` (default) has the JSON and BehaviorTree.CPP exports and their serde_json; `cli`
 //! builds the `bt-synth` command. The `synthesize!` macro uses none of them.
 //!
 //! ```
-//! use bt_synth::{synthesize, verify_synthesis, Source, Spec};
+//! use bt_synth::export::dot;
+//! use bt_synth::verify::verify_synthesis;
+//! use bt_synth::{codegen, synthesize, Source, Spec};
 //!
 //! // A corridor: reach the dock once, then visit the lab for ever, never on an obstacle.
 //! let text = r#"
@@ -41,14 +57,14 @@
 //! assert!(synthesis.derived.is_empty(), "no environment to assume anything about");
 //!
 //! // Synthesis verifies its trees already; the verifier is also there for trees from
-//! // elsewhere (`bt_synth::verify`).
+//! // elsewhere (`bt_synth::verify::verify`).
 //! assert!(verify_synthesis(&spec, &synthesis)?.is_verified());
 //!
 //! // The typed module `synthesize!` expands to, and the tree for Graphviz.
-//! let module = bt_synth::generate(&spec, &synthesis, &bt_synth::CodegenOptions::new("corridor"))?;
+//! let module = codegen::generate(&spec, &synthesis, &codegen::Options::new("corridor"))?;
 //! assert!(module.to_string().contains("mod corridor"));
-//! let dot = bt_synth::export_dot(&synthesis.tree, &spec.symbols, "corridor")?;
-//! assert!(dot.starts_with("digraph"));
+//! let graph = dot::export(&synthesis.tree, &spec.symbols, "corridor")?;
+//! assert!(graph.starts_with("digraph"));
 //!
 //! // A task with no solution says why, and where.
 //! let never_dock = text.replace("F dock & GF lab", "F dock & G !dock");
@@ -81,10 +97,11 @@ pub mod tree;
 pub mod verify;
 pub mod world;
 
-/// Synthesis: [`synthesize`] a spec's tree, with the environment assumptions it needs
-/// beyond the declared ones ([`Derived`]) and what it cost ([`Stats`]). Every tree is
-/// verified before it is returned; [`verify`](crate::verify) checks trees from elsewhere.
 pub mod synthesis {
+    //! Synthesis: [`synthesize`] a spec's tree, with the environment assumptions it
+    //! needs beyond the declared ones ([`Derived`]) and what it cost ([`Stats`]). Every
+    //! tree is verified before it is returned; [`crate::verify`] checks trees from
+    //! elsewhere.
     pub use crate::synth::{synthesize, Derived, Stats, Synthesis};
 }
 

@@ -47,6 +47,9 @@ pub const MAX_TREE_DEPTH: usize = 256;
 /// certainly a mistake; failing early beats exhausting memory.
 pub const MAX_GRID_CELLS: usize = 1 << 22;
 
+/// The most actions an explicit world may name besides `stay` (actions are `u8`).
+pub const MAX_ACTIONS: usize = u8::MAX as usize - 1;
+
 /// The most agent propositions of a spec: a state's labels are a `u64` bitset.
 pub const MAX_AGENT_PROPS: usize = 64;
 

@@ -7,7 +7,7 @@
 //! valuations from the most significant bit and "the `i`-th valuation" and "the greatest"
 //! are walks down it. Each strategy's choice is the one a scan of every valuation would
 //! make (see [`Strategy`]); only the adversary's search for a valuation that makes the
-//! agent wait is bounded, by [`MAX_CLASSES`].
+//! agent wait is bounded, to 256 classes of valuations a tick.
 
 use std::collections::HashMap;
 

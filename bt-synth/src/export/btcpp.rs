@@ -135,7 +135,7 @@ pub fn tree_id(spec: &Spec) -> String {
 
 /// The BT.CPP node that runs our control node `control` (its memory, if any, is put on
 /// the blackboard, see the module docs).
-pub fn control_id(control: Control) -> &'static str {
+pub(crate) fn control_id(control: Control) -> &'static str {
     match control {
         Control::Sequence => "ReactiveSequence",
         Control::Fallback => "ReactiveFallback",
@@ -472,7 +472,7 @@ impl Writer<'_> {
 
 /// A Boolean formula as JSON: `true`, `false`, `{"label": name}` (a world label),
 /// `{"env": name}`, `{"not": e}`, `{"and" | "or" | "implies" | "iff": [a, b]}`.
-pub fn expr_json(e: &BoolExpr, symbols: &Symbols) -> Value {
+pub(crate) fn expr_json(e: &BoolExpr, symbols: &Symbols) -> Value {
     let pair = |op: &str, a: &BoolExpr, b: &BoolExpr| json!({ op: [expr_json(a, symbols), expr_json(b, symbols)] });
     match e {
         BoolExpr::Const(v) => json!(v),

@@ -241,9 +241,10 @@ impl AssumptionPart {
 }
 
 /// The accepted task shapes, for error messages.
-pub const TASK_SHAPES: &str = "G p, F p, GF p, FG p, G(q -> F p), G(q -> GF p), G(q -> FG p), \
+pub(crate) const TASK_SHAPES: &str =
+    "G p, F p, GF p, FG p, G(q -> F p), G(q -> GF p), G(q -> FG p), \
 G(q -> X p), G(q -> p), G(q -> G p), joined by & (p over agent propositions, q over any)";
 
 /// The accepted assumption shapes, for error messages.
-pub const ASSUMPTION_SHAPES: &str =
+pub(crate) const ASSUMPTION_SHAPES: &str =
     "G b, GF b, FG b, G(b -> X c), FG(b -> X c), joined by & (b, c over any propositions)";

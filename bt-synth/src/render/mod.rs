@@ -84,7 +84,7 @@ pub fn world(spec: &Spec, overlay: Option<&Overlay>) -> Result<String> {
 
 /// `s` escaped for XML text and attribute values (the SVG pictures and the
 /// BehaviorTree.CPP export).
-pub fn xml_escape(s: &str) -> String {
+pub(crate) fn xml_escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {

@@ -6,10 +6,11 @@ use std::collections::HashMap;
 use toml::Spanned;
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_ACTIONS;
 use crate::source::Source;
 use crate::spec::names::{check_name, error_at, AgentProps};
 use crate::spec::raw::RawWorld;
-use crate::world::{ExplicitSpec, Transition, World, GRID_ACTIONS, MAX_ACTIONS, STAY};
+use crate::world::{ExplicitSpec, Transition, World, GRID_ACTIONS, STAY};
 
 /// Name -> index, rejecting duplicates (`what` names the list in messages).
 fn index<'a>(

@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::ltl::BoolExpr;
 
+pub use bt_runtime::{Status, TreeError};
 pub use run::{Machine, Memory, TickOutcome};
 pub(crate) use validate::check_formula;
 

@@ -48,7 +48,7 @@ pub use lasso::Step;
 
 /// The environment variable that, in debug builds, makes synthesis verify its output
 /// (`BT_SYNTH_VERIFY=1`), as `verify = true` in a spec does in every build.
-pub const VERIFY_ENV_VAR: &str = "BT_SYNTH_VERIFY";
+pub(crate) const VERIFY_ENV_VAR: &str = "BT_SYNTH_VERIFY";
 
 /// The size of the explored closed loop and the time it took.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]

@@ -8,14 +8,12 @@
 // crate's interface; errors are cold and returned once per load, so boxing buys nothing.
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::limits::MAX_ACTIONS;
 use crate::world::{Layout, World, NO_STATE};
-
-/// The most actions an explicit world may name besides `stay` (actions are `u8`).
-pub const MAX_ACTIONS: usize = u8::MAX as usize - 1;
 
 /// One transition of an explicit world.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Transition {
+pub(crate) struct Transition {
     /// Source state index.
     pub from: u32,
     /// Index into [`ExplicitSpec::actions`] (so `0` is the first named action, not `stay`).
@@ -26,7 +24,7 @@ pub struct Transition {
 
 /// An explicit world ready to be built.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ExplicitSpec {
+pub(crate) struct ExplicitSpec {
     /// State names; state `i` is `states[i]`.
     pub states: Vec<String>,
     /// Action names, without the implicit `stay`.
@@ -45,7 +43,7 @@ impl ExplicitSpec {
     /// Build the transition system, with `stay` at index 0 and the named actions after it.
     /// Linear in states x actions plus transitions. Fails (without a location) only if the
     /// parts are inconsistent, which the spec loader rules out with located errors first.
-    pub fn build(self) -> Result<World> {
+    pub(crate) fn build(self) -> Result<World> {
         let ExplicitSpec {
             states,
             actions,

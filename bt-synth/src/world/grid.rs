@@ -13,11 +13,11 @@ use crate::world::{Layout, World};
 
 /// The action names of every gridworld, in action-index order (`stay` is
 /// [`STAY`](crate::world::STAY), then the directions in [`Direction::ALL`] order).
-pub const GRID_ACTIONS: [&str; 5] = ["stay", "north", "south", "east", "west"];
+pub(crate) const GRID_ACTIONS: [&str; 5] = ["stay", "north", "south", "east", "west"];
 
 /// A compass move on a grid. Row 0 is the top row, so `North` decreases the row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Direction {
+pub(crate) enum Direction {
     /// One row up.
     North,
     /// One row down.
@@ -30,7 +30,7 @@ pub enum Direction {
 
 impl Direction {
     /// All four, in action-index order.
-    pub const ALL: [Direction; 4] = [
+    pub(crate) const ALL: [Direction; 4] = [
         Direction::North,
         Direction::South,
         Direction::East,
@@ -38,17 +38,17 @@ impl Direction {
     ];
 
     /// The move's name as specs and action lists spell it (`"north"`, ...).
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         GRID_ACTIONS[self.action() as usize]
     }
 
     /// The direction called `name`, if any.
-    pub fn from_name(name: &str) -> Option<Direction> {
+    pub(crate) fn from_name(name: &str) -> Option<Direction> {
         Direction::ALL.into_iter().find(|d| d.name() == name)
     }
 
     /// The move's action index in a gridworld (1 to 4; 0 is `stay`).
-    pub fn action(self) -> u8 {
+    pub(crate) fn action(self) -> u8 {
         match self {
             Direction::North => 1,
             Direction::South => 2,
@@ -59,7 +59,13 @@ impl Direction {
 
     /// The target of the move from `(row, col)` on a `rows` x `cols` grid, or `None`
     /// when it would leave the map.
-    pub fn step(self, row: usize, col: usize, rows: usize, cols: usize) -> Option<(usize, usize)> {
+    pub(crate) fn step(
+        self,
+        row: usize,
+        col: usize,
+        rows: usize,
+        cols: usize,
+    ) -> Option<(usize, usize)> {
         match self {
             Direction::North => row.checked_sub(1).map(|r| (r, col)),
             Direction::South => (row + 1 < rows).then_some((row + 1, col)),
@@ -75,21 +81,21 @@ impl Direction {
 
 /// A set of [`Direction`]s: the moves by which a cell may be entered.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct DirectionSet(u8);
+pub(crate) struct DirectionSet(u8);
 
 impl DirectionSet {
     /// Every direction: an ordinary cell.
-    pub const ALL: DirectionSet = DirectionSet(0b1111);
+    pub(crate) const ALL: DirectionSet = DirectionSet(0b1111);
     /// No direction: a cell nothing can move into.
-    pub const NONE: DirectionSet = DirectionSet(0);
+    pub(crate) const NONE: DirectionSet = DirectionSet(0);
 
     /// Whether `d` is in the set.
-    pub fn contains(self, d: Direction) -> bool {
+    pub(crate) fn contains(self, d: Direction) -> bool {
         self.0 & d.bit() != 0
     }
 
     /// Add `d`.
-    pub fn insert(&mut self, d: Direction) {
+    pub(crate) fn insert(&mut self, d: Direction) {
         self.0 |= d.bit();
     }
 }
@@ -106,7 +112,7 @@ impl FromIterator<Direction> for DirectionSet {
 
 /// A gridworld ready to be built: every vector is row-major with `rows * cols` entries.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct GridSpec {
+pub(crate) struct GridSpec {
     /// Number of rows.
     pub rows: usize,
     /// Number of columns.
@@ -128,7 +134,7 @@ impl GridSpec {
     /// map or into a cell that may not be entered that way leaves the agent in place.
     /// Linear in the number of cells. Fails (without a location) only if the parts are
     /// inconsistent, which the spec loader rules out with located errors first.
-    pub fn build(self) -> Result<World> {
+    pub(crate) fn build(self) -> Result<World> {
         let GridSpec {
             rows,
             cols,

@@ -13,8 +13,8 @@ pub(crate) use classes::LabelClasses;
 
 pub use draw::draw_path;
 
-pub use explicit::{ExplicitSpec, Transition, MAX_ACTIONS};
-pub use grid::{Direction, DirectionSet, GridSpec, GRID_ACTIONS};
+pub(crate) use explicit::{ExplicitSpec, Transition};
+pub(crate) use grid::{Direction, DirectionSet, GridSpec, GRID_ACTIONS};
 
 /// A hint that `x` will be read soon: the backward searches are chains of dependent
 /// loads at scattered states, and asking for an entry a few queue places ahead hides
@@ -35,7 +35,7 @@ pub(crate) fn prefetch_write<T>(x: Option<&T>) {
 }
 
 /// Marks an action that is not available in a state.
-pub const NO_STATE: u32 = u32::MAX;
+pub(crate) const NO_STATE: u32 = u32::MAX;
 
 /// The index of the null action `stay` (paper Assumption 1) in every world.
 pub const STAY: u8 = 0;

@@ -1,6 +1,7 @@
 //! The `bt-synth` command's subcommands as functions returning their output (or a
-//! [`Failure`] with its exit code), which `main` prints. The tests run the binary
-//! (`bt-synth/tests/`, `tests/tests/integration/cli.rs`).
+//! `Failure` with its exit code), which `main` prints. The tests run the binary
+//! (`bt-synth/tests/`, `tests/tests/integration/cli.rs`) or, to read the output as data,
+//! these functions (`bt_tests::cli` compiles this file too).
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
