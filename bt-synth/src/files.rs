@@ -5,6 +5,10 @@
 //! file beside the target, renamed over it only once complete, so a failed write never
 //! leaves a truncated file; they never overwrite an input, replace an existing file
 //! only when forced, and never write through a symbolic link.
+//!
+//! [`Spec::load`](crate::Spec::load) reads through [`read_capped`] and
+//! [`Builder`](crate::build::Builder) writes through [`write_file`]; the `bt-synth`
+//! command reads its tree files and writes its outputs through them too.
 
 use std::fs::{self, File, OpenOptions};
 use std::io::{Read, Write};
@@ -224,7 +228,7 @@ mod tests {
     use super::*;
 
     fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("bt-fsio-{}-{name}", std::process::id()));
+        let dir = std::env::temp_dir().join(format!("bt-files-{}-{name}", std::process::id()));
         let _ = fs::remove_dir_all(&dir);
         fs::create_dir_all(&dir).unwrap();
         dir

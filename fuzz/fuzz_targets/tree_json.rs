@@ -13,6 +13,9 @@ use libfuzzer_sys::fuzz_target;
 #[allow(dead_code)]
 #[path = "../../bt-synth/src/bin/bt-synth/cli.rs"]
 mod cli;
+#[allow(dead_code)]
+#[path = "../../bt-synth/src/bin/bt-synth/progress.rs"]
+mod progress;
 use cli::parse_tree;
 
 const SPEC: &str = r##"

@@ -12,7 +12,7 @@ mod world;
 pub use tree::tree;
 
 use crate::error::Result;
-use crate::simulate::Step as SimStep;
+use crate::simulate;
 use crate::spec::Spec;
 use crate::verify::Counterexample;
 
@@ -46,7 +46,7 @@ pub enum PathKind {
 impl Overlay {
     /// The path of a simulated run.
     #[must_use]
-    pub fn run(steps: &[SimStep]) -> Overlay {
+    pub fn run(steps: &[simulate::Step]) -> Overlay {
         Overlay {
             kind: PathKind::Run,
             states: steps.iter().map(|s| s.state).collect(),

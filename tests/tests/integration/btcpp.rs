@@ -15,7 +15,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use bt_synth::export::btcpp::{export as btcpp, tree_id, Options};
+use bt_synth::export::btcpp::{self, tree_id, Options};
 use bt_synth::ltl::{BoolExpr, Prop};
 use bt_synth::synthesize;
 use bt_synth::tree::{Action, Condition, Entry, MoveTable, Node};
@@ -144,7 +144,8 @@ fn btcpp_engine_ticks_like_the_interpreter() {
             main_tree: tree_id(spec),
             ports: false,
         };
-        let out = btcpp(spec, tree, &options).unwrap_or_else(|e| panic!("{name}: export: {e}"));
+        let out =
+            btcpp::export(spec, tree, &options).unwrap_or_else(|e| panic!("{name}: export: {e}"));
         let xml = dir.join(format!("{name}.xml"));
         let sidecar = dir.join(format!("{name}.json"));
         std::fs::write(&xml, &out.xml).unwrap();

@@ -14,7 +14,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use bt_synth::export::promela::export_tree as promela_tree;
+use bt_synth::export::promela;
 use bt_synth::ltl::{AssumptionPart, BoolExpr};
 use bt_synth::synthesize;
 use bt_synth::tree::{Action, Entry, Machine, MoveTable, Node};
@@ -394,7 +394,7 @@ fn spin_simulates_a_model_of_64_environment_propositions() {
         .join("spin")
         .join("sixty-four");
     std::fs::create_dir_all(&dir).unwrap();
-    let model = promela_tree(&case.spec, &case.tree, &case.assumptions).unwrap();
+    let model = promela::export_tree(&case.spec, &case.tree, &case.assumptions).unwrap();
     std::fs::write(dir.join("model.pml"), &model).unwrap();
     run(&dir, "spin", &["-a", "model.pml"]);
     run(&dir, "gcc", &["-DNOREDUCE", "-O2", "-o", "pan", "pan.c"]);
@@ -477,7 +477,7 @@ fn check(case: &Case) -> String {
         .join("spin")
         .join(case.name.replace(' ', "-"));
     std::fs::create_dir_all(&dir).unwrap();
-    let model = promela_tree(&case.spec, &case.tree, &case.assumptions)
+    let model = promela::export_tree(&case.spec, &case.tree, &case.assumptions)
         .unwrap_or_else(|e| panic!("export failed: {e}"));
     std::fs::write(dir.join("model.pml"), model).unwrap();
     for old in ["model.pml.trail", "pan"] {
