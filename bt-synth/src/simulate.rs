@@ -7,7 +7,7 @@
 //! valuations from the most significant bit and "the `i`-th valuation" and "the greatest"
 //! are walks down it. Each strategy's choice is the one a scan of every valuation would
 //! make (see [`Strategy`]); only the adversary's search for a valuation that makes the
-//! agent wait is bounded, by [`MAX_CLASSES`].
+//! agent wait is bounded, to 256 classes of valuations a tick.
 
 use std::collections::HashMap;
 
@@ -86,7 +86,9 @@ const MAX_CLASSES: usize = 1 << 8;
 /// depend on node ids).
 const MAX_DIAGRAM_NODES: usize = 1 << 18;
 
-/// A small deterministic generator (splitmix64), so runs repeat for a seed.
+/// A small deterministic generator (splitmix64), so runs repeat for a seed: the one the
+/// simulator draws from, for callers (tests, benchmarks) that want cases that repeat
+/// without a dependency.
 pub struct Rng(u64);
 
 impl Rng {

@@ -5,7 +5,7 @@
 
 use std::sync::OnceLock;
 
-use bt_synth::Machine;
+use bt_synth::tree::Machine;
 use bt_synth::{Source, Spec};
 use libfuzzer_sys::fuzz_target;
 
@@ -13,6 +13,9 @@ use libfuzzer_sys::fuzz_target;
 #[allow(dead_code)]
 #[path = "../../bt-synth/src/bin/bt-synth/cli.rs"]
 mod cli;
+#[allow(dead_code)]
+#[path = "../../bt-synth/src/bin/bt-synth/progress.rs"]
+mod progress;
 use cli::parse_tree;
 
 const SPEC: &str = r##"
@@ -56,5 +59,5 @@ fuzz_target!(|data: &[u8]| {
     }
     let mut assumptions: Vec<_> = spec.assumptions.iter().map(|a| a.kind.clone()).collect();
     assumptions.extend(derived);
-    let _ = bt_synth::verify(spec, &tree, &assumptions);
+    let _ = bt_synth::verify::verify(spec, &tree, &assumptions);
 });

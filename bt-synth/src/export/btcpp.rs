@@ -135,7 +135,7 @@ pub fn tree_id(spec: &Spec) -> String {
 
 /// The BT.CPP node that runs our control node `control` (its memory, if any, is put on
 /// the blackboard, see the module docs).
-pub fn control_id(control: Control) -> &'static str {
+pub(crate) fn control_id(control: Control) -> &'static str {
     match control {
         Control::Sequence => "ReactiveSequence",
         Control::Fallback => "ReactiveFallback",
@@ -185,7 +185,7 @@ const LEAVES: [(&str, &str, &str); 4] = [
 ];
 
 /// The BehaviorTree.CPP v4 XML of `tree` in `spec`'s world, and its sidecar.
-pub fn btcpp<'a>(spec: &'a Spec, tree: &'a Tree, options: &Options) -> Result<Btcpp<'a>> {
+pub fn export<'a>(spec: &'a Spec, tree: &'a Tree, options: &Options) -> Result<Btcpp<'a>> {
     Machine::new(tree).check().map_err(|e| {
         Error::new(
             ErrorKind::Tree,
@@ -472,7 +472,7 @@ impl Writer<'_> {
 
 /// A Boolean formula as JSON: `true`, `false`, `{"label": name}` (a world label),
 /// `{"env": name}`, `{"not": e}`, `{"and" | "or" | "implies" | "iff": [a, b]}`.
-pub fn expr_json(e: &BoolExpr, symbols: &Symbols) -> Value {
+pub(crate) fn expr_json(e: &BoolExpr, symbols: &Symbols) -> Value {
     let pair = |op: &str, a: &BoolExpr, b: &BoolExpr| json!({ op: [expr_json(a, symbols), expr_json(b, symbols)] });
     match e {
         BoolExpr::Const(v) => json!(v),

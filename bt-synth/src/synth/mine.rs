@@ -31,7 +31,7 @@ const MAX_SINGLE_NEVER: usize = 3;
 const MAX_PAIRED_LITERALS: usize = 8;
 
 /// What derive mode found: the assumptions to add and the alternatives.
-pub struct Mined {
+pub(super) struct Mined {
     /// Each needed, no one weaker by a literal, keepable with the declared ones.
     pub derived: Vec<Derived>,
     /// `GF b` that would have served instead of a derived one.
@@ -43,7 +43,7 @@ pub struct Mined {
 }
 
 /// What [`Mined::tree`] cost.
-pub struct SolvedSize {
+pub(super) struct SolvedSize {
     /// The game's size.
     pub size: GameSize,
     /// Time the verifier took, in microseconds (every check of the tree).
@@ -51,7 +51,7 @@ pub struct SolvedSize {
 }
 
 /// The assumptions to add to `declared` so that the agent wins, or `None`.
-pub fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
+pub(super) fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mined>> {
     let (races, never, waits) = (
         candidates::safety(spec),
         candidates::never(spec),

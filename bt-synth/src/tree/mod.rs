@@ -15,9 +15,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::ltl::BoolExpr;
 
+pub use bt_runtime::{Status, TreeError};
 pub use run::{Machine, Memory, TickOutcome};
 pub(crate) use validate::check_formula;
-pub use validate::MAX_TREE_DEPTH;
 
 /// Index of a node in [`Tree::nodes`].
 pub type NodeId = u16;
