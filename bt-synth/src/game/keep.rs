@@ -257,8 +257,9 @@ fn env_safe(v: &View<'_, '_>, cand: &[bool]) -> Vec<bool> {
 }
 
 /// Per `s * V + e`: whether the environment has doomed itself there: no run, whatever
-/// the agent does, keeps the `G b`, `G(b -> X c)` and `GF b` assumptions for ever (the
-/// `FG` forms are left to the game's winning condition).
+/// the agent does, keeps the `G b`, `G(b -> X c)`, `GF b` and `FG b` assumptions for ever
+/// (an `FG(b -> X c)`'s broken steps live in the monitor bits and are left to the game's
+/// winning condition).
 pub(crate) fn doomed(g: &Arena<'_>) -> Vec<bool> {
     let nv = g.nv;
     let n = g.ns * nv;
@@ -268,7 +269,7 @@ pub(crate) fn doomed(g: &Arena<'_>) -> Vec<bool> {
         (0..g.class_label.len())
             .all(|c| (0..g.ntrig).all(|tr| g.allowed[c * g.ntrig + tr] & ce[c] != 0))
     });
-    if !any_dead && every_node_serves {
+    if !any_dead && every_node_serves && g.persist.is_none() {
         return vec![false; n];
     }
     let succ = |i: usize, f: &mut dyn FnMut(usize)| {
@@ -287,35 +288,56 @@ pub(crate) fn doomed(g: &Arena<'_>) -> Vec<bool> {
     for i in 0..n {
         succ(i, &mut |j| pred[j].push(i as u32));
     }
-    let mut z = vec![true; n];
-    loop {
-        let mut next: Vec<bool> = (0..n)
-            .map(|i| {
-                let mut any = false;
-                succ(i, &mut |j| any |= z[j]);
-                z[i] && any
-            })
-            .collect();
-        for (_, ce) in &g.fair {
-            let mut reach: Vec<bool> = (0..n)
-                .map(|i| next[i] && ce[g.class((i / nv) as u32)] >> (i % nv) & 1 == 1)
-                .collect();
-            let mut stack: Vec<usize> = (0..n).filter(|&i| reach[i]).collect();
-            while let Some(j) = stack.pop() {
-                for &i in &pred[j] {
-                    if next[i as usize] && !reach[i as usize] {
-                        reach[i as usize] = true;
-                        stack.push(i as usize);
-                    }
+    // `set` grown backward by the steps from `within`.
+    let grow = |mut set: Vec<bool>, within: &[bool]| -> Vec<bool> {
+        let mut stack: Vec<usize> = (0..n).filter(|&i| set[i]).collect();
+        while let Some(j) = stack.pop() {
+            for &i in &pred[j] {
+                if within[i as usize] && !set[i as usize] {
+                    set[i as usize] = true;
+                    stack.push(i as usize);
                 }
             }
-            for i in 0..n {
-                next[i] &= reach[i];
+        }
+        set
+    };
+    // `nu Z. start & (some step into Z) & AND_b (mu R. Z & (b | some step into R))`:
+    // where some run stays in `start` for ever meeting every `GF b`.
+    let fair_core = |start: Vec<bool>| -> Vec<bool> {
+        let mut z = start;
+        loop {
+            let mut next: Vec<bool> = (0..n)
+                .map(|i| {
+                    let mut any = false;
+                    succ(i, &mut |j| any |= z[j]);
+                    z[i] && any
+                })
+                .collect();
+            for (_, ce) in &g.fair {
+                let meets: Vec<bool> = (0..n)
+                    .map(|i| next[i] && ce[g.class((i / nv) as u32)] >> (i % nv) & 1 == 1)
+                    .collect();
+                let reach = grow(meets, &next);
+                for i in 0..n {
+                    next[i] &= reach[i];
+                }
             }
+            if next == z {
+                return z;
+            }
+            z = next;
         }
-        if next == z {
-            return z.iter().map(|&k| !k).collect();
+    };
+    let z = fair_core(vec![true; n]);
+    let kept = match &g.persist {
+        None => z,
+        Some((ce, _)) => {
+            // Some run gets where `b` holds and stays there for ever, meeting every `GF b`.
+            let calm: Vec<bool> = (0..n)
+                .map(|i| z[i] && ce[g.class((i / nv) as u32)] >> (i % nv) & 1 == 1)
+                .collect();
+            grow(fair_core(calm), &z)
         }
-        z = next;
-    }
+    };
+    kept.iter().map(|&k| !k).collect()
 }

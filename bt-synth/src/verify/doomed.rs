@@ -1,13 +1,14 @@
 //! Where the environment has doomed itself: world positions from which no run, whatever
-//! the agent does, keeps the `G b`, `G(b -> X c)` and `GF b` assumptions for ever. A run
-//! that reaches one breaks the assumptions by the environment's own choice, so nothing
-//! it does there is the tree's fault. (`FG` forms are not considered: such a position
-//! counts as not doomed.)
+//! the agent does, keeps the `G b`, `G(b -> X c)`, `GF b` and `FG b` assumptions for
+//! ever. A run that reaches one breaks the assumptions by the environment's own choice,
+//! so nothing it does there is the tree's fault. (`FG(b -> X c)` is not considered: a
+//! position doomed only by it counts as not doomed.)
 //!
-//! A position is a world state and a cell of the valuations that its label's `G b` and
-//! the `b` and `c` of `G(b -> X c)` tell apart (`classes::partition`): every valuation
-//! of a cell is allowed the same next cells, so a cell is doomed as a whole. `GF b` can
-//! be met at a position whose cell meets `b`.
+//! A position is a world state and a cell of the valuations that its label's `G b`, the
+//! `b` and `c` of `G(b -> X c)` and the `b` of `FG b` tell apart
+//! (`classes::partition`): every valuation of a cell is allowed the same next cells, so
+//! a cell is doomed as a whole. `GF b` can be met at a position whose cell meets `b`;
+//! `FG b` kept at one whose cell lies inside `b`.
 
 use std::fmt;
 
@@ -88,6 +89,8 @@ struct Part {
     rep: Vec<u64>,
     /// `[cell * recurrent + i]`: the cell meets the `i`-th `GF b`.
     meets: Vec<bool>,
+    /// Per cell: it lies inside every `FG b`.
+    calm: Vec<bool>,
 }
 
 /// The steps of the world under the assumptions, without listing them: whether the
@@ -219,7 +222,7 @@ impl Steps {
 /// than [`MAX_STEPS`] steps).
 pub(super) fn doomed<'a>(world: &World, env: &'a EnvSpace, assume: &Assumptions<'_>) -> Doomed<'a> {
     let restricted = !assume.always.is_empty() || !assume.step.is_empty();
-    if !restricted && assume.recurrent.is_empty() {
+    if !restricted && assume.recurrent.is_empty() && assume.persistent.is_empty() {
         return Doomed::none();
     }
     let ns = world.num_states();
@@ -264,6 +267,13 @@ pub(super) fn doomed<'a>(world: &World, env: &'a EnvSpace, assume: &Assumptions<
         for &x in &recurrent {
             keep = sets.and(keep, x);
         }
+        let mut persistent = sets.all();
+        for &b in &assume.persistent {
+            let x = sets.formula(b, l);
+            atoms.push(x);
+            persistent = sets.and(persistent, x);
+        }
+        keep = sets.and(keep, persistent);
         steady = sets.and(steady, keep);
         let Some(cells) = partition(&mut sets, &atoms, MAX_STEPS) else {
             return Doomed::none();
@@ -275,12 +285,17 @@ pub(super) fn doomed<'a>(world: &World, env: &'a EnvSpace, assume: &Assumptions<
                 meets.push(!sets.is_empty(x));
             }
         }
+        let calm = cells
+            .iter()
+            .map(|&(c, _)| sets.and(c, persistent) == c)
+            .collect();
         ids.insert(l, parts.len() as u32);
         parts.push(Part {
             label: l,
             cells: cells.iter().map(|&(c, _)| c).collect(),
             rep: cells.iter().map(|&(_, r)| r).collect(),
             meets,
+            calm,
         });
     }
     if !sets.is_empty(steady) {
@@ -317,30 +332,53 @@ pub(super) fn doomed<'a>(world: &World, env: &'a EnvSpace, assume: &Assumptions<
                 .collect()
         })
         .collect();
-    // nu Z. AND_i (positions that can reach `b_i & Z` with a successor in Z, inside Z).
-    let mut z = vec![true; n];
-    let flags = loop {
-        let mut next: Vec<bool> = (0..n).map(|i| z[i] && steps.has_step_into(&z, i)).collect();
-        for b in &holds {
-            let mut reach: Vec<bool> = (0..n).map(|i| next[i] && b[i]).collect();
-            let mut stack: Vec<usize> = (0..n).filter(|&i| reach[i]).collect();
-            while let Some(j) = stack.pop() {
-                steps.preds(j, |i| {
-                    if next[i] && !reach[i] {
-                        reach[i] = true;
-                        stack.push(i);
-                    }
-                });
-            }
-            for i in 0..n {
-                next[i] &= reach[i];
-            }
+    // `set` grown backward by the steps from `within`.
+    let grow = |mut set: Vec<bool>, within: &[bool]| -> Vec<bool> {
+        let mut stack: Vec<usize> = (0..n).filter(|&i| set[i]).collect();
+        while let Some(j) = stack.pop() {
+            steps.preds(j, |i| {
+                if within[i] && !set[i] {
+                    set[i] = true;
+                    stack.push(i);
+                }
+            });
         }
-        if next == z {
-            break z.iter().map(|&k| !k).collect();
-        }
-        z = next;
+        set
     };
+    // nu Z. start & AND_i (positions that can reach `b_i & Z` with a successor in Z,
+    // inside Z): where some run stays in `start` for ever meeting every `GF b`.
+    let fair_core = |start: Vec<bool>| -> Vec<bool> {
+        let mut z = start;
+        loop {
+            let mut next: Vec<bool> = (0..n).map(|i| z[i] && steps.has_step_into(&z, i)).collect();
+            for b in &holds {
+                let meets: Vec<bool> = (0..n).map(|i| next[i] && b[i]).collect();
+                let reach = grow(meets, &next);
+                for i in 0..n {
+                    next[i] &= reach[i];
+                }
+            }
+            if next == z {
+                return z;
+            }
+            z = next;
+        }
+    };
+    let z = fair_core(vec![true; n]);
+    let kept = if assume.persistent.is_empty() {
+        z
+    } else {
+        // Some run gets inside every `FG b` and stays there for ever, meeting every `GF b`.
+        let calm: Vec<bool> = (0..n)
+            .map(|x| {
+                let s = steps.state[x];
+                let c = x - steps.offset[s as usize] as usize;
+                z[x] && parts[steps.part[s as usize] as usize].calm[c]
+            })
+            .collect();
+        grow(fair_core(calm), &z)
+    };
+    let flags = kept.iter().map(|&k| !k).collect();
     Doomed {
         flags,
         offset: steps.offset,

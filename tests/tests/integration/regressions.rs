@@ -111,20 +111,26 @@ fn a_wait_the_environment_could_end_only_by_dooming_itself_is_no_wait() {
 
 #[test]
 fn both_games_give_a_verified_tree_when_no_step_has_triggered_yet() {
-    // `synthesize` verifies its tree; an unverified one is an `Unverified` error.
+    synthesizes_on_both_games("offered-before-any-step.toml");
+}
+
+/// `bt-synth synth` on `name` succeeds on the explicit game and on the symbolic one
+/// (`synthesize` verifies its tree; an unverified one is an `Unverified` error).
+fn synthesizes_on_both_games(name: &str) {
     for game in ["explicit", "symbolic"] {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_bt-synth-cli"))
             .args(["-q", "synth"])
             .arg(
                 Path::new(env!("CARGO_MANIFEST_DIR"))
-                    .join("regressions/offered-before-any-step.toml"),
+                    .join("regressions")
+                    .join(name),
             )
             .env("BT_SYNTH_GAME", game)
             .output()
             .expect("run bt-synth");
         assert!(
             out.status.success(),
-            "{game}: {}",
+            "{name}, {game}: {}",
             String::from_utf8_lossy(&out.stderr)
         );
     }
@@ -183,4 +189,15 @@ fn a_state_the_agent_cannot_leave_gets_an_always_assumption() {
 fn the_agent_may_not_win_by_dooming_the_environment() {
     let err = synthesize(&load("agent-may-not-win-by-dooming.toml")).expect_err("no solution");
     assert_eq!(err.kind, ErrorKind::Unsatisfiable, "{err}");
+}
+
+#[test]
+fn an_environment_dooming_itself_against_a_declared_persistence_excuses_the_agent() {
+    // Raising `e` under `G(e -> X e)` breaks `FG !e` for good: on both games, strict
+    // mode's tree verifies, with nothing derived.
+    synthesizes_on_both_games("doomed-by-a-persistence-it-cannot-keep.toml");
+    assert_eq!(
+        derived("doomed-by-a-persistence-it-cannot-keep.toml"),
+        "true"
+    );
 }

@@ -137,6 +137,9 @@ pub(crate) struct SymArena<'a> {
     /// The environment's `FG` assumptions: per class where they hold and no broken
     /// step is recorded.
     pub persist: Option<ClassCond>,
+    /// The `FG b` assumptions alone: per class where every `b` holds (over the
+    /// valuation variables).
+    pub persistent: Option<ClassCond>,
     /// Per state: valuations from which the environment has doomed itself.
     pub doomed: Vec<Bdd>,
     /// The initial positions (at the initial state).
@@ -591,6 +594,7 @@ impl<'a> SymArena<'a> {
                 _ => {}
             }
         }
+        let persistent = persist.clone();
         let broke: Vec<usize> = (0..nb)
             .filter(|&j| matches!(bits[j], BitKind::Broke(_)))
             .collect();
@@ -653,6 +657,7 @@ impl<'a> SymArena<'a> {
             stay,
             fair,
             persist,
+            persistent,
             doomed: Vec::new(),
             initial: Bdd::FALSE,
             var_of,

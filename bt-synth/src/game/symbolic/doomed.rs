@@ -1,6 +1,6 @@
 //! Where the environment has doomed itself: from `(s, e)`, no run keeps the `G b`,
-//! `G(b -> X c)` and `GF b` assumptions, whatever the agent does (the symbolic form of
-//! [`crate::game::keep::doomed`]; monitor bits play no part).
+//! `G(b -> X c)`, `GF b` and `FG b` assumptions, whatever the agent does (the symbolic
+//! form of [`crate::game::keep::doomed`]; monitor bits play no part).
 
 use super::arena::SymArena;
 use crate::bdd::Bdd;
@@ -18,10 +18,31 @@ pub(crate) fn doomed(g: &mut SymArena<'_>) -> Vec<Bdd> {
             every_node_serves &= !x.is_false();
         }
     }
-    if !any_dead && every_node_serves {
+    if !any_dead && every_node_serves && g.persistent.is_none() {
         return vec![Bdd::FALSE; ns];
     }
-    let mut z = vec![Bdd::TRUE; ns];
+    let z = fair_core(g, vec![Bdd::TRUE; ns]);
+    let kept = match g.persistent.clone() {
+        None => z,
+        Some(pb) => {
+            // Some run gets inside every `FG b` and stays there for ever, meeting every
+            // `GF b`.
+            let calm: Vec<Bdd> = (0..ns as u32)
+                .map(|s| g.bdd.and(z[s as usize], pb[g.class(s)]))
+                .collect();
+            let core = fair_core(g, calm);
+            grow(g, core, &z)
+        }
+    };
+    kept.into_iter().map(|x| g.bdd.not(x)).collect()
+}
+
+/// `nu Z. start & (some step into Z) & AND_b (mu R. Z & (b | some step into R))`: per
+/// state, the valuations from which some run stays in `start` for ever meeting every
+/// `GF b`.
+fn fair_core(g: &mut SymArena<'_>, start: Vec<Bdd>) -> Vec<Bdd> {
+    let ns = g.ns;
+    let mut z = start;
     loop {
         let mut next: Vec<Bdd> = (0..ns as u32)
             .map(|s| {
@@ -32,35 +53,40 @@ pub(crate) fn doomed(g: &mut SymArena<'_>) -> Vec<Bdd> {
             .collect();
         for i in 0..g.fair.len() {
             // mu R. next & (b | some step into R)
-            let mut r: Vec<Bdd> = (0..ns as u32)
+            let meets: Vec<Bdd> = (0..ns as u32)
                 .map(|s| {
                     let b = g.fair[i].1[g.class(s)];
                     g.bdd.and(next[s as usize], b)
                 })
                 .collect();
-            loop {
-                let mut grew = false;
-                for s in 0..ns as u32 {
-                    let step = some_step(g, s, &r);
-                    let add = g.bdd.and(next[s as usize], step);
-                    let new = g.bdd.or(r[s as usize], add);
-                    if new != r[s as usize] {
-                        r[s as usize] = new;
-                        grew = true;
-                    }
-                }
-                if !grew {
-                    break;
-                }
-            }
+            let r = grow(g, meets, &next);
             for s in 0..ns {
                 next[s] = g.bdd.and(next[s], r[s]);
             }
         }
         if next == z {
-            return z.into_iter().map(|x| g.bdd.not(x)).collect();
+            return z;
         }
         z = next;
+    }
+}
+
+/// `mu R. set | (within & some step into R)`: `set` grown backward inside `within`.
+fn grow(g: &mut SymArena<'_>, mut set: Vec<Bdd>, within: &[Bdd]) -> Vec<Bdd> {
+    loop {
+        let mut grew = false;
+        for s in 0..g.ns as u32 {
+            let step = some_step(g, s, &set);
+            let add = g.bdd.and(within[s as usize], step);
+            let new = g.bdd.or(set[s as usize], add);
+            if new != set[s as usize] {
+                set[s as usize] = new;
+                grew = true;
+            }
+        }
+        if !grew {
+            return set;
+        }
     }
 }
 
