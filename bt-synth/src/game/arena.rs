@@ -4,13 +4,16 @@
 //!
 //! Position `p = (m * S + s) * V + e`; an environment node (the agent has moved to `t`
 //! from a situation that triggered the transition assumptions in pattern `tr`) is
-//! `n = (m * S + t) * T + tr`.
+//! `n = (m * S + t) * T + tr`. The tables are built one per function in [`tables`]; the
+//! index arithmetic lives in the methods here.
 
 use std::collections::HashMap;
 
+mod tables;
+
 use crate::error::{Error, ErrorKind, Result};
 use crate::game::envspace::{EnvSpace, MAX_ENV};
-use crate::ltl::{AssumptionPart, BoolExpr, Conjunct, TaskPart};
+use crate::ltl::{AssumptionPart, Conjunct, TaskPart};
 use crate::spec::Spec;
 use crate::world::{prefetch, InMove, LabelClasses, World};
 
@@ -196,11 +199,6 @@ impl Divisor {
     }
 }
 
-/// Valuations (as a mask over `space`) at which `f` holds for label `label`.
-fn mask(space: &EnvSpace, f: &BoolExpr, label: u64) -> u64 {
-    space.mask(f, label)
-}
-
 impl<'a> Arena<'a> {
     /// The game of `spec` under `assumptions` (declared and any extra ones).
     pub(crate) fn new(spec: &'a Spec, assumptions: &[AssumptionPart]) -> Result<Arena<'a>> {
@@ -218,10 +216,13 @@ impl<'a> Arena<'a> {
         let space = task_env_space(spec, task, assumptions)?;
         let nv = space.size();
         let ns = world.num_states();
-
         let class_of = world.label_classes();
         let class_label = class_of.labels();
-        let nc = class_label.len();
+        let cl = tables::Classes {
+            space: &space,
+            labels: class_label,
+            nv,
+        };
 
         // A conjunct written twice is one obligation: one bit, one goal.
         let repeated = super::monitors::repeated(task);
@@ -234,101 +235,17 @@ impl<'a> Arena<'a> {
                 _ => None,
             })
             .collect();
-        let transitions: Vec<(usize, &BoolExpr, &BoolExpr, bool)> = assumptions
-            .iter()
-            .enumerate()
-            .filter_map(|(j, a)| match a {
-                AssumptionPart::Transition { b, c } => Some((j, b, c, true)),
-                AssumptionPart::EventualTransition { b, c } => Some((j, b, c, false)),
-                _ => None,
-            })
-            .collect();
-        let broke_bit: Vec<Option<usize>> = transitions
-            .iter()
-            .map(|t| bits.iter().position(|k| *k == BitKind::Broke(t.0)))
-            .collect();
-        // Trigger patterns of the transition assumptions, per (class, valuation).
-        let mut pattern_ids: HashMap<u32, u16> = HashMap::from([(0, 0)]);
-        let mut patterns: Vec<u32> = vec![0];
-        let mut trig_of = vec![0u16; nc * nv];
-        for c in 0..nc {
-            for e in 0..nv {
-                let env = space.valuation(e);
-                let pat = transitions
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, t)| t.1.eval(class_label[c], env))
-                    .fold(0u32, |acc, (k, _)| acc | 1 << k);
-                let id = *pattern_ids.entry(pat).or_insert_with(|| {
-                    patterns.push(pat);
-                    patterns.len() as u16 - 1
-                });
-                trig_of[c * nv + e] = id;
-            }
+        let transitions = tables::transitions(assumptions);
+        if transitions.len() > 16 {
+            return Err(Error::new(
+                ErrorKind::NotImplemented,
+                "more than 16 transition assumptions G(b -> X c) / FG(b -> X c)",
+            ));
         }
+        let (patterns, trig_of) = tables::trigger_patterns(&cl, &transitions);
         let ntrig = patterns.len();
-
-        let always: Vec<&BoolExpr> = assumptions
-            .iter()
-            .filter_map(|a| match a {
-                AssumptionPart::Always { b } => Some(b),
-                _ => None,
-            })
-            .collect();
-        let full = space.full();
-        let mut allowed = vec![0u64; nc * ntrig];
-        for c in 0..nc {
-            let label = class_label[c];
-            let base = always.iter().fold(full, |m, b| m & mask(&space, b, label));
-            for (tr, &pat) in patterns.iter().enumerate() {
-                let mut ok = base;
-                for (k, t) in transitions.iter().enumerate() {
-                    if t.3 && pat >> k & 1 == 1 {
-                        ok &= mask(&space, t.2, label);
-                    }
-                }
-                allowed[c * ntrig + tr] = ok;
-            }
-        }
-
-        // The agent must let the environment keep each `GF b`: come, again and again,
-        // where the environment may answer with `b`. Where that depends only on the
-        // state it is a goal on states; where it depends on which transition
-        // assumptions the last step triggered, a monitor bit records "the last move
-        // left the environment `b`".
-        let mut obligations: Vec<(usize, Vec<u64>)> = Vec::new();
-        for (j, a) in assumptions.iter().enumerate() {
-            let AssumptionPart::Recurrent { b } = a else {
-                continue;
-            };
-            let ce: Vec<u64> = class_label.iter().map(|&l| mask(&space, b, l)).collect();
-            let offers = |c: usize, tr: usize| allowed[c * ntrig + tr] & ce[c] != 0;
-            let live = |c: usize, tr: usize| allowed[c * ntrig + tr] != 0;
-            if (0..nc).all(|c| (0..ntrig).all(|tr| !live(c, tr) || offers(c, tr))) {
-                continue;
-            }
-            let by_state = (0..nc).all(|c| {
-                let mut here = (0..ntrig).filter(|&tr| live(c, tr)).map(|tr| offers(c, tr));
-                let first = here.next();
-                here.all(|o| Some(o) == first)
-            });
-            if by_state {
-                let per_class = (0..nc)
-                    .map(|c| {
-                        let o = (0..ntrig).filter(|&tr| live(c, tr)).all(|tr| offers(c, tr));
-                        if o {
-                            full
-                        } else {
-                            0
-                        }
-                    })
-                    .collect();
-                obligations.push((j, per_class));
-            } else {
-                bits.push(BitKind::Offered(j));
-                obligations.push((j, Vec::new()));
-            }
-        }
+        let allowed = tables::allowed(&cl, assumptions, &transitions, &patterns);
+        let obligations = tables::obligations(&cl, assumptions, &allowed, ntrig, &mut bits);
         if bits.len() > MAX_BITS {
             return Err(spec.source.error(
                 ErrorKind::Limit,
@@ -337,12 +254,6 @@ impl<'a> Arena<'a> {
                     "the task and assumptions need {} monitor bits (one per distinct `F p`, response, triggered conjunct and some assumptions); the exact game supports at most {MAX_BITS}",
                     bits.len()
                 ),
-            ));
-        }
-        if transitions.len() > 16 {
-            return Err(Error::new(
-                ErrorKind::NotImplemented,
-                "more than 16 transition assumptions G(b -> X c) / FG(b -> X c)",
             ));
         }
         let nm = 1usize << bits.len();
@@ -355,243 +266,29 @@ impl<'a> Arena<'a> {
                 ),
             ));
         }
-
-        let mut upd = vec![(0u32, 0u32); nc * ntrig * nv];
-        for c in 0..nc {
-            let label = class_label[c];
-            for (tr, &pat) in patterns.iter().enumerate() {
-                for e in 0..nv {
-                    let env = space.valuation(e);
-                    let mut keep = 0u32;
-                    let mut set = 0u32;
-                    for (b, kind) in bits.iter().enumerate() {
-                        let bit = 1u32 << b;
-                        match kind {
-                            BitKind::Done(i) => {
-                                let TaskPart::Reach { p } = &task[*i].kind else {
-                                    continue;
-                                };
-                                if p.eval(label, env) {
-                                    set |= bit;
-                                } else {
-                                    keep |= bit;
-                                }
-                            }
-                            BitKind::Pending(i) => {
-                                let TaskPart::Response { q, p } = &task[*i].kind else {
-                                    continue;
-                                };
-                                if p.eval(label, env) {
-                                } else if q.eval(label, env) {
-                                    set |= bit;
-                                } else {
-                                    keep |= bit;
-                                }
-                            }
-                            BitKind::Triggered(i) => {
-                                let q = task[*i].kind.formulas()[0];
-                                if q.eval(label, env) {
-                                    set |= bit;
-                                } else {
-                                    keep |= bit;
-                                }
-                            }
-                            BitKind::Offered(j) => {
-                                let b = assumptions[*j].formulas()[0];
-                                if allowed[c * ntrig + tr] & mask(&space, b, label) != 0 {
-                                    set |= bit;
-                                }
-                            }
-                            BitKind::Broke(j) => {
-                                let k = transitions.iter().position(|t| t.0 == *j).unwrap_or(0);
-                                if pat >> k & 1 == 1 && !transitions[k].2.eval(label, env) {
-                                    set |= bit;
-                                }
-                            }
-                        }
-                    }
-                    upd[(c * ntrig + tr) * nv + e] = (keep, set);
-                }
-            }
-        }
-
-        // Safety.
-        let mut bad_ce = vec![false; nc * nv];
-        let mut inv_fail = vec![0u32; nc];
-        let mut nr: Vec<(&BoolExpr, &BoolExpr)> = Vec::new();
-        for (i, t) in task.iter().enumerate() {
-            if repeated[i] {
-                continue;
-            }
-            match &t.kind {
-                TaskPart::Safety { p } => {
-                    for c in 0..nc {
-                        let m = mask(&space, p, class_label[c]);
-                        for e in 0..nv {
-                            bad_ce[c * nv + e] |= m >> e & 1 == 0;
-                        }
-                    }
-                }
-                TaskPart::ConditionalSafety { q, p } => {
-                    for c in 0..nc {
-                        let m = mask(&space, &q.clone().and(p.clone().not()), class_label[c]);
-                        for e in 0..nv {
-                            bad_ce[c * nv + e] |= m >> e & 1 == 1;
-                        }
-                    }
-                }
-                TaskPart::Invariance { p, .. } => {
-                    for c in 0..nc {
-                        if mask(&space, p, class_label[c]) != full {
-                            // `p` is over agent propositions: it fails at the whole class.
-                            inv_fail[c] |= 1 << bit_of[&i];
-                        }
-                    }
-                }
-                TaskPart::NextResponse { q, p } => nr.push((q, p)),
-                _ => {}
-            }
-        }
-        if nr.len() > 64 {
-            return Err(Error::new(
-                ErrorKind::NotImplemented,
-                "more than 64 conjuncts of the form G(q -> X p)",
-            ));
-        }
-        let mut nr_trig = vec![0u64; nc * nv];
-        let mut nr_fail = vec![0u64; nc];
-        for (j, (q, p)) in nr.iter().enumerate() {
-            for c in 0..nc {
-                let qm = mask(&space, q, class_label[c]);
-                for e in 0..nv {
-                    if qm >> e & 1 == 1 {
-                        nr_trig[c * nv + e] |= 1 << j;
-                    }
-                }
-                if !p.eval(class_label[c], 0) {
-                    nr_fail[c] |= 1 << j;
-                }
-            }
-        }
-
-        // Winning conditions.
-        let per_class = |f: &BoolExpr| -> Vec<u64> {
-            class_label.iter().map(|&l| mask(&space, f, l)).collect()
-        };
-        let none = vec![0u64; nc];
-        let mut goals = Vec::new();
-        let mut stay = Vec::new();
-        for (i, t) in task.iter().enumerate() {
-            if repeated[i] {
-                continue;
-            }
-            let bit = bit_of.get(&i).map(|&b| 1u32 << b).unwrap_or(0);
-            match &t.kind {
-                TaskPart::Reach { .. } => goals.push(Goal {
-                    conjunct: i,
-                    cond: Cond {
-                        ce: none.clone(),
-                        any: bit,
-                        none: 0,
-                    },
-                }),
-                TaskPart::Response { .. } => goals.push(Goal {
-                    conjunct: i,
-                    cond: Cond {
-                        ce: none.clone(),
-                        any: 0,
-                        none: bit,
-                    },
-                }),
-                TaskPart::Recurrence { p, .. } => goals.push(Goal {
-                    conjunct: i,
-                    cond: Cond {
-                        ce: per_class(p),
-                        any: 0,
-                        none: bit,
-                    },
-                }),
-                TaskPart::Persistence { p, .. } => stay.push(Cond {
-                    ce: per_class(p),
-                    any: 0,
-                    none: bit,
-                }),
-                _ => {}
-            }
-        }
-        let mut fair = Vec::new();
-        let mut persist_ce: Option<Vec<u64>> = None;
-        let mut broke_mask = 0u32;
-        for (j, a) in assumptions.iter().enumerate() {
-            match a {
-                AssumptionPart::Recurrent { b } => fair.push((j, per_class(b))),
-                AssumptionPart::Persistent { b } => {
-                    let m = per_class(b);
-                    persist_ce = Some(match persist_ce {
-                        None => m,
-                        Some(prev) => prev.iter().zip(&m).map(|(x, y)| x & y).collect(),
-                    });
-                }
-                _ => {}
-            }
-        }
-        for b in broke_bit.iter().flatten() {
-            broke_mask |= 1 << b;
-        }
-        for (j, per_class) in obligations {
-            let cond = if per_class.is_empty() {
-                let bit = bits
-                    .iter()
-                    .position(|k| *k == BitKind::Offered(j))
-                    .unwrap_or(0);
-                Cond {
-                    ce: vec![0; nc],
-                    any: 1 << bit,
-                    none: 0,
-                }
-            } else {
-                Cond {
-                    ce: per_class,
-                    any: 0,
-                    none: 0,
-                }
-            };
-            goals.push(Goal {
-                conjunct: Goal::OBLIGE + j,
-                cond,
-            });
-        }
-        let persist = match (persist_ce, broke_mask) {
-            (None, 0) => None,
-            (ce, bm) => Some((ce.unwrap_or_else(|| vec![full; nc]), bm)),
-        };
-
-        let mut open = vec![false; nc * ntrig];
-        for c in 0..nc {
-            for tr in 0..ntrig {
-                let ok = allowed[c * ntrig + tr];
-                let calm = match &persist {
-                    None => ok,
-                    Some((ce, broke)) => (0..nv)
-                        .filter(|&e| {
-                            ok >> e & 1 == 1
-                                && ce[c] >> e & 1 == 1
-                                && upd[(c * ntrig + tr) * nv + e].1 & broke == 0
-                        })
-                        .fold(0u64, |m, e| m | 1 << e),
-                };
-                open[c * ntrig + tr] = calm != 0;
-            }
-        }
-
+        let upd = tables::updates(
+            &cl,
+            task,
+            assumptions,
+            &transitions,
+            &patterns,
+            &bits,
+            &allowed,
+        );
+        let safety = tables::safety(&cl, task, &repeated, &bit_of)?;
+        let win = tables::winning(
+            &cl,
+            task,
+            &repeated,
+            &bit_of,
+            assumptions,
+            &bits,
+            obligations,
+        );
+        let open = tables::open(&cl, &allowed, ntrig, win.persist.as_ref(), &upd);
+        let with_trig = tables::with_trig(&cl, &trig_of, ntrig);
         let (inc_start, inc) = world.all_incoming();
-        let mut with_trig = vec![0u64; nc * ntrig];
-        for c in 0..nc {
-            for e in 0..nv {
-                with_trig[c * ntrig + trig_of[c * nv + e] as usize] |= 1 << e;
-            }
-        }
-        let nr_any = nr_fail.iter().any(|&f| f != 0);
+        let nr_any = safety.nr_fail.iter().any(|&f| f != 0);
         let mut arena = Arena {
             inc_start,
             inc,
@@ -610,15 +307,15 @@ impl<'a> Arena<'a> {
             with_trig,
             allowed,
             upd,
-            bad_ce,
-            inv_fail,
-            nr_trig,
-            nr_fail,
+            bad_ce: safety.bad_ce,
+            inv_fail: safety.inv_fail,
+            nr_trig: safety.nr_trig,
+            nr_fail: safety.nr_fail,
             nr_any,
-            goals,
-            stay,
-            fair,
-            persist,
+            goals: win.goals,
+            stay: win.stay,
+            fair: win.fair,
+            persist: win.persist,
             initial: Vec::new(),
             doomed: Vec::new(),
             invite: Vec::new(),
@@ -629,23 +326,24 @@ impl<'a> Arena<'a> {
         arena.doomed = super::keep::doomed(&arena);
         let mut invite = Vec::with_capacity(ns * arena.ntrig);
         for t in 0..ns {
-            let per_class = arena.class(t as u32) * arena.ntrig;
             let doomed = &arena.doomed[t * nv..(t + 1) * nv];
             invite.extend(
-                arena.allowed[per_class..per_class + arena.ntrig]
+                arena
+                    .allowed_row(arena.class(t as u32))
                     .iter()
                     .map(|&ok| (0..nv).any(|e| ok >> e & 1 == 1 && !doomed[e])),
             );
         }
         arena.invite = invite;
+        // The start is entered as after a step that triggered nothing (pattern 0).
         let s0 = world.initial();
         let c0 = arena.class(s0);
-        let a0 = arena.allowed[c0 * arena.ntrig];
+        let a0 = arena.allowed_at(c0, 0);
         arena.initial = (0..nv)
             .filter(|&e| a0 >> e & 1 == 1)
             .map(|e| {
                 // Every bit starts clear, so only the bits the start sets remain.
-                let (_, set) = arena.upd[c0 * arena.ntrig * nv + e];
+                let (_, set) = arena.updates_row(c0)[e];
                 arena.pos(set, s0, e)
             })
             .collect();
@@ -723,6 +421,36 @@ impl<'a> Arena<'a> {
         self.class_of.of(s)
     }
 
+    /// The valuations the environment may pick at a state of class `c` after a step
+    /// that triggered pattern `tr`.
+    #[inline]
+    pub(crate) fn allowed_at(&self, c: usize, tr: usize) -> u64 {
+        self.allowed[c * self.ntrig + tr]
+    }
+
+    /// [`Arena::allowed_at`] for every pattern, at class `c`.
+    pub(crate) fn allowed_row(&self, c: usize) -> &[u64] {
+        &self.allowed[c * self.ntrig..(c + 1) * self.ntrig]
+    }
+
+    /// The trigger pattern of a position at a state of class `c` with valuation `e`.
+    #[inline]
+    pub(crate) fn trig_at(&self, c: usize, e: usize) -> usize {
+        self.trig_of[c * self.nv + e] as usize
+    }
+
+    /// Whether a safety conjunct fails at a state of class `c` with valuation `e`.
+    pub(crate) fn bad_at(&self, c: usize, e: usize) -> bool {
+        self.bad_ce[c * self.nv + e]
+    }
+
+    /// The monitor updates `(keep, set)` on entering a state of class `c`, per pattern
+    /// and valuation.
+    pub(crate) fn updates_row(&self, c: usize) -> &[(u32, u32)] {
+        let per = self.ntrig * self.nv;
+        &self.upd[c * per..(c + 1) * per]
+    }
+
     /// Whether a safety conjunct fails at `p`.
     pub(crate) fn is_bad(&self, p: usize) -> bool {
         let (m, s, e) = self.decode(p);
@@ -778,7 +506,13 @@ impl<'a> Arena<'a> {
     /// The index of the node `n`.
     #[inline]
     pub(crate) fn node_id(&self, n: NodeParts) -> usize {
-        (n.m as usize * self.ns + n.t as usize) * self.ntrig + n.tr
+        self.node_of(n.m, n.t, n.tr)
+    }
+
+    /// The environment node of monitor value `m` at state `t` after pattern `tr`.
+    #[inline]
+    pub(crate) fn node_of(&self, m: u32, t: u32, tr: usize) -> usize {
+        (m as usize * self.ns + t as usize) * self.ntrig + tr
     }
 
     /// The valuations the environment may answer with at `n`.

@@ -643,7 +643,7 @@ impl Solved for Explicit<'_, '_> {
             .map(|t| {
                 let c = g.class(t as u32);
                 let label = g.class_label[c];
-                g.allowed[c * g.ntrig + tr] & g.space.mask(b, label) != 0
+                g.allowed_at(c, tr) & g.space.mask(b, label) != 0
             })
             .collect()
     }

@@ -87,8 +87,8 @@ impl<'g, 'a> View<'g, 'a> {
         let (t, e) = (q / g.nv, q % g.nv);
         let ct = g.class(t as u32);
         for tr in 0..g.ntrig {
-            if g.allowed[ct * g.ntrig + tr] >> e & 1 == 1 {
-                f(t * g.ntrig + tr);
+            if g.allowed_at(ct, tr) >> e & 1 == 1 {
+                f(g.node_of(0, t as u32, tr));
             }
         }
     }
@@ -124,10 +124,10 @@ fn answerable(v: &View<'_, '_>) -> Vec<bool> {
                 return true;
             }
             let (_, s, e) = g.decode(p);
-            let tr = g.trig_of[g.class(s) * g.nv + e] as usize;
+            let tr = g.trig_at(g.class(s), e);
             g.world
                 .moves(s)
-                .all(|(_, t)| g.allowed[g.class(t) * g.ntrig + tr] != 0)
+                .all(|(_, t)| g.allowed_at(g.class(t), tr) != 0)
         })
         .collect()
 }
@@ -266,17 +266,16 @@ pub(crate) fn doomed(g: &Arena<'_>) -> Vec<bool> {
     let any_dead = g.allowed.contains(&0);
     // Where every reachable answer can serve every `GF b`, nothing is doomed.
     let every_node_serves = g.fair.iter().all(|(_, ce)| {
-        (0..g.class_label.len())
-            .all(|c| (0..g.ntrig).all(|tr| g.allowed[c * g.ntrig + tr] & ce[c] != 0))
+        (0..g.class_label.len()).all(|c| g.allowed_row(c).iter().all(|&ok| ok & ce[c] != 0))
     });
     if !any_dead && every_node_serves && g.persist.is_none() {
         return vec![false; n];
     }
     let succ = |i: usize, f: &mut dyn FnMut(usize)| {
         let (s, e) = ((i / nv) as u32, i % nv);
-        let tr = g.trig_of[g.class(s) * nv + e] as usize;
+        let tr = g.trig_at(g.class(s), e);
         for t in g.world.post(s) {
-            let mut ok = g.allowed[g.class(t) * g.ntrig + tr];
+            let mut ok = g.allowed_at(g.class(t), tr);
             while ok != 0 {
                 let e2 = ok.trailing_zeros() as usize;
                 ok &= ok - 1;

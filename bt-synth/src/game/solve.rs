@@ -292,11 +292,10 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
         open_ready: false,
         // At most 64 valuations: a node's answers fit a byte.
         answers: {
-            let per_class: Vec<u8> = g.allowed.iter().map(|a| a.count_ones() as u8).collect();
             let mut out = Vec::with_capacity(g.ns * g.ntrig);
             for t in 0..g.ns as u32 {
-                let c = g.class(t);
-                out.extend_from_slice(&per_class[c * g.ntrig..(c + 1) * g.ntrig]);
+                let row = g.allowed_row(g.class(t));
+                out.extend(row.iter().map(|a| a.count_ones() as u8));
             }
             out
         },
@@ -309,10 +308,9 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
         base_rank: vec![0; goals],
         rewriting: {
             let all = (g.nm - 1) as u32;
-            let per = g.ntrig * g.nv;
             let rewrites: Vec<bool> = (0..g.class_label.len())
                 .map(|c| {
-                    g.upd[c * per..(c + 1) * per]
+                    g.updates_row(c)
                         .iter()
                         .any(|&(keep, set)| keep & all != all || set != 0)
                 })
@@ -329,7 +327,7 @@ fn run(g: &Arena<'_>, allowed: Option<&Bits>, record: bool) -> Solution {
     // triggered `G(q -> G p)` fails.
     let nv = g.nv;
     let block = g.ns * nv;
-    let mut universe = pattern(g, |c, e| !g.bad_ce[c * nv + e], |_| false);
+    let mut universe = pattern(g, |c, e| !g.bad_at(c, e), |_| false);
     let doomed_here = Bits::from_bools(&g.doomed);
     let mut doomed = Bits::new(np);
     for m in 0..g.nm {
