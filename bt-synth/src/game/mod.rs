@@ -26,3 +26,5 @@ pub(crate) mod keep;
 pub(crate) mod monitors;
 pub(crate) mod solve;
 pub(crate) mod symbolic;
+#[cfg(test)]
+mod tests;
