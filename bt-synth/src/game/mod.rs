@@ -27,4 +27,4 @@ pub(crate) mod monitors;
 pub(crate) mod solve;
 pub(crate) mod symbolic;
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

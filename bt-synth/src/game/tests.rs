@@ -33,7 +33,8 @@ fn game(spec: &Spec) -> Arena<'_> {
 }
 
 /// An explicit `[world]` table: `moves` are `(from, action, to)` (the actions in order
-/// of first use; `stay` is implicit), `labels` are `(state, proposition)`.
+/// of first use; `stay` is implicit), `labels` are `(state, proposition)`. Derive
+/// mode's hand-mined tests (`synth/tests.rs`) use it too.
 fn explicit(
     states: &[&str],
     initial: &str,
@@ -105,8 +106,19 @@ fn chain(initial: &str) -> String {
     )
 }
 
+/// `s0 (p)`, `s1 -go-> s0` and `s2 -go-> s1`, starting in s2: s0 can stay in p, s1 can
+/// move into it, s2 only into s1 (not p).
+pub(crate) fn cornered() -> String {
+    explicit(
+        &["s0", "s1", "s2"],
+        "s2",
+        &[("s1", "go", "s0"), ("s2", "go", "s1")],
+        &[("s0", "p")],
+    )
+}
+
 /// `s0 <-go/back-> s1`, with `s1` labelled `label`: one step each way.
-fn pair(label: &str) -> String {
+pub(crate) fn pair(label: &str) -> String {
     explicit(
         &["s0", "s1"],
         "s0",
@@ -180,14 +192,7 @@ fn safety_avoids_the_bad_states() {
 
 #[test]
 fn next_response_with_an_environmental_trigger() {
-    // s0 (p) can stay in p; s1 can move into p; s2 only into s1 (not p).
-    let world = explicit(
-        &["s0", "s1", "s2"],
-        "s2",
-        &[("s1", "go", "s0"), ("s2", "go", "s1")],
-        &[("s0", "p")],
-    );
-    let spec = load("G(q -> X p)", &["q"], &[], &world);
+    let spec = load("G(q -> X p)", &["q"], &[], &cornered());
     let g = game(&spec);
     assert_eq!((g.nm, g.nv), (1, 2));
     let sol = solve(&g);

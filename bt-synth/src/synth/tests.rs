@@ -8,6 +8,7 @@
 //! `BT_MINING_CASES` sets the number of seeds (default 300; the search takes the first
 //! tenth of them that have no solution).
 
+use crate::game::tests::{cornered, pair};
 use crate::gen;
 
 use super::exact::{keepable_under, wins_under};
@@ -552,4 +553,35 @@ fn every_fact_a_no_solution_message_states_is_true() {
         failures.len(),
         failures.join("\n\n")
     );
+}
+
+/// Derive mode (the default) on a spec small enough to mine by hand: `task` over the
+/// one environment proposition `env` on the explicit `world`, nothing declared.
+fn derive(task: &str, env: &str, world: &str) -> Synthesis {
+    let text = format!("task = {task:?}\nenvironment = [{env:?}]\n{world}");
+    let spec = Spec::parse(Source::new("case.toml", text)).expect("the case loads");
+    assert_eq!(spec.mode, Mode::Derive);
+    synthesize(&spec).expect("derive mode finds a solution")
+}
+
+#[test]
+fn a_wait_alone_derives_a_recurrence() {
+    // `s0 <-> s1 (g)`.
+    let syn = derive("GF g & G(e -> X !g)", "e", &pair("g"));
+    // g may be entered only from e low, and e high for ever keeps the agent out: it must
+    // fall again and again, and nothing else is needed (the agent waits in s0 and leaves
+    // g when e rises). Every state can step into `!g`, so no `G` candidate arises, and
+    // `GF e` (the other literal wait) loses to e held high: no alternative.
+    assert_eq!(syn.derived_formula(), "GF !e");
+    assert!(syn.alternatives.is_empty(), "{:?}", syn.alternatives);
+}
+
+#[test]
+fn a_cornered_start_derives_an_always() {
+    // s2, the start, has no move into p; s1 has one, and shares s2's label (`!p`).
+    let syn = derive("G(q -> X p)", "q", &cornered());
+    // q at the start in s2 loses at once, and only a `G b` binds the start's valuation:
+    // b must rule out q at s2's label, which s1 shares, and a `G(l -> b)` over p or q is
+    // either the same or trivial.
+    assert_eq!(syn.derived_formula(), "G(!p -> !q)");
 }
