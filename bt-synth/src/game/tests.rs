@@ -223,6 +223,7 @@ fn race_against_an_environmental_trigger() {
         ["s0 !q", "s0 q", "s1 !q"]
     );
     let s1 = state(&spec, "s1");
+    // In r without q the only safe move is out of r: `back` (action 2), not a stay.
     assert_eq!(sol.strategy.act(0, g.pos(0, s1, LOW)), 2);
 }
 
