@@ -61,6 +61,7 @@ pub(super) fn mine(spec: &Spec, declared: &[AssumptionPart]) -> Result<Option<Mi
         spec,
         declared,
         known: None,
+        checkable: false,
         verify_micros: 0,
         answers: HashMap::new(),
     };
@@ -154,6 +155,11 @@ struct Work<'a> {
     spec: &'a Spec,
     declared: &'a [AssumptionPart],
     known: Option<Known>,
+    /// Whether the tree at hand is worth checking against another set: one the game
+    /// gave for a weakened set, not the pool's (checking that one against each
+    /// weakening mostly fails, and on a symbolic game the verifier costs about what a
+    /// losing solve does).
+    checkable: bool,
     verify_micros: u128,
     answers: HashMap<(Question, Vec<String>), bool>,
 }
@@ -169,6 +175,7 @@ impl Work<'_> {
     ) -> Result<Option<Mined>> {
         let (spec, declared) = (self.spec, self.declared);
         self.known = None;
+        self.checkable = false;
         let Some(pool) = self.winning_pool(pool, as_is)? else {
             return Ok(None);
         };
@@ -259,14 +266,16 @@ impl Work<'_> {
     }
 
     /// Whether the agent wins with a tree under the declared and `derived` assumptions:
-    /// the tree at hand if it verifies under them, else the game's. The tree at hand
-    /// is then one verified under them.
+    /// the tree at hand if it is theirs or, when [`Work::checkable`], verifies under
+    /// them; else the game's. The tree at hand is then one verified under them.
     fn tree_for(&mut self, derived: &[Derived]) -> Result<bool> {
         let all = with_derived(self.declared, derived);
         if let Some(k) = &mut self.known {
             if k.under == all {
                 return Ok(true);
             }
+        }
+        if let Some(k) = self.known.as_mut().filter(|_| self.checkable) {
             let started = std::time::Instant::now();
             let v = crate::verify::verify(self.spec, &k.tree, &all)?;
             self.verify_micros += started.elapsed().as_micros();
@@ -277,7 +286,9 @@ impl Work<'_> {
                 return Ok(true);
             }
         }
-        self.solve(all)
+        let won = self.solve(all)?;
+        self.checkable |= won;
+        Ok(won)
     }
 
     /// Solve under `all`; a tree becomes the one at hand. A set known to give none is
