@@ -478,20 +478,28 @@ impl Work<'_> {
         if changed > 1 && self.tree_for(&together)? {
             derived.clone_from_slice(&together);
         }
-        for k in 0..derived.len() {
-            'again: loop {
-                let atoms = super::weaken::atoms(&derived[k].kind, &env);
-                for w in super::weaken::weakenings(spec, &derived[k].kind, &atoms) {
-                    let mut tried = derived.to_vec();
-                    tried[k].kind = w;
-                    if !self.tree_for(&tried)? {
-                        continue;
+        // Until a whole round weakens nothing: a weaker conjunct can let another be
+        // weakened that could not be before (winning is not monotone in the
+        // assumptions: the agent may not win by dooming the environment).
+        let mut weakened = true;
+        while weakened {
+            weakened = false;
+            for k in 0..derived.len() {
+                'again: loop {
+                    let atoms = super::weaken::atoms(&derived[k].kind, &env);
+                    for w in super::weaken::weakenings(spec, &derived[k].kind, &atoms) {
+                        let mut tried = derived.to_vec();
+                        tried[k].kind = w;
+                        if !self.tree_for(&tried)? {
+                            continue;
+                        }
+                        derived[k].formula = candidates::formula(spec, &tried[k].kind);
+                        derived[k].kind = tried[k].kind.clone();
+                        weakened = derived.len() > 1;
+                        continue 'again;
                     }
-                    derived[k].formula = candidates::formula(spec, &tried[k].kind);
-                    derived[k].kind = tried[k].kind.clone();
-                    continue 'again;
+                    break;
                 }
-                break;
             }
         }
         self.tree_for(derived)
