@@ -72,22 +72,8 @@ fn fair_core(g: &mut SymArena<'_>, start: Vec<Bdd>) -> Vec<Bdd> {
 }
 
 /// `mu R. set | (within & some step into R)`: `set` grown backward inside `within`.
-fn grow(g: &mut SymArena<'_>, mut set: Vec<Bdd>, within: &[Bdd]) -> Vec<Bdd> {
-    loop {
-        let mut grew = false;
-        for s in 0..g.ns as u32 {
-            let step = some_step(g, s, &set);
-            let add = g.bdd.and(within[s as usize], step);
-            let new = g.bdd.or(set[s as usize], add);
-            if new != set[s as usize] {
-                set[s as usize] = new;
-                grew = true;
-            }
-        }
-        if !grew {
-            return set;
-        }
-    }
+fn grow(g: &mut SymArena<'_>, set: Vec<Bdd>, within: &[Bdd]) -> Vec<Bdd> {
+    super::keep::grow(g, set, within, |g, s, r| some_step(g, s, r))
 }
 
 /// The valuations at `s` from which some move of the world and some answer the

@@ -138,21 +138,30 @@ fn env_pre(g: &mut SymArena<'_>, s: u32, x: &Set, any: bool) -> Bdd {
 
 /// The positions of `within` from which the environment can force a visit to `target`.
 fn env_attr(g: &mut SymArena<'_>, target: &Set, within: &Set, any: bool) -> Set {
-    let ns = g.ns;
-    let mut y = target.clone();
+    grow(g, target.clone(), within, |g, s, y| env_pre(g, s, y, any))
+}
+
+/// `mu Y. set | (within & pre(Y))`, per state: `set` grown backward inside `within` by
+/// the one-step predecessor `pre(g, s, Y)` (the valuations at `s` it holds for).
+pub(super) fn grow(
+    g: &mut SymArena<'_>,
+    mut set: Set,
+    within: &[Bdd],
+    mut pre: impl FnMut(&mut SymArena<'_>, u32, &Set) -> Bdd,
+) -> Set {
     loop {
         let mut grew = false;
-        for s in 0..ns as u32 {
-            let pre = env_pre(g, s, &y, any);
-            let add = g.bdd.and(within[s as usize], pre);
-            let new = g.bdd.or(y[s as usize], add);
-            if new != y[s as usize] {
-                y[s as usize] = new;
+        for s in 0..g.ns as u32 {
+            let step = pre(g, s, &set);
+            let add = g.bdd.and(within[s as usize], step);
+            let new = g.bdd.or(set[s as usize], add);
+            if new != set[s as usize] {
+                set[s as usize] = new;
                 grew = true;
             }
         }
         if !grew {
-            return y;
+            return set;
         }
     }
 }
